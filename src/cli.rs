@@ -1,0 +1,457 @@
+//! Subcommands: `sh`, `error`, `irradiance`, `convert`.
+
+use clap::{Parser, Subcommand, ValueEnum};
+use shlab::probe::{Layout, LayoutChoice, Probe, write_image};
+use shlab::reference::{self, ErrorMetrics};
+use shlab::{project, sh};
+use std::process::ExitCode;
+use std::time::Instant;
+
+#[derive(Parser, Debug)]
+#[command(name = "shlab", version, about = "SH Lab: spherical-harmonic lighting, measured")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum LayoutArg {
+    Auto,
+    Equirect,
+    Angular,
+    Mirrorball,
+    Hcross,
+    Vcross,
+}
+
+impl LayoutArg {
+    fn choice(self) -> LayoutChoice {
+        match self {
+            LayoutArg::Auto => LayoutChoice::Auto,
+            LayoutArg::Equirect => LayoutChoice::Forced(Layout::Equirect),
+            LayoutArg::Angular => LayoutChoice::Forced(Layout::Angular),
+            LayoutArg::Mirrorball => LayoutChoice::Forced(Layout::MirrorBall),
+            LayoutArg::Hcross => LayoutChoice::Forced(Layout::HCross),
+            LayoutArg::Vcross => LayoutChoice::Forced(Layout::VCross),
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, ValueEnum)]
+enum WindowArg {
+    None,
+    Hann,
+    Lanczos,
+    Sinc4,
+    Auto,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, ValueEnum)]
+enum Format {
+    Text,
+    Json,
+    Wgsl,
+    Glsl,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum ToLayout {
+    Equirect,
+    Angular,
+    Mirrorball,
+    Hcross,
+    Vcross,
+}
+
+#[derive(clap::Args, Debug)]
+struct ProbeArgs {
+    /// Probe file (.exr, .hdr, .png, .jpg); a path with `{face}` reads six
+    /// face files (px nx py ny pz nz).
+    probe: String,
+    /// Image layout; auto guesses from the aspect ratio.
+    #[arg(long, value_enum, default_value = "auto")]
+    layout: LayoutArg,
+}
+
+#[derive(clap::Args, Debug)]
+struct WindowArgs {
+    /// Window applied to band l: none, hann, lanczos, sinc4, or auto (the
+    /// largest sinc4 cutoff that keeps irradiance non-negative).
+    #[arg(long, value_enum, default_value = "none")]
+    window: WindowArg,
+    /// Window cutoff in bands (weights reach 0 at l = cutoff); default order+1.
+    #[arg(long)]
+    cutoff: Option<f64>,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Print the SH coefficients of a probe (and the 4×4 matrices M for order ≥ 2).
+    Sh {
+        #[command(flatten)]
+        probe: ProbeArgs,
+        /// Highest band L (prints (L+1)² coefficients).
+        #[arg(long)]
+        order: usize,
+        #[command(flatten)]
+        window: WindowArgs,
+        /// Print irradiance coefficients E_lm = Â_l w_l L_lm instead of radiance L_lm.
+        #[arg(long)]
+        irradiance: bool,
+        #[arg(long, value_enum, default_value = "text")]
+        format: Format,
+    },
+    /// Error and cost of SH irradiance for each order 0..=N against brute force.
+    Error {
+        #[command(flatten)]
+        probe: ProbeArgs,
+        #[arg(long)]
+        max_order: usize,
+        #[command(flatten)]
+        window: WindowArgs,
+        /// Grid of normals for the comparison, WxH (equirect).
+        #[arg(long, default_value = "64x32")]
+        grid: String,
+        /// Brute force on a probe area-downsampled to at most this many texels.
+        #[arg(long)]
+        exact_max_texels: Option<usize>,
+        #[arg(long)]
+        json: bool,
+    },
+    /// Write the irradiance environment map of a probe (SH of an order, or exact).
+    Irradiance {
+        #[command(flatten)]
+        probe: ProbeArgs,
+        #[arg(long, conflicts_with = "exact", required_unless_present = "exact")]
+        order: Option<usize>,
+        /// Brute force instead of SH.
+        #[arg(long)]
+        exact: bool,
+        #[command(flatten)]
+        window: WindowArgs,
+        /// Output size WxH (equirect).
+        #[arg(long, default_value = "128x64")]
+        size: String,
+        /// .exr or .hdr (irradiance in W/m²) or .png (E/π, the colour of a white Lambertian surface).
+        #[arg(long)]
+        out: String,
+    },
+    /// Resample a probe into another layout.
+    Convert {
+        #[command(flatten)]
+        probe: ProbeArgs,
+        #[arg(long, value_enum)]
+        to: ToLayout,
+        /// Resolution: equirect 2N×N, angular/mirrorball N×N, crosses with N×N faces.
+        #[arg(long)]
+        size: usize,
+        #[arg(long)]
+        out: String,
+    },
+}
+
+/// Largest order the CLI accepts: the basis is stable well beyond, but the
+/// printouts and brute-force comparisons stop being useful.
+const MAX_ORDER: usize = 256;
+
+pub fn run() -> ExitCode {
+    let cli = Cli::parse();
+    match execute(cli.command) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(message) => {
+            eprintln!("shlab: {message}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn load(args: &ProbeArgs) -> Result<Probe, String> {
+    let probe = Probe::load(&args.probe, args.layout.choice()).map_err(|e| e.to_string())?;
+    for w in probe.report.warnings(&args.probe) {
+        eprintln!("warning: {w}");
+    }
+    Ok(probe)
+}
+
+fn check_order(order: usize) -> Result<(), String> {
+    if order > MAX_ORDER { Err(format!("order {order} is above the supported maximum of {MAX_ORDER}")) } else { Ok(()) }
+}
+
+fn window_for(args: &WindowArgs, radiance: &sh::Coefficients, order: usize) -> Result<sh::Window, String> {
+    let cutoff = args.cutoff.unwrap_or_else(|| sh::Window::default_cutoff(order));
+    if !(cutoff.is_finite() && cutoff > 0.0) {
+        return Err(format!("--cutoff must be a positive number, got {cutoff}"));
+    }
+    Ok(match args.window {
+        WindowArg::None => sh::Window::None,
+        WindowArg::Hann => sh::Window::Hann(cutoff),
+        WindowArg::Lanczos => sh::Window::Lanczos(cutoff),
+        WindowArg::Sinc4 => sh::Window::Sinc4(cutoff),
+        WindowArg::Auto => sh::auto_window(radiance, order),
+    })
+}
+
+fn parse_size(s: &str) -> Result<(usize, usize), String> {
+    let bad = || format!("size '{s}' is not WxH with positive integers (e.g. 64x32)");
+    let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
+    let (w, h) = (w.trim().parse::<usize>().map_err(|_| bad())?, h.trim().parse::<usize>().map_err(|_| bad())?);
+    if w == 0 || h == 0 || w > 16384 || h > 16384 {
+        return Err(bad());
+    }
+    Ok((w, h))
+}
+
+fn execute(command: Command) -> Result<(), String> {
+    match command {
+        Command::Sh { probe, order, window, irradiance, format } => {
+            check_order(order)?;
+            let p = load(&probe)?;
+            let start = Instant::now();
+            let radiance = project::project(&p, order);
+            let seconds = start.elapsed().as_secs_f64();
+            let w = window_for(&window, &radiance, order)?;
+            let windowed = sh::windowed(&radiance, order, &w);
+            let coefficients = if irradiance { sh::irradiance_coefficients(&radiance, order, &w) } else { windowed.clone() };
+            let matrices = sh::irradiance_matrices(&windowed);
+            print_sh(&probe.probe, &p, order, &w, irradiance, &coefficients, matrices.as_ref(), seconds, format);
+            Ok(())
+        }
+        Command::Error { probe, max_order, window, grid, exact_max_texels, json } => {
+            check_order(max_order)?;
+            let (gw, gh) = parse_size(&grid)?;
+            let p = load(&probe)?;
+            let exact_probe = match exact_max_texels {
+                Some(max) => {
+                    let f = p.downsample_factor_for(max);
+                    let d = p.downsample(f);
+                    if f > 1 {
+                        eprintln!("brute force on the probe downsampled {f}× to {}×{} (area averaging)", d.width(), d.height());
+                    }
+                    d
+                }
+                None => p.clone(),
+            };
+            let start = Instant::now();
+            let exact = reference::exact_irradiance(&exact_probe, gw, gh, &progress_printer("exact irradiance"));
+            let exact_seconds = start.elapsed().as_secs_f64();
+            let mut rows = Vec::new();
+            for order in 0..=max_order {
+                let t = Instant::now();
+                let radiance = project::project(&p, order);
+                let project_seconds = t.elapsed().as_secs_f64();
+                let w = window_for(&window, &radiance, order)?;
+                let t = Instant::now();
+                let (_, metrics) = reference::sh_error(&radiance, order, &w, &exact);
+                let eval_seconds = t.elapsed().as_secs_f64();
+                rows.push(ErrorRow { order, window: w.name(), metrics, project_seconds, eval_seconds });
+            }
+            print_error(&probe.probe, &p, (gw, gh), exact_seconds, exact_probe.width() * exact_probe.height(), &rows, json);
+            Ok(())
+        }
+        Command::Irradiance { probe, order, exact, window, size, out } => {
+            let (w, h) = parse_size(&size)?;
+            let p = load(&probe)?;
+            let start = Instant::now();
+            let map = if exact {
+                reference::exact_irradiance(&p, w, h, &progress_printer("exact irradiance"))
+            } else {
+                let order = order.unwrap_or(2);
+                check_order(order)?;
+                let radiance = project::project(&p, order);
+                let win = window_for(&window, &radiance, order)?;
+                reference::sh_irradiance(&sh::irradiance_coefficients(&radiance, order, &win), w, h)
+            };
+            write_image(&out, w, h, &map.to_f32(), 1.0 / std::f32::consts::PI).map_err(|e| e.to_string())?;
+            eprintln!("wrote {out} ({w}×{h}, {:.3} s)", start.elapsed().as_secs_f64());
+            Ok(())
+        }
+        Command::Convert { probe, to, size, out } => {
+            if size == 0 || size > 8192 {
+                return Err(format!("--size {size} must be between 1 and 8192"));
+            }
+            let p = load(&probe)?;
+            let layout = match to {
+                ToLayout::Equirect => Layout::Equirect,
+                ToLayout::Angular => Layout::Angular,
+                ToLayout::Mirrorball => Layout::MirrorBall,
+                ToLayout::Hcross => Layout::HCross,
+                ToLayout::Vcross => Layout::VCross,
+            };
+            let r = p.resample(layout, size);
+            write_image(&out, r.width(), r.height(), &r.pixels, 1.0).map_err(|e| e.to_string())?;
+            eprintln!("wrote {out} ({} {}×{})", layout.name(), r.width(), r.height());
+            Ok(())
+        }
+    }
+}
+
+/// Prints progress to stderr in 10% steps.
+fn progress_printer(what: &'static str) -> impl Fn(f64) + Sync {
+    use std::io::IsTerminal;
+    let tty = std::io::stderr().is_terminal();
+    let last = std::sync::atomic::AtomicUsize::new(0);
+    move |f: f64| {
+        let step = (f * 10.0).floor() as usize;
+        if tty && last.fetch_max(step, std::sync::atomic::Ordering::Relaxed) < step {
+            eprint!("\r{what}: {:3}%", step * 10);
+            if step == 10 {
+                eprintln!();
+            }
+        }
+    }
+}
+
+struct ErrorRow {
+    order: usize,
+    window: String,
+    metrics: ErrorMetrics,
+    project_seconds: f64,
+    eval_seconds: f64,
+}
+
+fn print_sh(
+    path: &str,
+    p: &Probe,
+    order: usize,
+    window: &sh::Window,
+    irradiance: bool,
+    coefficients: &[[f64; 3]],
+    matrices: Option<&[[[f64; 4]; 4]; 3]>,
+    seconds: f64,
+    format: Format,
+) {
+    let kind = if irradiance { "irradiance" } else { "radiance" };
+    match format {
+        Format::Json => {
+            let mut value = serde_json::json!({
+                "probe": path,
+                "layout": p.layout().name(),
+                "width": p.width(),
+                "height": p.height(),
+                "order": order,
+                "window": window.name(),
+                "kind": kind,
+                "coefficients": coefficients,
+                "seconds": seconds,
+                "weights": "exact texel solid angle",
+            });
+            if let Some(m) = matrices {
+                value["matrices"] = serde_json::json!(m);
+            }
+            println!("{}", serde_json::to_string_pretty(&value).unwrap_or_default());
+        }
+        Format::Text => {
+            println!("probe {path}: {} {}×{}, order {order}, window {}", p.layout().name(), p.width(), p.height(), window.name());
+            println!("{kind} coefficients ({} of them, k = l(l+1)+m):", coefficients.len());
+            for (k, c) in coefficients.iter().enumerate() {
+                let (l, m) = sh::band_and_m(k);
+                println!("  L[{l:>3},{m:>4}]  {:>14.7e} {:>14.7e} {:>14.7e}", c[0], c[1], c[2]);
+            }
+            if let Some(m) = matrices {
+                println!("irradiance matrices M (E(n) = nᵀ M n, n = (x, y, z, 1)):");
+                for (name, mat) in ["R", "G", "B"].iter().zip(m) {
+                    println!("  M_{name}:");
+                    for row in mat {
+                        println!("    {:>12.6} {:>12.6} {:>12.6} {:>12.6}", row[0], row[1], row[2], row[3]);
+                    }
+                }
+            }
+            println!("projection: {:.3} ms", seconds * 1e3);
+        }
+        Format::Wgsl | Format::Glsl => {
+            let wgsl = format == Format::Wgsl;
+            println!("// SH Lab: {kind} coefficients of {path}, order {order}, window {}", window.name());
+            println!("// Real SH, no Condon-Shortley phase, z up, k = l(l+1)+m.");
+            let n = coefficients.len();
+            let items: Vec<String> = coefficients
+                .iter()
+                .map(|c| if wgsl { format!("vec3<f32>({:e}, {:e}, {:e})", c[0], c[1], c[2]) } else { format!("vec3({:e}, {:e}, {:e})", c[0], c[1], c[2]) })
+                .collect();
+            if wgsl {
+                println!("const SH_{}: array<vec3<f32>, {n}> = array<vec3<f32>, {n}>(\n    {}\n);", kind.to_uppercase(), items.join(",\n    "));
+            } else {
+                println!("const vec3 SH_{}[{n}] = vec3[{n}](\n    {}\n);", kind.to_uppercase(), items.join(",\n    "));
+            }
+            if let Some(m) = matrices {
+                for (name, mat) in ["R", "G", "B"].iter().zip(m) {
+                    // Column-major, as both languages build matrices; M is symmetric anyway.
+                    let cols: Vec<String> = (0..4)
+                        .map(|c| {
+                            let v: Vec<String> = (0..4).map(|r| format!("{:e}", mat[r][c])).collect();
+                            if wgsl { format!("vec4<f32>({})", v.join(", ")) } else { format!("vec4({})", v.join(", ")) }
+                        })
+                        .collect();
+                    if wgsl {
+                        println!("const SH_M_{name}: mat4x4<f32> = mat4x4<f32>({});", cols.join(", "));
+                    } else {
+                        println!("const mat4 SH_M_{name} = mat4({});", cols.join(", "));
+                    }
+                }
+                println!("// E(n) = dot(n4, M * n4) with n4 = (n, 1), per channel.");
+            }
+        }
+    }
+}
+
+fn print_error(
+    path: &str,
+    p: &Probe,
+    grid: (usize, usize),
+    exact_seconds: f64,
+    exact_texels: usize,
+    rows: &[ErrorRow],
+    json: bool,
+) {
+    if json {
+        let orders: Vec<serde_json::Value> = rows
+            .iter()
+            .map(|r| {
+                serde_json::json!({
+                    "order": r.order,
+                    "window": r.window,
+                    "nrms": r.metrics.nrms,
+                    "max_rel": r.metrics.max_rel,
+                    "min_irradiance": r.metrics.min_irradiance,
+                    "project_seconds": r.project_seconds,
+                    "eval_seconds": r.eval_seconds,
+                })
+            })
+            .collect();
+        let value = serde_json::json!({
+            "probe": path,
+            "layout": p.layout().name(),
+            "width": p.width(),
+            "height": p.height(),
+            "grid": [grid.0, grid.1],
+            "exact_texels": exact_texels,
+            "exact_seconds": exact_seconds,
+            "orders": orders,
+        });
+        println!("{}", serde_json::to_string_pretty(&value).unwrap_or_default());
+        return;
+    }
+    println!("probe {path}: {} {}×{}; normals {}×{}", p.layout().name(), p.width(), p.height(), grid.0, grid.1);
+    println!(
+        "exact irradiance (brute force, {exact_texels} texels × {} normals): {:.3} s",
+        grid.0 * grid.1,
+        exact_seconds
+    );
+    println!(
+        "{:>5} {:>6} {:>14} {:>9} {:>9} {:>13} {:>11} {:>10}",
+        "order", "coeffs", "window", "nrms %", "max rel %", "min E (mean)", "project ms", "eval ms"
+    );
+    for r in rows {
+        println!(
+            "{:>5} {:>6} {:>14} {:>9.3} {:>9.3} {:>13.4e} {:>11.3} {:>10.3}",
+            r.order,
+            sh::coefficient_count(r.order),
+            r.window,
+            r.metrics.nrms[3] * 100.0,
+            r.metrics.max_rel[3] * 100.0,
+            r.metrics.min_irradiance[3],
+            r.project_seconds * 1e3,
+            r.eval_seconds * 1e3
+        );
+    }
+    println!("nrms and max rel are for the mean of R, G, B; --json gives each channel.");
+}

@@ -1,0 +1,480 @@
+//! Light probes: decoding, validation, layouts and sampling.
+//!
+//! A [`Probe`] is linear RGB radiance in f32 with a [`Layout`]. Everything
+//! that reads pixels (projection, brute force, resampling, the GPU upload)
+//! goes through [`Geometry`] for directions and solid angles, so a new layout
+//! is one entry in `layout.rs`.
+//!
+//! # Input policy
+//!
+//! * Formats: OpenEXR (every compression the `exr` crate reads: none, RLE,
+//!   ZIP, PIZ, PXR24, B44, DWAA/DWAB; half, float or uint; channels R,G,B
+//!   (A ignored) or a single Y/luminance channel), Radiance `.hdr`, and PNG
+//!   and JPEG, which are sRGB-decoded to linear.
+//! * Bad pixels: NaN, ±Inf and negative values are replaced by 0 and
+//!   counted in [`LoadReport`]; radiance is non-negative and finite by
+//!   definition, and 0 is the one value that adds no energy.
+//! * Size: zero-sized images are refused. Images above [`MAX_TEXELS`] are
+//!   refused from their header, before any pixel is allocated. The app and
+//!   the brute force reduce big probes with [`Probe::downsample`] (area
+//!   averaging, which preserves ∫L dω) and say so.
+
+mod layout;
+
+pub use layout::{
+    FACE_CELLS_IN_HCROSS, FACE_NAMES, Geometry, Layout, PixelPosition, probe_to_world, world_to_probe,
+};
+
+use std::fmt;
+use std::io::Cursor;
+
+/// Largest probe decoded: 8192×4096 texels (400 MB as f32 RGB). Larger files
+/// are refused from their header, before decoding.
+pub const MAX_TEXELS: usize = 8192 * 4096;
+
+/// What went wrong reading a probe. Every message names the file.
+#[derive(Debug)]
+pub enum ProbeError {
+    Io { file: String, reason: String },
+    Empty { file: String },
+    Decode { file: String, reason: String },
+    Size { file: String, reason: String },
+    Layout { file: String, reason: String },
+    Write { file: String, reason: String },
+}
+
+impl fmt::Display for ProbeError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ProbeError::Io { file, reason } => write!(f, "{file}: cannot read: {reason}"),
+            ProbeError::Empty { file } => write!(f, "{file}: the file is empty (0 bytes)"),
+            ProbeError::Decode { file, reason } => write!(f, "{file}: not a readable image: {reason}"),
+            ProbeError::Size { file, reason } => write!(f, "{file}: unusable size: {reason}"),
+            ProbeError::Layout { file, reason } => write!(f, "{file}: {reason}"),
+            ProbeError::Write { file, reason } => write!(f, "{file}: cannot write: {reason}"),
+        }
+    }
+}
+
+impl std::error::Error for ProbeError {}
+
+/// Which layout to read a probe as.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LayoutChoice {
+    /// From the aspect ratio: 2:1 equirect, 1:1 angular, 4:3 hcross, 3:4 vcross.
+    Auto,
+    Forced(Layout),
+}
+
+/// What decoding changed, for the user to see.
+#[derive(Clone, Debug, Default, PartialEq, Eq, serde::Serialize)]
+pub struct LoadReport {
+    /// Pixels with a NaN or infinite channel, set to 0.
+    pub non_finite: usize,
+    /// Pixels with a negative channel, set to 0 in that channel.
+    pub negative: usize,
+    /// Original size if the probe was area-downsampled.
+    pub downsampled_from: Option<(usize, usize)>,
+}
+
+impl LoadReport {
+    /// Human-readable warnings, one per line; empty if nothing changed.
+    pub fn warnings(&self, file: &str) -> Vec<String> {
+        let mut out = Vec::new();
+        if self.non_finite > 0 {
+            out.push(format!("{file}: {} pixel(s) had NaN or infinite values; set to 0", self.non_finite));
+        }
+        if self.negative > 0 {
+            out.push(format!("{file}: {} pixel(s) had negative values; clamped to 0", self.negative));
+        }
+        if let Some((w, h)) = self.downsampled_from {
+            out.push(format!("{file}: downsampled from {w}×{h} by area averaging"));
+        }
+        out
+    }
+}
+
+/// A decoded light probe: linear RGB radiance, row-major, row 0 at the top.
+#[derive(Clone, Debug)]
+pub struct Probe {
+    pub name: String,
+    pub geometry: Geometry,
+    pub pixels: Vec<[f32; 3]>,
+    pub report: LoadReport,
+}
+
+/// A decoded image before a layout is chosen.
+#[derive(Clone, Debug)]
+pub struct Image {
+    pub width: usize,
+    pub height: usize,
+    pub pixels: Vec<[f32; 3]>,
+}
+
+impl Probe {
+    /// A probe from linear pixels, validated like a decoded file.
+    pub fn from_pixels(name: &str, layout: Layout, width: usize, height: usize, pixels: Vec<[f32; 3]>) -> Result<Probe, ProbeError> {
+        let image = Image { width, height, pixels };
+        Probe::from_image(name, image, LayoutChoice::Forced(layout))
+    }
+
+    /// Builds a probe from an image, choosing or checking the layout and
+    /// replacing bad pixels.
+    pub fn from_image(name: &str, mut image: Image, choice: LayoutChoice) -> Result<Probe, ProbeError> {
+        check_dimensions(name, image.width, image.height)?;
+        if image.pixels.len() != image.width * image.height {
+            return Err(ProbeError::Size {
+                file: name.into(),
+                reason: format!("{} pixels given for {}×{}", image.pixels.len(), image.width, image.height),
+            });
+        }
+        let layout = match choice {
+            LayoutChoice::Forced(l) => {
+                l.check_size(image.width, image.height).map_err(|reason| ProbeError::Layout { file: name.into(), reason })?;
+                l
+            }
+            LayoutChoice::Auto => Layout::detect(image.width, image.height).ok_or_else(|| ProbeError::Layout {
+                file: name.into(),
+                reason: format!(
+                    "cannot tell the layout of a {}×{} image (2:1 equirect, 1:1 angular, 4:3 hcross, 3:4 vcross); name one with --layout",
+                    image.width, image.height
+                ),
+            })?,
+        };
+        let report = sanitize(&mut image.pixels);
+        Ok(Probe { name: name.into(), geometry: Geometry::new(layout, image.width, image.height), pixels: image.pixels, report })
+    }
+
+    /// Decodes a probe from file bytes; `name` is used in messages.
+    pub fn decode(name: &str, bytes: &[u8], choice: LayoutChoice) -> Result<Probe, ProbeError> {
+        Probe::from_image(name, decode_image(name, bytes)?, choice)
+    }
+
+    /// Reads a probe from disk. A path containing `{face}` names six face
+    /// files, `{face}` standing for px, nx, py, ny, pz, nz in turn.
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn load(path: &str, choice: LayoutChoice) -> Result<Probe, ProbeError> {
+        if path.contains("{face}") {
+            let mut faces = Vec::with_capacity(6);
+            for f in FACE_NAMES {
+                let p = path.replace("{face}", f);
+                faces.push(decode_image(&p, &read_file(&p)?)?);
+            }
+            return Probe::from_faces(path, faces);
+        }
+        Probe::decode(path, &read_file(path)?, choice)
+    }
+
+    /// Assembles six square faces (order px, nx, py, ny, pz, nz) into a
+    /// horizontal cross.
+    pub fn from_faces(name: &str, faces: Vec<Image>) -> Result<Probe, ProbeError> {
+        let bad = |reason: String| ProbeError::Layout { file: name.into(), reason };
+        if faces.len() != 6 {
+            return Err(bad(format!("six faces are needed, {} given", faces.len())));
+        }
+        let n = faces[0].width;
+        for (face, name) in faces.iter().zip(FACE_NAMES) {
+            if face.width != n || face.height != n {
+                return Err(bad(format!("face {name} is {}×{}; all faces must be square and {n}×{n}", face.width, face.height)));
+            }
+        }
+        let (w, h) = Layout::HCross.image_size(n);
+        let mut pixels = vec![[0.0f32; 3]; w * h];
+        for (face, (cr, cc)) in faces.iter().zip(FACE_CELLS_IN_HCROSS) {
+            for r in 0..n {
+                let dst = (cr * n + r) * w + cc * n;
+                pixels[dst..dst + n].copy_from_slice(&face.pixels[r * n..(r + 1) * n]);
+            }
+        }
+        Probe::from_image(name, Image { width: w, height: h, pixels }, LayoutChoice::Forced(Layout::HCross))
+    }
+
+    pub fn layout(&self) -> Layout {
+        self.geometry.layout
+    }
+
+    pub fn width(&self) -> usize {
+        self.geometry.width
+    }
+
+    pub fn height(&self) -> usize {
+        self.geometry.height
+    }
+
+    pub fn texel(&self, row: usize, col: usize) -> [f32; 3] {
+        self.pixels[row * self.width() + col]
+    }
+
+    /// Radiance in direction `d` (probe frame, unit), bilinear between texel
+    /// centres; equirect wraps in longitude, cube faces clamp at their edges.
+    pub fn sample(&self, d: [f64; 3]) -> [f32; 3] {
+        let p = self.geometry.direction_to_pixel(d);
+        let [x0b, y0b, x1b, y1b] = p.bounds;
+        let fx = p.x - 0.5;
+        let fy = (p.y - 0.5).clamp(y0b as f64, (y1b - 1) as f64);
+        let (ix, iy) = (fx.floor(), fy.floor());
+        let (tx, ty) = ((fx - ix) as f32, (fy - iy) as f32);
+        let width = (x1b - x0b) as i64;
+        let col = |c: i64| -> usize {
+            if p.wrap_x {
+                (c - x0b as i64).rem_euclid(width) as usize + x0b
+            } else {
+                c.clamp(x0b as i64, x1b as i64 - 1) as usize
+            }
+        };
+        let row = |r: i64| r.clamp(y0b as i64, y1b as i64 - 1) as usize;
+        let (c0, c1) = (col(ix as i64), col(ix as i64 + 1));
+        let (r0, r1) = (row(iy as i64), row(iy as i64 + 1));
+        let (a, b, c, d) = (self.texel(r0, c0), self.texel(r0, c1), self.texel(r1, c0), self.texel(r1, c1));
+        let mut out = [0.0; 3];
+        for ch in 0..3 {
+            let top = a[ch] + (b[ch] - a[ch]) * tx;
+            let bottom = c[ch] + (d[ch] - c[ch]) * tx;
+            out[ch] = top + (bottom - top) * ty;
+        }
+        out
+    }
+
+    /// Resamples into another layout: each output texel averages 2×2
+    /// bilinear samples of this probe (n is the resolution parameter of
+    /// [`Layout::image_size`]).
+    /// Resampling into the probe's own layout and size is an exact copy.
+    pub fn resample(&self, layout: Layout, n: usize) -> Probe {
+        let (w, h) = layout.image_size(n.max(1));
+        let geometry = Geometry::new(layout, w, h);
+        if geometry == self.geometry {
+            return self.clone();
+        }
+        let sub = Geometry::new(layout, 2 * w, 2 * h);
+        let mut pixels = vec![[0.0f32; 3]; w * h];
+        for row in 0..h {
+            for col in 0..w {
+                if geometry.texel_solid_angle(row, col) == 0.0 {
+                    continue;
+                }
+                let mut sum = [0.0f32; 3];
+                let mut count = 0.0f32;
+                for (sr, sc) in [(0, 0), (0, 1), (1, 0), (1, 1)] {
+                    if let Some(d) = sub.texel_direction(2 * row + sr, 2 * col + sc) {
+                        let v = self.sample(d);
+                        for ch in 0..3 {
+                            sum[ch] += v[ch];
+                        }
+                        count += 1.0;
+                    }
+                }
+                if count > 0.0 {
+                    pixels[row * w + col] = sum.map(|v| v / count);
+                }
+            }
+        }
+        Probe { name: format!("{} as {}", self.name, layout.name()), geometry, pixels, report: self.report.clone() }
+    }
+
+    /// Area-averaging downsample by an integer factor (each output texel is
+    /// the solid-angle-weighted mean of a factor×factor block), so ∫L dω is
+    /// preserved. The size must divide; crosses keep whole faces.
+    pub fn downsample(&self, factor: usize) -> Probe {
+        if factor <= 1 || self.width() % factor != 0 || self.height() % factor != 0 {
+            return self.clone();
+        }
+        let (w, h) = (self.width() / factor, self.height() / factor);
+        let mut pixels = vec![[0.0f32; 3]; w * h];
+        for row in 0..h {
+            for col in 0..w {
+                let mut sum = [0.0f64; 3];
+                let mut weight = 0.0;
+                for r in row * factor..(row + 1) * factor {
+                    for c in col * factor..(col + 1) * factor {
+                        let sa = self.geometry.texel_solid_angle(r, c);
+                        let v = self.texel(r, c);
+                        for ch in 0..3 {
+                            sum[ch] += sa * v[ch] as f64;
+                        }
+                        weight += sa;
+                    }
+                }
+                if weight > 0.0 {
+                    pixels[row * w + col] = sum.map(|v| (v / weight) as f32);
+                }
+            }
+        }
+        let mut report = self.report.clone();
+        report.downsampled_from.get_or_insert((self.width(), self.height()));
+        Probe { name: self.name.clone(), geometry: Geometry::new(self.layout(), w, h), pixels, report }
+    }
+
+    /// The smallest power-of-two factor that brings the probe to at most
+    /// `max_texels` texels (1 if it is already within budget).
+    pub fn downsample_factor_for(&self, max_texels: usize) -> usize {
+        let mut factor = 1;
+        while (self.width() / factor) * (self.height() / factor) > max_texels
+            && self.width() % (2 * factor) == 0
+            && self.height() % (2 * factor) == 0
+        {
+            factor *= 2;
+        }
+        factor
+    }
+}
+
+fn check_dimensions(name: &str, width: usize, height: usize) -> Result<(), ProbeError> {
+    if width == 0 || height == 0 {
+        return Err(ProbeError::Size { file: name.into(), reason: format!("{width}×{height} has no pixels") });
+    }
+    let texels = width.saturating_mul(height);
+    if texels > MAX_TEXELS {
+        return Err(ProbeError::Size {
+            file: name.into(),
+            reason: format!(
+                "{width}×{height} = {texels} texels is over the limit of {MAX_TEXELS} (8192×4096); downsample it first"
+            ),
+        });
+    }
+    Ok(())
+}
+
+/// Replaces NaN/±Inf pixels by 0 and clamps negative channels to 0.
+fn sanitize(pixels: &mut [[f32; 3]]) -> LoadReport {
+    let mut report = LoadReport::default();
+    for p in pixels.iter_mut() {
+        if p.iter().any(|v| !v.is_finite()) {
+            *p = [0.0; 3];
+            report.non_finite += 1;
+        } else if p.iter().any(|&v| v < 0.0) {
+            *p = p.map(|v| v.max(0.0));
+            report.negative += 1;
+        }
+    }
+    report
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+fn read_file(path: &str) -> Result<Vec<u8>, ProbeError> {
+    std::fs::read(path).map_err(|e| ProbeError::Io { file: path.into(), reason: e.to_string() })
+}
+
+const EXR_MAGIC: [u8; 4] = [0x76, 0x2f, 0x31, 0x01];
+
+/// Decodes any supported file into linear RGB.
+pub fn decode_image(name: &str, bytes: &[u8]) -> Result<Image, ProbeError> {
+    if bytes.is_empty() {
+        return Err(ProbeError::Empty { file: name.into() });
+    }
+    if bytes.starts_with(&EXR_MAGIC) {
+        decode_exr(name, bytes)
+    } else {
+        decode_with_image_crate(name, bytes)
+    }
+}
+
+fn decode_err(name: &str, reason: impl fmt::Display) -> ProbeError {
+    ProbeError::Decode { file: name.into(), reason: reason.to_string() }
+}
+
+fn decode_exr(name: &str, bytes: &[u8]) -> Result<Image, ProbeError> {
+    use exr::prelude::{ReadChannels, ReadLayers};
+    // Header first: refuse absurd sizes before allocating pixels.
+    let meta = exr::meta::MetaData::read_from_buffered(Cursor::new(bytes), false).map_err(|e| decode_err(name, e))?;
+    let header = meta.headers.first().ok_or_else(|| decode_err(name, "no layers"))?;
+    check_dimensions(name, header.layer_size.width(), header.layer_size.height())?;
+
+    let reader = exr::prelude::read().no_deep_data().largest_resolution_level().all_channels().first_valid_layer().all_attributes();
+    #[cfg(target_arch = "wasm32")]
+    let reader = reader.non_parallel();
+    let image = reader.from_buffered(Cursor::new(bytes)).map_err(|e| decode_err(name, e))?;
+    let layer = &image.layer_data;
+    let (width, height) = (layer.size.width(), layer.size.height());
+    check_dimensions(name, width, height)?;
+    let channels = &layer.channel_data.list;
+    let find = |want: &str| {
+        channels.iter().position(|c| {
+            let full = c.name.to_string();
+            let short = full.rsplit('.').next().unwrap_or(&full).to_string();
+            short.eq_ignore_ascii_case(want)
+        })
+    };
+    let values = |i: usize| -> Vec<f32> { channels[i].sample_data.values_as_f32().collect() };
+    let pixels: Vec<[f32; 3]> = match (find("R"), find("G"), find("B"), find("Y")) {
+        (Some(r), Some(g), Some(b), _) => {
+            let (r, g, b) = (values(r), values(g), values(b));
+            (0..width * height).map(|i| [r[i], g[i], b[i]]).collect()
+        }
+        (_, _, _, Some(y)) => values(y).into_iter().map(|v| [v; 3]).collect(),
+        _ if channels.len() == 1 => values(0).into_iter().map(|v| [v; 3]).collect(),
+        _ => {
+            let names: Vec<String> = channels.iter().map(|c| c.name.to_string()).collect();
+            return Err(decode_err(name, format!("no R,G,B or Y channels (found {})", names.join(", "))));
+        }
+    };
+    if pixels.len() != width * height {
+        return Err(decode_err(name, "channel data does not match the image size"));
+    }
+    Ok(Image { width, height, pixels })
+}
+
+fn decode_with_image_crate(name: &str, bytes: &[u8]) -> Result<Image, ProbeError> {
+    let reader = image::ImageReader::new(Cursor::new(bytes)).with_guessed_format().map_err(|e| decode_err(name, e))?;
+    if reader.format().is_none() {
+        return Err(decode_err(name, "unknown format (expected OpenEXR, Radiance .hdr, PNG or JPEG)"));
+    }
+    let (width, height) = reader.into_dimensions().map_err(|e| decode_err(name, e))?;
+    check_dimensions(name, width as usize, height as usize)?;
+    let reader = image::ImageReader::new(Cursor::new(bytes)).with_guessed_format().map_err(|e| decode_err(name, e))?;
+    let decoded = reader.decode().map_err(|e| decode_err(name, e))?;
+    let (width, height) = (decoded.width() as usize, decoded.height() as usize);
+    use image::DynamicImage as D;
+    let pixels: Vec<[f32; 3]> = match decoded {
+        // Float images (Radiance .hdr) are linear already.
+        D::ImageRgb32F(_) | D::ImageRgba32F(_) => decoded.into_rgb32f().pixels().map(|p| p.0).collect(),
+        // 16-bit PNG: sRGB-encoded like 8-bit.
+        D::ImageRgb16(_) | D::ImageRgba16(_) | D::ImageLuma16(_) | D::ImageLumaA16(_) => {
+            decoded.into_rgb16().pixels().map(|p| p.0.map(|v| srgb_to_linear(v as f32 / 65535.0))).collect()
+        }
+        _ => {
+            let lut: Vec<f32> = (0..256).map(|v| srgb_to_linear(v as f32 / 255.0)).collect();
+            decoded.into_rgb8().pixels().map(|p| p.0.map(|v| lut[v as usize])).collect()
+        }
+    };
+    Ok(Image { width, height, pixels })
+}
+
+/// The sRGB transfer function, decoded (IEC 61966-2-1).
+pub fn srgb_to_linear(v: f32) -> f32 {
+    if v <= 0.04045 { v / 12.92 } else { ((v + 0.055) / 1.055).powf(2.4) }
+}
+
+/// The sRGB transfer function, encoded.
+pub fn linear_to_srgb(v: f32) -> f32 {
+    let v = v.clamp(0.0, 1.0);
+    if v <= 0.003_130_8 { v * 12.92 } else { 1.055 * v.powf(1.0 / 2.4) - 0.055 }
+}
+
+/// Writes linear RGB pixels to `.exr` (float), `.hdr` (RGBE) or `.png`
+/// (multiplied by `png_scale`, clamped, sRGB-encoded), chosen by extension.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn write_image(path: &str, width: usize, height: usize, pixels: &[[f32; 3]], png_scale: f32) -> Result<(), ProbeError> {
+    let werr = |e: &dyn fmt::Display| ProbeError::Write { file: path.into(), reason: e.to_string() };
+    let ext = std::path::Path::new(path).extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
+    match ext.as_str() {
+        "exr" => exr::prelude::write_rgb_file(path, width, height, |x, y| {
+            let p = pixels[y * width + x];
+            (p[0], p[1], p[2])
+        })
+        .map_err(|e| werr(&e)),
+        "hdr" => {
+            let file = std::fs::File::create(path).map_err(|e| werr(&e))?;
+            let rgb: Vec<image::Rgb<f32>> = pixels.iter().map(|p| image::Rgb(*p)).collect();
+            image::codecs::hdr::HdrEncoder::new(std::io::BufWriter::new(file))
+                .encode(&rgb, width, height)
+                .map_err(|e| werr(&e))
+        }
+        "png" => {
+            let bytes: Vec<u8> =
+                pixels.iter().flat_map(|p| p.map(|v| (linear_to_srgb(v * png_scale) * 255.0 + 0.5) as u8)).collect();
+            image::save_buffer(path, &bytes, width as u32, height as u32, image::ExtendedColorType::Rgb8)
+                .map_err(|e| werr(&e))
+        }
+        _ => Err(werr(&format!("unknown extension '.{ext}' (use .exr, .hdr or .png)"))),
+    }
+}

@@ -1,0 +1,153 @@
+//! Ground truth: irradiance by brute force, and how far SH is from it.
+//!
+//! E(n) = ∫ L(ω) max(0, n·ω) dω, summed over every texel of the probe for
+//! every normal of an equirect grid: O(S·T), the cost the lecture's "problem
+//! with traditional irradiance maps" slide is about. Normals use the probe
+//! frame and pixel centres of [`crate::probe`] (θ = π(i+½)/H, φ = 2π(j+½)/W),
+//! and each normal cell is weighted by its exact solid angle in the error
+//! metrics.
+
+use crate::parallel;
+use crate::probe::{Geometry, Layout, Probe};
+use crate::sh::{self, Coefficients, ShBasis};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// An irradiance environment map on an equirect grid of normals (probe
+/// frame), in W/m² per unit radiance: a unit white environment gives π.
+#[derive(Clone, Debug)]
+pub struct IrradianceMap {
+    pub width: usize,
+    pub height: usize,
+    pub values: Vec<[f64; 3]>,
+}
+
+impl IrradianceMap {
+    pub fn geometry(&self) -> Geometry {
+        Geometry::new(Layout::Equirect, self.width, self.height)
+    }
+
+    /// Normal (probe frame) at the centre of cell (row, col).
+    pub fn normal(&self, row: usize, col: usize) -> [f64; 3] {
+        grid_normal(self.width, self.height, row, col)
+    }
+
+    pub fn to_f32(&self) -> Vec<[f32; 3]> {
+        self.values.iter().map(|v| v.map(|x| x as f32)).collect()
+    }
+}
+
+fn grid_normal(width: usize, height: usize, row: usize, col: usize) -> [f64; 3] {
+    let theta = std::f64::consts::PI * (row as f64 + 0.5) / height as f64;
+    let phi = 2.0 * std::f64::consts::PI * (col as f64 + 0.5) / width as f64;
+    sh::direction(theta, phi)
+}
+
+/// Brute-force irradiance of `probe` on a `width`×`height` grid of normals.
+/// `progress` is called with the finished fraction (0..=1) from worker
+/// threads as rows complete.
+pub fn exact_irradiance(probe: &Probe, width: usize, height: usize, progress: &(dyn Fn(f64) + Sync)) -> IrradianceMap {
+    // The probe as a flat list of (direction, L·Δω), black texels dropped.
+    let g = probe.geometry;
+    let mut texels: Vec<([f32; 3], [f32; 3])> = Vec::with_capacity(g.width * g.height);
+    for row in 0..g.height {
+        for col in 0..g.width {
+            let p = probe.texel(row, col);
+            if p == [0.0; 3] {
+                continue;
+            }
+            let Some(d) = g.texel_direction(row, col) else { continue };
+            let w = g.texel_solid_angle(row, col);
+            texels.push((d.map(|v| v as f32), p.map(|v| (v as f64 * w) as f32)));
+        }
+    }
+    let done = AtomicUsize::new(0);
+    let rows = parallel::map(height, |row| {
+        let out: Vec<[f64; 3]> = (0..width)
+            .map(|col| {
+                let n = grid_normal(width, height, row, col).map(|v| v as f32);
+                let mut sum = [0.0f64; 3];
+                for (d, wl) in &texels {
+                    let c = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
+                    if c > 0.0 {
+                        sum[0] += (c * wl[0]) as f64;
+                        sum[1] += (c * wl[1]) as f64;
+                        sum[2] += (c * wl[2]) as f64;
+                    }
+                }
+                sum
+            })
+            .collect();
+        let finished = done.fetch_add(1, Ordering::Relaxed) + 1;
+        progress(finished as f64 / height as f64);
+        out
+    });
+    IrradianceMap { width, height, values: rows.concat() }
+}
+
+/// Irradiance from SH irradiance coefficients E_lm on the same grid.
+pub fn sh_irradiance(irradiance: &[[f64; 3]], width: usize, height: usize) -> IrradianceMap {
+    let order = sh::order_of(irradiance).unwrap_or(0);
+    let basis = ShBasis::<f64>::new(order);
+    let rows = parallel::map(height, |row| {
+        let mut scratch = vec![0.0; basis.len()];
+        (0..width)
+            .map(|col| sh::evaluate_with(&basis, irradiance, grid_normal(width, height, row, col), &mut scratch))
+            .collect::<Vec<_>>()
+    });
+    IrradianceMap { width, height, values: rows.concat() }
+}
+
+/// How far an approximation is from the truth, per channel (R, G, B) and
+/// for the mean of the channels (index 3).
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct ErrorMetrics {
+    /// sqrt(Σ w (E_L − E)²) / sqrt(Σ w E²), w = solid angle of the cell.
+    pub nrms: [f64; 4],
+    /// max |E_L − E| / max(E, [`RELATIVE_FLOOR`]·max E).
+    pub max_rel: [f64; 4],
+    /// Smallest E_L (negative means ringing).
+    pub min_irradiance: [f64; 4],
+}
+
+/// Cells darker than this fraction of the brightest irradiance are measured
+/// against that floor, so a black hemisphere does not make relative error
+/// infinite.
+pub const RELATIVE_FLOOR: f64 = 1e-3;
+
+/// Compares an approximation with the exact map (same grid).
+pub fn error_metrics(approx: &IrradianceMap, exact: &IrradianceMap) -> ErrorMetrics {
+    assert_eq!((approx.width, approx.height), (exact.width, exact.height), "grids differ");
+    let g = exact.geometry();
+    let channel = |v: &[f64; 3], ch: usize| if ch == 3 { (v[0] + v[1] + v[2]) / 3.0 } else { v[ch] };
+    let mut out = ErrorMetrics { nrms: [0.0; 4], max_rel: [0.0; 4], min_irradiance: [f64::INFINITY; 4] };
+    for ch in 0..4 {
+        let max_exact = exact.values.iter().map(|v| channel(v, ch)).fold(0.0f64, f64::max);
+        let floor = RELATIVE_FLOOR * max_exact;
+        let (mut err2, mut ref2) = (0.0, 0.0);
+        for row in 0..g.height {
+            let w = g.texel_solid_angle(row, 0);
+            for col in 0..g.width {
+                let k = row * g.width + col;
+                let (a, e) = (channel(&approx.values[k], ch), channel(&exact.values[k], ch));
+                err2 += w * (a - e) * (a - e);
+                ref2 += w * e * e;
+                let denom = e.max(floor);
+                if denom > 0.0 {
+                    out.max_rel[ch] = out.max_rel[ch].max((a - e).abs() / denom);
+                }
+                out.min_irradiance[ch] = out.min_irradiance[ch].min(a);
+            }
+        }
+        out.nrms[ch] = if ref2 > 0.0 { (err2 / ref2).sqrt() } else { err2.sqrt() };
+    }
+    out
+}
+
+/// Convenience: SH irradiance of `radiance` at `order` with `window`, on
+/// the grid of `exact`, and its error.
+pub fn sh_error(radiance: &Coefficients, order: usize, window: &sh::Window, exact: &IrradianceMap) -> (IrradianceMap, ErrorMetrics) {
+    let e = sh::irradiance_coefficients(radiance, order, window);
+    let approx = sh_irradiance(&e, exact.width, exact.height);
+    let metrics = error_metrics(&approx, exact);
+    (approx, metrics)
+}

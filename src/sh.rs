@@ -1,0 +1,496 @@
+//! Real spherical harmonics: the basis, the clamped-cosine filter Â_l,
+//! windows, and the 9-term polynomial of Ramamoorthi & Hanrahan (2001).
+//!
+//! All of SH Lab's math lives here. Shaders evaluate what this module
+//! defines, and tests hold the GPU against it.
+//!
+//! # Conventions (fixed once, here)
+//!
+//! * Real SH, orthonormal over the unit sphere (∫ Y_lm Y_l'm' dω = δ δ).
+//! * No Condon–Shortley phase: Y_1,-1 = +c·y, Y_1,0 = +c·z, Y_1,1 = +c·x with
+//!   c = sqrt(3/4π), exactly the paper's table.
+//! * Flat index k = l(l+1)+m, so band l occupies k in [l², (l+1)²).
+//! * The SH frame is the *probe frame*: z is up (θ measured from +z),
+//!   φ measured from +x towards +y. [`crate::probe`] documents how each
+//!   probe layout and the world axes map onto it.
+//! * An *order* L means bands 0..=L, (L+1)² coefficients.
+//!
+//! # Why a recurrence and no factorials
+//!
+//! The textbook K_lm = sqrt((2l+1)(l-m)!/(4π(l+m)!)) overflows f64 near
+//! l = 85 and loses all precision long before. Instead the fully normalised
+//! associated Legendre functions are built by the standard stable three-term
+//! recurrence, and the sin^m θ · (cos mφ, sin mφ) factor is taken as the real
+//! and imaginary part of (x + iy)^m. Nothing divides by sin θ, so the poles
+//! are ordinary points, and the cost is O(L²) multiply-adds per direction.
+
+use std::f64::consts::PI;
+
+/// Flat index of (l, m): k = l(l+1)+m.
+#[inline]
+pub const fn index(l: usize, m: i32) -> usize {
+    ((l * (l + 1)) as i64 + m as i64) as usize
+}
+
+/// Inverse of [`index`]: the (l, m) of flat index k.
+pub fn band_and_m(k: usize) -> (usize, i32) {
+    let mut l = (k as f64).sqrt() as usize;
+    // Guard against rounding of the square root for large k.
+    while l * l > k {
+        l -= 1;
+    }
+    while (l + 1) * (l + 1) <= k {
+        l += 1;
+    }
+    (l, k as i32 - (l * (l + 1)) as i32)
+}
+
+/// Number of coefficients of an order-L expansion: (L+1)².
+#[inline]
+pub const fn coefficient_count(order: usize) -> usize {
+    (order + 1) * (order + 1)
+}
+
+/// The floating-point types the basis can be evaluated in (f64 for truth,
+/// f32 for what a GPU or a fast path sees).
+pub trait Real:
+    Copy
+    + PartialOrd
+    + std::fmt::Debug
+    + Send
+    + Sync
+    + std::ops::Add<Output = Self>
+    + std::ops::Sub<Output = Self>
+    + std::ops::Mul<Output = Self>
+    + std::ops::AddAssign
+    + 'static
+{
+    const ZERO: Self;
+    fn from_f64(v: f64) -> Self;
+    fn to_f64(self) -> f64;
+}
+
+impl Real for f64 {
+    const ZERO: Self = 0.0;
+    #[inline]
+    fn from_f64(v: f64) -> Self {
+        v
+    }
+    #[inline]
+    fn to_f64(self) -> f64 {
+        self
+    }
+}
+
+impl Real for f32 {
+    const ZERO: Self = 0.0;
+    #[inline]
+    fn from_f64(v: f64) -> Self {
+        v as f32
+    }
+    #[inline]
+    fn to_f64(self) -> f64 {
+        self as f64
+    }
+}
+
+/// Precomputed recurrence coefficients for evaluating all Y_lm up to one
+/// order. Build once per order, evaluate many directions.
+#[derive(Clone, Debug)]
+pub struct ShBasis<T: Real = f64> {
+    order: usize,
+    /// P̄_m^m / sin^m θ for each m (the diagonal seeds), including the
+    /// sqrt(2) of the real basis for m > 0.
+    diagonal: Vec<T>,
+    /// sqrt(2m+3): seeds P̄_{m+1}^m from P̄_m^m.
+    sub_diagonal: Vec<T>,
+    /// (a_lm, b_lm) in P̄_l^m = a_lm (z P̄_{l-1}^m − b_lm P̄_{l-2}^m), at index(l, m).
+    recurrence: Vec<(T, T)>,
+}
+
+impl<T: Real> ShBasis<T> {
+    /// Tables for bands 0..=order.
+    pub fn new(order: usize) -> Self {
+        let n = order + 1;
+        let mut diagonal = Vec::with_capacity(n);
+        // P̄_0^0 = 1/sqrt(4π); P̄_m^m = sqrt((2m+1)/(2m)) P̄_{m-1}^{m-1} (sin θ factored out).
+        let mut p_mm = (1.0 / (4.0 * PI)).sqrt();
+        for m in 0..n {
+            if m > 0 {
+                p_mm *= ((2 * m + 1) as f64 / (2 * m) as f64).sqrt();
+            }
+            let real_factor = if m == 0 { 1.0 } else { 2f64.sqrt() };
+            diagonal.push(T::from_f64(p_mm * real_factor));
+        }
+        let sub_diagonal = (0..n).map(|m| T::from_f64(((2 * m + 3) as f64).sqrt())).collect();
+        let mut recurrence = vec![(T::ZERO, T::ZERO); coefficient_count(order)];
+        for l in 2..n {
+            for m in 0..l.saturating_sub(1) {
+                let (lf, mf) = (l as f64, m as f64);
+                let a = ((4.0 * lf * lf - 1.0) / (lf * lf - mf * mf)).sqrt();
+                let b = (((lf - 1.0) * (lf - 1.0) - mf * mf) / (4.0 * (lf - 1.0) * (lf - 1.0) - 1.0)).sqrt();
+                recurrence[index(l, m as i32)] = (T::from_f64(a), T::from_f64(b));
+            }
+        }
+        ShBasis { order, diagonal, sub_diagonal, recurrence }
+    }
+
+    pub fn order(&self) -> usize {
+        self.order
+    }
+
+    /// Number of values [`Self::eval`] writes.
+    pub fn len(&self) -> usize {
+        coefficient_count(self.order)
+    }
+
+    pub fn is_empty(&self) -> bool {
+        false
+    }
+
+    /// Writes Y_k(d) for k < (order+1)² into `out`. `d` must be a unit
+    /// vector in the SH frame.
+    pub fn eval(&self, d: [T; 3], out: &mut [T]) {
+        let [x, y, z] = d;
+        let n = self.order + 1;
+        debug_assert!(out.len() >= self.len());
+        // (c_m, s_m) = Re, Im of (x + iy)^m = sin^m θ (cos mφ, sin mφ).
+        let (mut c, mut s) = (T::from_f64(1.0), T::ZERO);
+        for m in 0..n {
+            // Column m: P̄_l^m / sin^m θ for l = m, m+1, ... by recurrence in l.
+            let p_mm = self.diagonal[m];
+            let mut prev2 = p_mm; // l = m
+            self.write(m, m, p_mm, c, s, out);
+            if m + 1 < n {
+                let mut prev1 = self.sub_diagonal[m] * z * p_mm; // l = m+1
+                self.write(m + 1, m, prev1, c, s, out);
+                for l in (m + 2)..n {
+                    let (a, b) = self.recurrence[index(l, m as i32)];
+                    let p = a * (z * prev1 - b * prev2);
+                    self.write(l, m, p, c, s, out);
+                    prev2 = prev1;
+                    prev1 = p;
+                }
+            }
+            // Advance (x + iy)^m to (x + iy)^(m+1).
+            let next_c = c * x - s * y;
+            s = c * y + s * x;
+            c = next_c;
+        }
+    }
+
+    #[inline]
+    fn write(&self, l: usize, m: usize, p: T, c: T, s: T, out: &mut [T]) {
+        if m == 0 {
+            out[index(l, 0)] = p;
+        } else {
+            out[index(l, m as i32)] = p * c;
+            out[index(l, -(m as i32))] = p * s;
+        }
+    }
+
+    /// Convenience: all values at one direction in a fresh vector.
+    pub fn eval_vec(&self, d: [T; 3]) -> Vec<T> {
+        let mut out = vec![T::ZERO; self.len()];
+        self.eval(d, &mut out);
+        out
+    }
+}
+
+/// Y_lm at one direction (f64). Builds tables each call: for many
+/// directions use [`ShBasis`].
+pub fn y_lm(l: usize, m: i32, d: [f64; 3]) -> f64 {
+    ShBasis::<f64>::new(l).eval_vec(d)[index(l, m)]
+}
+
+/// Direction of spherical angles in the SH frame: (sinθ cosφ, sinθ sinφ, cosθ).
+#[inline]
+pub fn direction(theta: f64, phi: f64) -> [f64; 3] {
+    let (st, ct) = theta.sin_cos();
+    let (sp, cp) = phi.sin_cos();
+    [st * cp, st * sp, ct]
+}
+
+/// Â_l: the SH coefficients of the clamped cosine max(cos θ, 0), scaled so
+/// that irradiance E_lm = Â_l L_lm (Ramamoorthi & Hanrahan 2001, eq. 8–9,
+/// corrected per ERRATA.md item 1).
+///
+/// Â_0 = π, Â_1 = 2π/3, Â_l = 0 for odd l > 1, and for even l ≥ 2
+/// Â_l = 2π (−1)^(l/2−1) / ((l+2)(l−1)) · l! / (2^l ((l/2)!)²).
+/// The last factor is C(l, l/2) / 2^l, built as a running product of
+/// (2k−1)/(2k), so no factorial is ever formed and any l is safe.
+pub fn clamped_cosine(l: usize) -> f64 {
+    match l {
+        0 => PI,
+        1 => 2.0 * PI / 3.0,
+        _ if l % 2 == 1 => 0.0,
+        _ => {
+            let mut central = 1.0; // C(l, l/2) / 2^l
+            for k in 1..=l / 2 {
+                central *= (2 * k - 1) as f64 / (2 * k) as f64;
+            }
+            let sign = if (l / 2 - 1) % 2 == 0 { 1.0 } else { -1.0 };
+            2.0 * PI * sign / (((l + 2) * (l - 1)) as f64) * central
+        }
+    }
+}
+
+/// Windows that taper the higher bands to tame ringing (Gibbs) of a
+/// truncated expansion. Each maps band l to a weight w_l in [0, 1]; w_0 = 1.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+#[serde(tag = "kind", content = "cutoff", rename_all = "lowercase")]
+pub enum Window {
+    /// w_l = 1: the plain truncated series.
+    None,
+    /// Hann: w_l = (1 + cos(π l / w)) / 2 for l < w, else 0.
+    Hann(f64),
+    /// Lanczos sigma factors: w_l = sinc(l / w) for l < w, else 0.
+    Lanczos(f64),
+    /// sinc⁴ as in Filament's cmgen: w_l = sinc(l / w)⁴ for l < w, else 0.
+    Sinc4(f64),
+}
+
+impl Window {
+    /// The default cutoff used when a window is named without one: one band
+    /// past the order, so band `order` keeps a non-zero weight.
+    pub fn default_cutoff(order: usize) -> f64 {
+        (order + 1) as f64
+    }
+
+    /// Weight of band l.
+    pub fn weight(&self, l: usize) -> f64 {
+        let w = match *self {
+            Window::None => return 1.0,
+            Window::Hann(w) | Window::Lanczos(w) | Window::Sinc4(w) => w,
+        };
+        let t = l as f64 / w;
+        if l == 0 {
+            return 1.0;
+        }
+        if t >= 1.0 {
+            return 0.0;
+        }
+        match self {
+            Window::Hann(_) => 0.5 * (1.0 + (PI * t).cos()),
+            Window::Lanczos(_) => sinc(t),
+            _ => sinc(t).powi(4),
+        }
+    }
+
+    /// Short name for tables and JSON.
+    pub fn name(&self) -> String {
+        match self {
+            Window::None => "none".into(),
+            Window::Hann(w) => format!("hann({w:.3})"),
+            Window::Lanczos(w) => format!("lanczos({w:.3})"),
+            Window::Sinc4(w) => format!("sinc4({w:.3})"),
+        }
+    }
+}
+
+/// Normalised sinc: sin(πt)/(πt).
+fn sinc(t: f64) -> f64 {
+    if t.abs() < 1e-12 { 1.0 } else { (PI * t).sin() / (PI * t) }
+}
+
+/// RGB SH coefficients in k order.
+pub type Coefficients = Vec<[f64; 3]>;
+
+/// Order of a coefficient vector, or None if its length is not a square.
+pub fn order_of(coefficients: &[[f64; 3]]) -> Option<usize> {
+    let n = coefficients.len();
+    let order = (n as f64).sqrt().round() as usize;
+    (order >= 1 && order * order == n).then(|| order - 1)
+}
+
+/// Truncates (or zero-pads) radiance coefficients to `order` and applies a
+/// window: L_lm · w_l.
+pub fn windowed(radiance: &[[f64; 3]], order: usize, window: &Window) -> Coefficients {
+    (0..coefficient_count(order))
+        .map(|k| {
+            let (l, _) = band_and_m(k);
+            let w = window.weight(l);
+            radiance.get(k).map_or([0.0; 3], |c| c.map(|v| v * w))
+        })
+        .collect()
+}
+
+/// Irradiance coefficients E_lm = Â_l w_l L_lm up to `order`.
+pub fn irradiance_coefficients(radiance: &[[f64; 3]], order: usize, window: &Window) -> Coefficients {
+    let mut e = windowed(radiance, order, window);
+    for (k, c) in e.iter_mut().enumerate() {
+        let a = clamped_cosine(band_and_m(k).0);
+        *c = c.map(|v| v * a);
+    }
+    e
+}
+
+/// Evaluates Σ_k c_k Y_k(d) per channel using a prepared basis and scratch.
+pub fn evaluate_with(basis: &ShBasis<f64>, coefficients: &[[f64; 3]], d: [f64; 3], scratch: &mut [f64]) -> [f64; 3] {
+    basis.eval(d, scratch);
+    let mut sum = [0.0; 3];
+    for (c, y) in coefficients.iter().zip(scratch.iter()) {
+        for ch in 0..3 {
+            sum[ch] += c[ch] * y;
+        }
+    }
+    sum
+}
+
+/// Evaluates an SH expansion per channel at one direction.
+pub fn evaluate(coefficients: &[[f64; 3]], d: [f64; 3]) -> [f64; 3] {
+    let order = order_of(coefficients).unwrap_or(0);
+    let basis = ShBasis::new(order);
+    let mut scratch = vec![0.0; basis.len()];
+    evaluate_with(&basis, &coefficients[..basis.len().min(coefficients.len())], d, &mut scratch)
+}
+
+/// Per-band energy Σ_m L_lm² per channel: invariant under rotation of the
+/// environment, so it compares probes given in different layouts.
+pub fn band_energies(coefficients: &[[f64; 3]]) -> Vec<[f64; 3]> {
+    let order = order_of(coefficients).unwrap_or(0);
+    let mut out = vec![[0.0; 3]; order + 1];
+    for (k, c) in coefficients.iter().enumerate() {
+        let (l, _) = band_and_m(k);
+        if l <= order {
+            for ch in 0..3 {
+                out[l][ch] += c[ch] * c[ch];
+            }
+        }
+    }
+    out
+}
+
+/// The five constants of the 9-term irradiance polynomial, derived from Â_l
+/// and the basis normalisation (not typed in):
+/// c1 = Â_2 · sqrt(15/16π), c2 = Â_1 · sqrt(3/4π) / 2, c3 = 3 Â_2 · sqrt(5/16π),
+/// c4 = Â_0 · sqrt(1/4π), c5 = Â_2 · sqrt(5/16π).
+/// They evaluate to the paper's 0.429043, 0.511664, 0.743125, 0.886227, 0.247708.
+pub fn polynomial_constants() -> [f64; 5] {
+    let y22 = (15.0 / (16.0 * PI)).sqrt();
+    let y1 = (3.0 / (4.0 * PI)).sqrt();
+    let y20 = (5.0 / (16.0 * PI)).sqrt();
+    let y00 = (1.0 / (4.0 * PI)).sqrt();
+    let (a0, a1, a2) = (clamped_cosine(0), clamped_cosine(1), clamped_cosine(2));
+    [a2 * y22, a1 * y1 / 2.0, 3.0 * a2 * y20, a0 * y00, a2 * y20]
+}
+
+/// The 9-term polynomial (ERRATA.md item 3), from radiance L_lm of one
+/// channel (at least 9 coefficients, k order):
+/// E(n) = c1 L22 (x²−y²) + c3 L20 z² + c4 L00 − c5 L20
+///      + 2c1 (L2−2 xy + L21 xz + L2−1 yz) + 2c2 (L11 x + L1−1 y + L10 z).
+pub fn irradiance_polynomial(l: &[f64], n: [f64; 3]) -> f64 {
+    let [c1, c2, c3, c4, c5] = polynomial_constants();
+    let [x, y, z] = n;
+    c1 * l[8] * (x * x - y * y) + c3 * l[6] * z * z + c4 * l[0] - c5 * l[6]
+        + 2.0 * c1 * (l[4] * x * y + l[7] * x * z + l[5] * y * z)
+        + 2.0 * c2 * (l[3] * x + l[1] * y + l[2] * z)
+}
+
+/// The symmetric 4×4 matrix M of one channel, E(n) = nᵀ M n with
+/// n = (x, y, z, 1) (ERRATA.md item 4). Row-major.
+pub fn irradiance_matrix(l: &[f64]) -> [[f64; 4]; 4] {
+    let [c1, c2, c3, c4, c5] = polynomial_constants();
+    let (l00, l1m1, l10, l11) = (l[0], l[1], l[2], l[3]);
+    let (l2m2, l2m1, l20, l21, l22) = (l[4], l[5], l[6], l[7], l[8]);
+    [
+        [c1 * l22, c1 * l2m2, c1 * l21, c2 * l11],
+        [c1 * l2m2, -c1 * l22, c1 * l2m1, c2 * l1m1],
+        [c1 * l21, c1 * l2m1, c3 * l20, c2 * l10],
+        [c2 * l11, c2 * l1m1, c2 * l10, c4 * l00 - c5 * l20],
+    ]
+}
+
+/// The three matrices (R, G, B) of an RGB radiance expansion of order ≥ 2.
+pub fn irradiance_matrices(radiance: &[[f64; 3]]) -> Option<[[[f64; 4]; 4]; 3]> {
+    if radiance.len() < 9 {
+        return None;
+    }
+    let channel = |ch: usize| -> Vec<f64> { radiance[..9].iter().map(|c| c[ch]).collect() };
+    Some([irradiance_matrix(&channel(0)), irradiance_matrix(&channel(1)), irradiance_matrix(&channel(2))])
+}
+
+/// nᵀ M n with n = (x, y, z, 1).
+pub fn apply_matrix(m: &[[f64; 4]; 4], n: [f64; 3]) -> f64 {
+    let v = [n[0], n[1], n[2], 1.0];
+    let mut sum = 0.0;
+    for i in 0..4 {
+        for j in 0..4 {
+            sum += v[i] * m[i][j] * v[j];
+        }
+    }
+    sum
+}
+
+/// Directions at which windows are checked for negative irradiance: an
+/// equirect grid fine enough to resolve band `order` (at least 8 samples per
+/// wavelength of the highest band).
+pub fn check_directions(order: usize) -> Vec<[f64; 3]> {
+    let rows = (4 * (order + 1)).max(32);
+    let cols = 2 * rows;
+    let mut dirs = Vec::with_capacity(rows * cols + 2);
+    dirs.push([0.0, 0.0, 1.0]);
+    dirs.push([0.0, 0.0, -1.0]);
+    for i in 0..rows {
+        let theta = PI * (i as f64 + 0.5) / rows as f64;
+        for j in 0..cols {
+            let phi = 2.0 * PI * (j as f64 + 0.5) / cols as f64;
+            dirs.push(direction(theta, phi));
+        }
+    }
+    dirs
+}
+
+/// Smallest irradiance (per channel) of E_lm = Â_l w_l L_lm over the check
+/// directions of `order`.
+pub fn min_irradiance(radiance: &[[f64; 3]], order: usize, window: &Window) -> [f64; 3] {
+    let e = irradiance_coefficients(radiance, order, window);
+    let basis = ShBasis::new(order);
+    let mut scratch = vec![0.0; basis.len()];
+    let mut min = [f64::INFINITY; 3];
+    for d in check_directions(order) {
+        let v = evaluate_with(&basis, &e, d, &mut scratch);
+        for ch in 0..3 {
+            min[ch] = min[ch].min(v[ch]);
+        }
+    }
+    min
+}
+
+/// The automatic window: the largest sinc⁴ cutoff (Filament's choice of
+/// shape) whose reconstructed irradiance is non-negative in every channel at
+/// the check directions. Returns [`Window::None`] when the plain series is
+/// already non-negative. Found by bisection on the cutoff between 1 (only
+/// band 0 survives, which is non-negative for a non-negative probe) and the
+/// first failing cutoff.
+pub fn auto_window(radiance: &[[f64; 3]], order: usize) -> Window {
+    // Tolerate round-off: a map that is exactly zero somewhere reconstructs
+    // to ±1e-15 there.
+    let scale = radiance.first().map_or(0.0, |c| c.iter().fold(0.0f64, |a, v| a.max(v.abs())));
+    let floor = -1e-9 * scale;
+    let ok = |w: &Window| min_irradiance(radiance, order, w).iter().all(|&v| v >= floor);
+    if ok(&Window::None) {
+        return Window::None;
+    }
+    let (mut lo, mut hi) = (1.0, (order + 1) as f64 * 4.0);
+    if ok(&Window::Sinc4(hi)) {
+        // Even a gentle taper is enough: search above.
+        lo = hi;
+        hi *= 16.0;
+        if ok(&Window::Sinc4(hi)) {
+            return Window::Sinc4(hi);
+        }
+    }
+    for _ in 0..40 {
+        let mid = 0.5 * (lo + hi);
+        if ok(&Window::Sinc4(mid)) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+        if hi - lo < 1e-4 {
+            break;
+        }
+    }
+    Window::Sinc4(lo)
+}
