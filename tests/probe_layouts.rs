@@ -31,7 +31,7 @@ fn solid_angles_sum_to_4pi_in_every_layout() {
                 for c in 0..w {
                     let sa = g.texel_solid_angle(r, c);
                     assert!(sa >= 0.0, "{layout:?} {w}×{h} texel ({r},{c}) has solid angle {sa}");
-                    assert_eq!(sa == 0.0, g.texel_direction(r, c).is_none() && sa == 0.0, "{layout:?} ({r},{c})");
+                    assert_eq!(sa > 0.0, g.texel_direction(r, c).is_some(), "{layout:?} {w}×{h} ({r},{c}): solid angle {sa}");
                     sum += sa;
                 }
             }
@@ -69,6 +69,14 @@ fn direction_to_texel_round_trips_in_every_layout() {
                     assert!((n - 1.0).abs() < 1e-12, "unit direction");
                     let p = g.direction_to_pixel(d);
                     let (x, y) = (c as f64 + 0.5, r as f64 + 0.5);
+                    let (a, b) = (2.0 * x / w as f64 - 1.0, 1.0 - 2.0 * y / h as f64);
+                    if matches!(layout, Layout::Angular | Layout::MirrorBall) && a * a + b * b > 1.0 {
+                        // A rim texel with its centre outside the disc looks
+                        // along the nearest rim point: it maps back onto the rim.
+                        let (pa, pb) = (2.0 * p.x / w as f64 - 1.0, 1.0 - 2.0 * p.y / h as f64);
+                        assert!((pa * pa + pb * pb - 1.0).abs() < 1e-6, "{layout:?} rim texel ({r},{c}) → ({pa}, {pb})");
+                        continue;
+                    }
                     // Disc rim and poles are degenerate points (a whole
                     // circle of pixels maps to one direction): compare
                     // directions there instead.
@@ -219,6 +227,10 @@ fn bilinear_sample_at_a_texel_centre_returns_the_texel() {
         let probe = Probe::from_pixels("ramp", layout, w, h, pixels.clone()).expect("valid");
         for r in 0..h {
             for c in 0..w {
+                let (a, b) = (2.0 * (c as f64 + 0.5) / w as f64 - 1.0, 1.0 - 2.0 * (r as f64 + 0.5) / h as f64);
+                if matches!(layout, Layout::Angular | Layout::MirrorBall) && a * a + b * b > 1.0 {
+                    continue; // rim texel: looks along the rim point, not its centre
+                }
                 if let Some(d) = g.texel_direction(r, c) {
                     let s = probe.sample(d);
                     let want = pixels[r * w + c];

@@ -218,7 +218,8 @@ impl Geometry {
     }
 
     /// Direction (probe frame, unit) of the centre of texel (row, col), or
-    /// None if the texel lies outside the layout's domain.
+    /// None if the texel lies outside the layout's domain (exactly the
+    /// texels whose solid angle is 0).
     pub fn texel_direction(&self, row: usize, col: usize) -> Option<[f64; 3]> {
         let (x, y) = (col as f64 + 0.5, row as f64 + 0.5);
         match self.layout {
@@ -229,7 +230,17 @@ impl Geometry {
             }
             Layout::Angular | Layout::MirrorBall => {
                 let (a, b) = self.disc_coords(x, y);
-                disc_direction(self.layout, a, b).map(world_to_probe)
+                if let Some(d) = disc_direction(self.layout, a, b) {
+                    return Some(world_to_probe(d));
+                }
+                // A rim texel whose centre is outside the disc but which
+                // still overlaps it: its solid angle counts, so it gets the
+                // direction of the nearest rim point.
+                if self.texel_solid_angle(row, col) > 0.0 {
+                    let r = (a * a + b * b).sqrt();
+                    return disc_direction(self.layout, a / r, b / r).map(world_to_probe);
+                }
+                None
             }
             Layout::HCross | Layout::VCross => {
                 let (face, fr, fc, n) = self.cube_texel(row, col)?;
@@ -317,9 +328,10 @@ impl Geometry {
 /// World direction of disc point (a, b), or None outside the unit disc.
 fn disc_direction(layout: Layout, a: f64, b: f64) -> Option<[f64; 3]> {
     let r2 = a * a + b * b;
-    if r2 > 1.0 {
+    if r2 > 1.0 + 1e-12 {
         return None;
     }
+    let r2 = r2.min(1.0);
     let r = r2.sqrt();
     match layout {
         Layout::Angular => {
