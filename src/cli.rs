@@ -8,7 +8,11 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 #[derive(Parser, Debug)]
-#[command(name = "shlab", version, about = "SH Lab: spherical-harmonic lighting, measured")]
+#[command(
+    name = "shlab",
+    version,
+    about = "SH Lab: spherical-harmonic lighting, measured"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -174,11 +178,23 @@ fn load(args: &ProbeArgs) -> Result<Probe, String> {
 }
 
 fn check_order(order: usize) -> Result<(), String> {
-    if order > MAX_ORDER { Err(format!("order {order} is above the supported maximum of {MAX_ORDER}")) } else { Ok(()) }
+    if order > MAX_ORDER {
+        Err(format!(
+            "order {order} is above the supported maximum of {MAX_ORDER}"
+        ))
+    } else {
+        Ok(())
+    }
 }
 
-fn window_for(args: &WindowArgs, radiance: &sh::Coefficients, order: usize) -> Result<sh::Window, String> {
-    let cutoff = args.cutoff.unwrap_or_else(|| sh::Window::default_cutoff(order));
+fn window_for(
+    args: &WindowArgs,
+    radiance: &sh::Coefficients,
+    order: usize,
+) -> Result<sh::Window, String> {
+    let cutoff = args
+        .cutoff
+        .unwrap_or_else(|| sh::Window::default_cutoff(order));
     if !(cutoff.is_finite() && cutoff > 0.0) {
         return Err(format!("--cutoff must be a positive number, got {cutoff}"));
     }
@@ -194,7 +210,10 @@ fn window_for(args: &WindowArgs, radiance: &sh::Coefficients, order: usize) -> R
 fn parse_size(s: &str) -> Result<(usize, usize), String> {
     let bad = || format!("size '{s}' is not WxH with positive integers (e.g. 64x32)");
     let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
-    let (w, h) = (w.trim().parse::<usize>().map_err(|_| bad())?, h.trim().parse::<usize>().map_err(|_| bad())?);
+    let (w, h) = (
+        w.trim().parse::<usize>().map_err(|_| bad())?,
+        h.trim().parse::<usize>().map_err(|_| bad())?,
+    );
     if w == 0 || h == 0 || w > 16384 || h > 16384 {
         return Err(bad());
     }
@@ -203,7 +222,13 @@ fn parse_size(s: &str) -> Result<(usize, usize), String> {
 
 fn execute(command: Command) -> Result<(), String> {
     match command {
-        Command::Sh { probe, order, window, irradiance, format } => {
+        Command::Sh {
+            probe,
+            order,
+            window,
+            irradiance,
+            format,
+        } => {
             check_order(order)?;
             let p = load(&probe)?;
             let start = Instant::now();
@@ -211,12 +236,33 @@ fn execute(command: Command) -> Result<(), String> {
             let seconds = start.elapsed().as_secs_f64();
             let w = window_for(&window, &radiance, order)?;
             let windowed = sh::windowed(&radiance, order, &w);
-            let coefficients = if irradiance { sh::irradiance_coefficients(&radiance, order, &w) } else { windowed.clone() };
+            let coefficients = if irradiance {
+                sh::irradiance_coefficients(&radiance, order, &w)
+            } else {
+                windowed.clone()
+            };
             let matrices = sh::irradiance_matrices(&windowed);
-            print_sh(&probe.probe, &p, order, &w, irradiance, &coefficients, matrices.as_ref(), seconds, format);
+            print_sh(
+                &probe.probe,
+                &p,
+                order,
+                &w,
+                irradiance,
+                &coefficients,
+                matrices.as_ref(),
+                seconds,
+                format,
+            );
             Ok(())
         }
-        Command::Error { probe, max_order, window, grid, exact_max_texels, json } => {
+        Command::Error {
+            probe,
+            max_order,
+            window,
+            grid,
+            exact_max_texels,
+            json,
+        } => {
             check_order(max_order)?;
             let (gw, gh) = parse_size(&grid)?;
             let p = load(&probe)?;
@@ -225,14 +271,23 @@ fn execute(command: Command) -> Result<(), String> {
                     let f = p.downsample_factor_for(max);
                     let d = p.downsample(f);
                     if f > 1 {
-                        eprintln!("brute force on the probe downsampled {f}× to {}×{} (area averaging)", d.width(), d.height());
+                        eprintln!(
+                            "brute force on the probe downsampled {f}× to {}×{} (area averaging)",
+                            d.width(),
+                            d.height()
+                        );
                     }
                     d
                 }
                 None => p.clone(),
             };
             let start = Instant::now();
-            let exact = reference::exact_irradiance(&exact_probe, gw, gh, &progress_printer("exact irradiance"));
+            let exact = reference::exact_irradiance(
+                &exact_probe,
+                gw,
+                gh,
+                &progress_printer("exact irradiance"),
+            );
             let exact_seconds = start.elapsed().as_secs_f64();
             let mut rows = Vec::new();
             for order in 0..=max_order {
@@ -243,12 +298,33 @@ fn execute(command: Command) -> Result<(), String> {
                 let t = Instant::now();
                 let (_, metrics) = reference::sh_error(&radiance, order, &w, &exact);
                 let eval_seconds = t.elapsed().as_secs_f64();
-                rows.push(ErrorRow { order, window: w.name(), metrics, project_seconds, eval_seconds });
+                rows.push(ErrorRow {
+                    order,
+                    window: w.name(),
+                    metrics,
+                    project_seconds,
+                    eval_seconds,
+                });
             }
-            print_error(&probe.probe, &p, (gw, gh), exact_seconds, exact_probe.width() * exact_probe.height(), &rows, json);
+            print_error(
+                &probe.probe,
+                &p,
+                (gw, gh),
+                exact_seconds,
+                exact_probe.width() * exact_probe.height(),
+                &rows,
+                json,
+            );
             Ok(())
         }
-        Command::Irradiance { probe, order, exact, window, size, out } => {
+        Command::Irradiance {
+            probe,
+            order,
+            exact,
+            window,
+            size,
+            out,
+        } => {
             let (w, h) = parse_size(&size)?;
             let p = load(&probe)?;
             let start = Instant::now();
@@ -261,11 +337,20 @@ fn execute(command: Command) -> Result<(), String> {
                 let win = window_for(&window, &radiance, order)?;
                 reference::sh_irradiance(&sh::irradiance_coefficients(&radiance, order, &win), w, h)
             };
-            write_image(&out, w, h, &map.to_f32(), 1.0 / std::f32::consts::PI).map_err(|e| e.to_string())?;
-            eprintln!("wrote {out} ({w}×{h}, {:.3} s)", start.elapsed().as_secs_f64());
+            write_image(&out, w, h, &map.to_f32(), 1.0 / std::f32::consts::PI)
+                .map_err(|e| e.to_string())?;
+            eprintln!(
+                "wrote {out} ({w}×{h}, {:.3} s)",
+                start.elapsed().as_secs_f64()
+            );
             Ok(())
         }
-        Command::Convert { probe, to, size, out } => {
+        Command::Convert {
+            probe,
+            to,
+            size,
+            out,
+        } => {
             if size == 0 || size > 8192 {
                 return Err(format!("--size {size} must be between 1 and 8192"));
             }
@@ -279,7 +364,12 @@ fn execute(command: Command) -> Result<(), String> {
             };
             let r = p.resample(layout, size);
             write_image(&out, r.width(), r.height(), &r.pixels, 1.0).map_err(|e| e.to_string())?;
-            eprintln!("wrote {out} ({} {}×{})", layout.name(), r.width(), r.height());
+            eprintln!(
+                "wrote {out} ({} {}×{})",
+                layout.name(),
+                r.width(),
+                r.height()
+            );
             Ok(())
         }
     }
@@ -338,21 +428,39 @@ fn print_sh(
             if let Some(m) = matrices {
                 value["matrices"] = serde_json::json!(m);
             }
-            println!("{}", serde_json::to_string_pretty(&value).unwrap_or_default());
+            println!(
+                "{}",
+                serde_json::to_string_pretty(&value).unwrap_or_default()
+            );
         }
         Format::Text => {
-            println!("probe {path}: {} {}×{}, order {order}, window {}", p.layout().name(), p.width(), p.height(), window.name());
-            println!("{kind} coefficients ({} of them, k = l(l+1)+m):", coefficients.len());
+            println!(
+                "probe {path}: {} {}×{}, order {order}, window {}",
+                p.layout().name(),
+                p.width(),
+                p.height(),
+                window.name()
+            );
+            println!(
+                "{kind} coefficients ({} of them, k = l(l+1)+m):",
+                coefficients.len()
+            );
             for (k, c) in coefficients.iter().enumerate() {
                 let (l, m) = sh::band_and_m(k);
-                println!("  L[{l:>3},{m:>4}]  {:>14.7e} {:>14.7e} {:>14.7e}", c[0], c[1], c[2]);
+                println!(
+                    "  L[{l:>3},{m:>4}]  {:>14.7e} {:>14.7e} {:>14.7e}",
+                    c[0], c[1], c[2]
+                );
             }
             if let Some(m) = matrices {
                 println!("irradiance matrices M (E(n) = nᵀ M n, n = (x, y, z, 1)):");
                 for (name, mat) in ["R", "G", "B"].iter().zip(m) {
                     println!("  M_{name}:");
                     for row in mat {
-                        println!("    {:>12.6} {:>12.6} {:>12.6} {:>12.6}", row[0], row[1], row[2], row[3]);
+                        println!(
+                            "    {:>12.6} {:>12.6} {:>12.6} {:>12.6}",
+                            row[0], row[1], row[2], row[3]
+                        );
                     }
                 }
             }
@@ -360,29 +468,54 @@ fn print_sh(
         }
         Format::Wgsl | Format::Glsl => {
             let wgsl = format == Format::Wgsl;
-            println!("// SH Lab: {kind} coefficients of {path}, order {order}, window {}", window.name());
+            println!(
+                "// SH Lab: {kind} coefficients of {path}, order {order}, window {}",
+                window.name()
+            );
             println!("// Real SH, no Condon-Shortley phase, z up, k = l(l+1)+m.");
             let n = coefficients.len();
             let items: Vec<String> = coefficients
                 .iter()
-                .map(|c| if wgsl { format!("vec3<f32>({:e}, {:e}, {:e})", c[0], c[1], c[2]) } else { format!("vec3({:e}, {:e}, {:e})", c[0], c[1], c[2]) })
+                .map(|c| {
+                    if wgsl {
+                        format!("vec3<f32>({:e}, {:e}, {:e})", c[0], c[1], c[2])
+                    } else {
+                        format!("vec3({:e}, {:e}, {:e})", c[0], c[1], c[2])
+                    }
+                })
                 .collect();
             if wgsl {
-                println!("const SH_{}: array<vec3<f32>, {n}> = array<vec3<f32>, {n}>(\n    {}\n);", kind.to_uppercase(), items.join(",\n    "));
+                println!(
+                    "const SH_{}: array<vec3<f32>, {n}> = array<vec3<f32>, {n}>(\n    {}\n);",
+                    kind.to_uppercase(),
+                    items.join(",\n    ")
+                );
             } else {
-                println!("const vec3 SH_{}[{n}] = vec3[{n}](\n    {}\n);", kind.to_uppercase(), items.join(",\n    "));
+                println!(
+                    "const vec3 SH_{}[{n}] = vec3[{n}](\n    {}\n);",
+                    kind.to_uppercase(),
+                    items.join(",\n    ")
+                );
             }
             if let Some(m) = matrices {
                 for (name, mat) in ["R", "G", "B"].iter().zip(m) {
                     // Column-major, as both languages build matrices; M is symmetric anyway.
                     let cols: Vec<String> = (0..4)
                         .map(|c| {
-                            let v: Vec<String> = (0..4).map(|r| format!("{:e}", mat[r][c])).collect();
-                            if wgsl { format!("vec4<f32>({})", v.join(", ")) } else { format!("vec4({})", v.join(", ")) }
+                            let v: Vec<String> =
+                                (0..4).map(|r| format!("{:e}", mat[r][c])).collect();
+                            if wgsl {
+                                format!("vec4<f32>({})", v.join(", "))
+                            } else {
+                                format!("vec4({})", v.join(", "))
+                            }
                         })
                         .collect();
                     if wgsl {
-                        println!("const SH_M_{name}: mat4x4<f32> = mat4x4<f32>({});", cols.join(", "));
+                        println!(
+                            "const SH_M_{name}: mat4x4<f32> = mat4x4<f32>({});",
+                            cols.join(", ")
+                        );
                     } else {
                         println!("const mat4 SH_M_{name} = mat4({});", cols.join(", "));
                     }
@@ -427,10 +560,20 @@ fn print_error(
             "exact_seconds": exact_seconds,
             "orders": orders,
         });
-        println!("{}", serde_json::to_string_pretty(&value).unwrap_or_default());
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&value).unwrap_or_default()
+        );
         return;
     }
-    println!("probe {path}: {} {}×{}; normals {}×{}", p.layout().name(), p.width(), p.height(), grid.0, grid.1);
+    println!(
+        "probe {path}: {} {}×{}; normals {}×{}",
+        p.layout().name(),
+        p.width(),
+        p.height(),
+        grid.0,
+        grid.1
+    );
     println!(
         "exact irradiance (brute force, {exact_texels} texels × {} normals): {:.3} s",
         grid.0 * grid.1,
