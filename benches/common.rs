@@ -16,17 +16,9 @@ pub fn seeded_probe(width: usize, height: usize) -> Probe {
     for row in 0..height {
         for col in 0..width {
             let sky = 1.0 - row as f32 / height as f32;
-            let sun = if row * 8 / height == 2 && col * 64 / width == 10 {
-                5000.0
-            } else {
-                0.0
-            };
+            let sun = if row * 8 / height == 2 && col * 64 / width == 10 { 5000.0 } else { 0.0 };
             let n = noise();
-            pixels.push([
-                sky + sun + 0.1 * n,
-                0.8 * sky + sun,
-                0.5 + sun * 0.9 + 0.05 * n,
-            ]);
+            pixels.push([sky + sun + 0.1 * n, 0.8 * sky + sun, 0.5 + sun * 0.9 + 0.05 * n]);
         }
     }
     Probe::from_pixels("seeded", Layout::Equirect, width, height, pixels).expect("valid probe")

@@ -18,17 +18,11 @@ fn irradiance(c: &mut Criterion) {
     group.sample_size(10);
     for (w, h) in GRIDS {
         group.throughput(Throughput::Elements((w * h) as u64));
-        group.bench_with_input(
-            BenchmarkId::new("exact", format!("{w}x{h}")),
-            &(w, h),
-            |b, &(w, h)| b.iter(|| reference::exact_irradiance(black_box(&probe), w, h, &|_| {})),
-        );
+        group.bench_with_input(BenchmarkId::new("exact", format!("{w}x{h}")), &(w, h), |b, &(w, h)| {
+            b.iter(|| reference::exact_irradiance(black_box(&probe), w, h, &|_| {}))
+        });
         for order in [2usize, 8] {
-            let e = sh::irradiance_coefficients(
-                &project::project(&probe, order),
-                order,
-                &sh::Window::None,
-            );
+            let e = sh::irradiance_coefficients(&project::project(&probe, order), order, &sh::Window::None);
             group.bench_with_input(
                 BenchmarkId::new(format!("sh{order}"), format!("{w}x{h}")),
                 &(w, h),

@@ -8,11 +8,7 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 #[derive(Parser, Debug)]
-#[command(
-    name = "shlab",
-    version,
-    about = "SH Lab: spherical-harmonic lighting, measured"
-)]
+#[command(name = "shlab", version, about = "SH Lab: spherical-harmonic lighting, measured")]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -178,23 +174,11 @@ fn load(args: &ProbeArgs) -> Result<Probe, String> {
 }
 
 fn check_order(order: usize) -> Result<(), String> {
-    if order > MAX_ORDER {
-        Err(format!(
-            "order {order} is above the supported maximum of {MAX_ORDER}"
-        ))
-    } else {
-        Ok(())
-    }
+    if order > MAX_ORDER { Err(format!("order {order} is above the supported maximum of {MAX_ORDER}")) } else { Ok(()) }
 }
 
-fn window_for(
-    args: &WindowArgs,
-    radiance: &sh::Coefficients,
-    order: usize,
-) -> Result<sh::Window, String> {
-    let cutoff = args
-        .cutoff
-        .unwrap_or_else(|| sh::Window::default_cutoff(order));
+fn window_for(args: &WindowArgs, radiance: &sh::Coefficients, order: usize) -> Result<sh::Window, String> {
+    let cutoff = args.cutoff.unwrap_or_else(|| sh::Window::default_cutoff(order));
     if !(cutoff.is_finite() && cutoff > 0.0) {
         return Err(format!("--cutoff must be a positive number, got {cutoff}"));
     }
@@ -210,10 +194,7 @@ fn window_for(
 fn parse_size(s: &str) -> Result<(usize, usize), String> {
     let bad = || format!("size '{s}' is not WxH with positive integers (e.g. 64x32)");
     let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
-    let (w, h) = (
-        w.trim().parse::<usize>().map_err(|_| bad())?,
-        h.trim().parse::<usize>().map_err(|_| bad())?,
-    );
+    let (w, h) = (w.trim().parse::<usize>().map_err(|_| bad())?, h.trim().parse::<usize>().map_err(|_| bad())?);
     if w == 0 || h == 0 || w > 16384 || h > 16384 {
         return Err(bad());
     }
@@ -222,13 +203,7 @@ fn parse_size(s: &str) -> Result<(usize, usize), String> {
 
 fn execute(command: Command) -> Result<(), String> {
     match command {
-        Command::Sh {
-            probe,
-            order,
-            window,
-            irradiance,
-            format,
-        } => {
+        Command::Sh { probe, order, window, irradiance, format } => {
             check_order(order)?;
             let p = load(&probe)?;
             let start = Instant::now();
@@ -236,33 +211,13 @@ fn execute(command: Command) -> Result<(), String> {
             let seconds = start.elapsed().as_secs_f64();
             let w = window_for(&window, &radiance, order)?;
             let windowed = sh::windowed(&radiance, order, &w);
-            let coefficients = if irradiance {
-                sh::irradiance_coefficients(&radiance, order, &w)
-            } else {
-                windowed.clone()
-            };
+            let coefficients =
+                if irradiance { sh::irradiance_coefficients(&radiance, order, &w) } else { windowed.clone() };
             let matrices = sh::irradiance_matrices(&windowed);
-            print_sh(
-                &probe.probe,
-                &p,
-                order,
-                &w,
-                irradiance,
-                &coefficients,
-                matrices.as_ref(),
-                seconds,
-                format,
-            );
+            print_sh(&probe.probe, &p, order, &w, irradiance, &coefficients, matrices.as_ref(), seconds, format);
             Ok(())
         }
-        Command::Error {
-            probe,
-            max_order,
-            window,
-            grid,
-            exact_max_texels,
-            json,
-        } => {
+        Command::Error { probe, max_order, window, grid, exact_max_texels, json } => {
             check_order(max_order)?;
             let (gw, gh) = parse_size(&grid)?;
             let p = load(&probe)?;
@@ -282,12 +237,7 @@ fn execute(command: Command) -> Result<(), String> {
                 None => p.clone(),
             };
             let start = Instant::now();
-            let exact = reference::exact_irradiance(
-                &exact_probe,
-                gw,
-                gh,
-                &progress_printer("exact irradiance"),
-            );
+            let exact = reference::exact_irradiance(&exact_probe, gw, gh, &progress_printer("exact irradiance"));
             let exact_seconds = start.elapsed().as_secs_f64();
             let mut rows = Vec::new();
             for order in 0..=max_order {
@@ -298,13 +248,7 @@ fn execute(command: Command) -> Result<(), String> {
                 let t = Instant::now();
                 let (_, metrics) = reference::sh_error(&radiance, order, &w, &exact);
                 let eval_seconds = t.elapsed().as_secs_f64();
-                rows.push(ErrorRow {
-                    order,
-                    window: w.name(),
-                    metrics,
-                    project_seconds,
-                    eval_seconds,
-                });
+                rows.push(ErrorRow { order, window: w.name(), metrics, project_seconds, eval_seconds });
             }
             print_error(
                 &probe.probe,
@@ -317,14 +261,7 @@ fn execute(command: Command) -> Result<(), String> {
             );
             Ok(())
         }
-        Command::Irradiance {
-            probe,
-            order,
-            exact,
-            window,
-            size,
-            out,
-        } => {
+        Command::Irradiance { probe, order, exact, window, size, out } => {
             let (w, h) = parse_size(&size)?;
             let p = load(&probe)?;
             let start = Instant::now();
@@ -337,20 +274,11 @@ fn execute(command: Command) -> Result<(), String> {
                 let win = window_for(&window, &radiance, order)?;
                 reference::sh_irradiance(&sh::irradiance_coefficients(&radiance, order, &win), w, h)
             };
-            write_image(&out, w, h, &map.to_f32(), 1.0 / std::f32::consts::PI)
-                .map_err(|e| e.to_string())?;
-            eprintln!(
-                "wrote {out} ({w}×{h}, {:.3} s)",
-                start.elapsed().as_secs_f64()
-            );
+            write_image(&out, w, h, &map.to_f32(), 1.0 / std::f32::consts::PI).map_err(|e| e.to_string())?;
+            eprintln!("wrote {out} ({w}×{h}, {:.3} s)", start.elapsed().as_secs_f64());
             Ok(())
         }
-        Command::Convert {
-            probe,
-            to,
-            size,
-            out,
-        } => {
+        Command::Convert { probe, to, size, out } => {
             if size == 0 || size > 8192 {
                 return Err(format!("--size {size} must be between 1 and 8192"));
             }
@@ -364,12 +292,7 @@ fn execute(command: Command) -> Result<(), String> {
             };
             let r = p.resample(layout, size);
             write_image(&out, r.width(), r.height(), &r.pixels, 1.0).map_err(|e| e.to_string())?;
-            eprintln!(
-                "wrote {out} ({} {}×{})",
-                layout.name(),
-                r.width(),
-                r.height()
-            );
+            eprintln!("wrote {out} ({} {}×{})", layout.name(), r.width(), r.height());
             Ok(())
         }
     }
@@ -428,10 +351,7 @@ fn print_sh(
             if let Some(m) = matrices {
                 value["matrices"] = serde_json::json!(m);
             }
-            println!(
-                "{}",
-                serde_json::to_string_pretty(&value).unwrap_or_default()
-            );
+            println!("{}", serde_json::to_string_pretty(&value).unwrap_or_default());
         }
         Format::Text => {
             println!(
@@ -441,26 +361,17 @@ fn print_sh(
                 p.height(),
                 window.name()
             );
-            println!(
-                "{kind} coefficients ({} of them, k = l(l+1)+m):",
-                coefficients.len()
-            );
+            println!("{kind} coefficients ({} of them, k = l(l+1)+m):", coefficients.len());
             for (k, c) in coefficients.iter().enumerate() {
                 let (l, m) = sh::band_and_m(k);
-                println!(
-                    "  L[{l:>3},{m:>4}]  {:>14.7e} {:>14.7e} {:>14.7e}",
-                    c[0], c[1], c[2]
-                );
+                println!("  L[{l:>3},{m:>4}]  {:>14.7e} {:>14.7e} {:>14.7e}", c[0], c[1], c[2]);
             }
             if let Some(m) = matrices {
                 println!("irradiance matrices M (E(n) = nᵀ M n, n = (x, y, z, 1)):");
                 for (name, mat) in ["R", "G", "B"].iter().zip(m) {
                     println!("  M_{name}:");
                     for row in mat {
-                        println!(
-                            "    {:>12.6} {:>12.6} {:>12.6} {:>12.6}",
-                            row[0], row[1], row[2], row[3]
-                        );
+                        println!("    {:>12.6} {:>12.6} {:>12.6} {:>12.6}", row[0], row[1], row[2], row[3]);
                     }
                 }
             }
@@ -468,10 +379,7 @@ fn print_sh(
         }
         Format::Wgsl | Format::Glsl => {
             let wgsl = format == Format::Wgsl;
-            println!(
-                "// SH Lab: {kind} coefficients of {path}, order {order}, window {}",
-                window.name()
-            );
+            println!("// SH Lab: {kind} coefficients of {path}, order {order}, window {}", window.name());
             println!("// Real SH, no Condon-Shortley phase, z up, k = l(l+1)+m.");
             let n = coefficients.len();
             let items: Vec<String> = coefficients
@@ -491,19 +399,14 @@ fn print_sh(
                     items.join(",\n    ")
                 );
             } else {
-                println!(
-                    "const vec3 SH_{}[{n}] = vec3[{n}](\n    {}\n);",
-                    kind.to_uppercase(),
-                    items.join(",\n    ")
-                );
+                println!("const vec3 SH_{}[{n}] = vec3[{n}](\n    {}\n);", kind.to_uppercase(), items.join(",\n    "));
             }
             if let Some(m) = matrices {
                 for (name, mat) in ["R", "G", "B"].iter().zip(m) {
                     // Column-major, as both languages build matrices; M is symmetric anyway.
                     let cols: Vec<String> = (0..4)
                         .map(|c| {
-                            let v: Vec<String> =
-                                (0..4).map(|r| format!("{:e}", mat[r][c])).collect();
+                            let v: Vec<String> = (0..4).map(|r| format!("{:e}", mat[r][c])).collect();
                             if wgsl {
                                 format!("vec4<f32>({})", v.join(", "))
                             } else {
@@ -512,10 +415,7 @@ fn print_sh(
                         })
                         .collect();
                     if wgsl {
-                        println!(
-                            "const SH_M_{name}: mat4x4<f32> = mat4x4<f32>({});",
-                            cols.join(", ")
-                        );
+                        println!("const SH_M_{name}: mat4x4<f32> = mat4x4<f32>({});", cols.join(", "));
                     } else {
                         println!("const mat4 SH_M_{name} = mat4({});", cols.join(", "));
                     }
@@ -560,20 +460,10 @@ fn print_error(
             "exact_seconds": exact_seconds,
             "orders": orders,
         });
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&value).unwrap_or_default()
-        );
+        println!("{}", serde_json::to_string_pretty(&value).unwrap_or_default());
         return;
     }
-    println!(
-        "probe {path}: {} {}×{}; normals {}×{}",
-        p.layout().name(),
-        p.width(),
-        p.height(),
-        grid.0,
-        grid.1
-    );
+    println!("probe {path}: {} {}×{}; normals {}×{}", p.layout().name(), p.width(), p.height(), grid.0, grid.1);
     println!(
         "exact irradiance (brute force, {exact_texels} texels × {} normals): {:.3} s",
         grid.0 * grid.1,

@@ -17,10 +17,7 @@ where
     R: Fn(T, T) -> T,
 {
     let chunk = n.div_ceil(CHUNKS).max(1);
-    let ranges: Vec<(usize, usize)> = (0..n)
-        .step_by(chunk)
-        .map(|s| (s, (s + chunk).min(n)))
-        .collect();
+    let ranges: Vec<(usize, usize)> = (0..n).step_by(chunk).map(|s| (s, (s + chunk).min(n))).collect();
     let run = |&(s, e): &(usize, usize)| {
         let mut acc = identity();
         for i in s..e {

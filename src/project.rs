@@ -123,24 +123,16 @@ pub fn project_generic_f32(probe: &Probe, order: usize) -> Coefficients {
                 .zip(b.iter())
                 .map(|(x, y)| {
                     std::array::from_fn(|ch| {
-                        let v = x[ch].sum as f64 - x[ch].carry as f64 + y[ch].sum as f64
-                            - y[ch].carry as f64;
+                        let v = x[ch].sum as f64 - x[ch].carry as f64 + y[ch].sum as f64 - y[ch].carry as f64;
                         let hi = v as f32;
-                        Compensated {
-                            sum: hi,
-                            carry: -((v - hi as f64) as f32),
-                        }
+                        Compensated { sum: hi, carry: -((v - hi as f64) as f32) }
                     })
                 })
                 .collect();
             (merged, ya)
         },
     );
-    partial
-        .0
-        .iter()
-        .map(|c| c.map(|a| a.sum as f64 - a.carry as f64))
-        .collect()
+    partial.0.iter().map(|c| c.map(|a| a.sum as f64 - a.carry as f64)).collect()
 }
 
 /// Separable projection of an equirect probe: per-row DFT in φ for m ≤ L,
@@ -172,10 +164,7 @@ pub fn project_separable(probe: &Probe, order: usize) -> Coefficients {
         |(acc, legendre, row_pixels), row| {
             let weight = g.texel_solid_angle(row, 0);
             let mut any = false;
-            for (dst, src) in row_pixels
-                .iter_mut()
-                .zip(&probe.pixels[row * w..(row + 1) * w])
-            {
+            for (dst, src) in row_pixels.iter_mut().zip(&probe.pixels[row * w..(row + 1) * w]) {
                 *dst = src.map(|v| v as f64);
                 any |= *src != [0.0; 3];
             }
@@ -186,12 +175,8 @@ pub fn project_separable(probe: &Probe, order: usize) -> Coefficients {
             let mut a = vec![[0.0f64; 3]; m_count];
             let mut b = vec![[0.0f64; 3]; m_count];
             for m in 0..m_count {
-                let (ct, st) = (
-                    &cos_table[m * w..(m + 1) * w],
-                    &sin_table[m * w..(m + 1) * w],
-                );
-                let (mut ar, mut ag, mut ab, mut br, mut bg, mut bb) =
-                    (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+                let (ct, st) = (&cos_table[m * w..(m + 1) * w], &sin_table[m * w..(m + 1) * w]);
+                let (mut ar, mut ag, mut ab, mut br, mut bg, mut bb) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
                 for ((p, &c), &s) in row_pixels.iter().zip(ct).zip(st) {
                     ar += p[0] * c;
                     ag += p[1] * c;

@@ -45,12 +45,7 @@ fn grid_normal(width: usize, height: usize, row: usize, col: usize) -> [f64; 3] 
 /// Brute-force irradiance of `probe` on a `width`×`height` grid of normals.
 /// `progress` is called with the finished fraction (0..=1) from worker
 /// threads as rows complete.
-pub fn exact_irradiance(
-    probe: &Probe,
-    width: usize,
-    height: usize,
-    progress: &(dyn Fn(f64) + Sync),
-) -> IrradianceMap {
+pub fn exact_irradiance(probe: &Probe, width: usize, height: usize, progress: &(dyn Fn(f64) + Sync)) -> IrradianceMap {
     // The probe as a flat list of (direction, L·Δω), black texels dropped.
     let g = probe.geometry;
     let mut texels: Vec<([f32; 3], [f32; 3])> = Vec::with_capacity(g.width * g.height);
@@ -88,11 +83,7 @@ pub fn exact_irradiance(
         progress(finished as f64 / height as f64);
         out
     });
-    IrradianceMap {
-        width,
-        height,
-        values: rows.concat(),
-    }
+    IrradianceMap { width, height, values: rows.concat() }
 }
 
 /// Irradiance from SH irradiance coefficients E_lm on the same grid.
@@ -102,21 +93,10 @@ pub fn sh_irradiance(irradiance: &[[f64; 3]], width: usize, height: usize) -> Ir
     let rows = parallel::map(height, |row| {
         let mut scratch = vec![0.0; basis.len()];
         (0..width)
-            .map(|col| {
-                sh::evaluate_with(
-                    &basis,
-                    irradiance,
-                    grid_normal(width, height, row, col),
-                    &mut scratch,
-                )
-            })
+            .map(|col| sh::evaluate_with(&basis, irradiance, grid_normal(width, height, row, col), &mut scratch))
             .collect::<Vec<_>>()
     });
-    IrradianceMap {
-        width,
-        height,
-        values: rows.concat(),
-    }
+    IrradianceMap { width, height, values: rows.concat() }
 }
 
 /// How far an approximation is from the truth, per channel (R, G, B) and
@@ -138,40 +118,21 @@ pub const RELATIVE_FLOOR: f64 = 1e-3;
 
 /// Compares an approximation with the exact map (same grid).
 pub fn error_metrics(approx: &IrradianceMap, exact: &IrradianceMap) -> ErrorMetrics {
-    assert_eq!(
-        (approx.width, approx.height),
-        (exact.width, exact.height),
-        "grids differ"
-    );
+    assert_eq!((approx.width, approx.height), (exact.width, exact.height), "grids differ");
     let g = exact.geometry();
     let channel = |v: &[f64; 3], ch: usize| {
-        if ch == 3 {
-            (v[0] + v[1] + v[2]) / 3.0
-        } else {
-            v[ch]
-        }
+        if ch == 3 { (v[0] + v[1] + v[2]) / 3.0 } else { v[ch] }
     };
-    let mut out = ErrorMetrics {
-        nrms: [0.0; 4],
-        max_rel: [0.0; 4],
-        min_irradiance: [f64::INFINITY; 4],
-    };
+    let mut out = ErrorMetrics { nrms: [0.0; 4], max_rel: [0.0; 4], min_irradiance: [f64::INFINITY; 4] };
     for ch in 0..4 {
-        let max_exact = exact
-            .values
-            .iter()
-            .map(|v| channel(v, ch))
-            .fold(0.0f64, f64::max);
+        let max_exact = exact.values.iter().map(|v| channel(v, ch)).fold(0.0f64, f64::max);
         let floor = RELATIVE_FLOOR * max_exact;
         let (mut err2, mut ref2) = (0.0, 0.0);
         for row in 0..g.height {
             let w = g.texel_solid_angle(row, 0);
             for col in 0..g.width {
                 let k = row * g.width + col;
-                let (a, e) = (
-                    channel(&approx.values[k], ch),
-                    channel(&exact.values[k], ch),
-                );
+                let (a, e) = (channel(&approx.values[k], ch), channel(&exact.values[k], ch));
                 err2 += w * (a - e) * (a - e);
                 ref2 += w * e * e;
                 let denom = e.max(floor);
@@ -181,11 +142,7 @@ pub fn error_metrics(approx: &IrradianceMap, exact: &IrradianceMap) -> ErrorMetr
                 out.min_irradiance[ch] = out.min_irradiance[ch].min(a);
             }
         }
-        out.nrms[ch] = if ref2 > 0.0 {
-            (err2 / ref2).sqrt()
-        } else {
-            err2.sqrt()
-        };
+        out.nrms[ch] = if ref2 > 0.0 { (err2 / ref2).sqrt() } else { err2.sqrt() };
     }
     out
 }

@@ -122,26 +122,17 @@ impl<T: Real> ShBasis<T> {
             let real_factor = if m == 0 { 1.0 } else { 2f64.sqrt() };
             diagonal.push(T::from_f64(p_mm * real_factor));
         }
-        let sub_diagonal = (0..n)
-            .map(|m| T::from_f64(((2 * m + 3) as f64).sqrt()))
-            .collect();
+        let sub_diagonal = (0..n).map(|m| T::from_f64(((2 * m + 3) as f64).sqrt())).collect();
         let mut recurrence = vec![(T::ZERO, T::ZERO); coefficient_count(order)];
         for l in 2..n {
             for m in 0..l.saturating_sub(1) {
                 let (lf, mf) = (l as f64, m as f64);
                 let a = ((4.0 * lf * lf - 1.0) / (lf * lf - mf * mf)).sqrt();
-                let b = (((lf - 1.0) * (lf - 1.0) - mf * mf)
-                    / (4.0 * (lf - 1.0) * (lf - 1.0) - 1.0))
-                    .sqrt();
+                let b = (((lf - 1.0) * (lf - 1.0) - mf * mf) / (4.0 * (lf - 1.0) * (lf - 1.0) - 1.0)).sqrt();
                 recurrence[index(l, m as i32)] = (T::from_f64(a), T::from_f64(b));
             }
         }
-        ShBasis {
-            order,
-            diagonal,
-            sub_diagonal,
-            recurrence,
-        }
+        ShBasis { order, diagonal, sub_diagonal, recurrence }
     }
 
     pub fn order(&self) -> usize {
@@ -238,11 +229,7 @@ pub fn clamped_cosine(l: usize) -> f64 {
             for k in 1..=l / 2 {
                 central *= (2 * k - 1) as f64 / (2 * k) as f64;
             }
-            let sign = if (l / 2 - 1).is_multiple_of(2) {
-                1.0
-            } else {
-                -1.0
-            };
+            let sign = if (l / 2 - 1).is_multiple_of(2) { 1.0 } else { -1.0 };
             2.0 * PI * sign / (((l + 2) * (l - 1)) as f64) * central
         }
     }
@@ -303,11 +290,7 @@ impl Window {
 
 /// Normalised sinc: sin(πt)/(πt).
 fn sinc(t: f64) -> f64 {
-    if t.abs() < 1e-12 {
-        1.0
-    } else {
-        (PI * t).sin() / (PI * t)
-    }
+    if t.abs() < 1e-12 { 1.0 } else { (PI * t).sin() / (PI * t) }
 }
 
 /// RGB SH coefficients in k order.
@@ -333,11 +316,7 @@ pub fn windowed(radiance: &[[f64; 3]], order: usize, window: &Window) -> Coeffic
 }
 
 /// Irradiance coefficients E_lm = Â_l w_l L_lm up to `order`.
-pub fn irradiance_coefficients(
-    radiance: &[[f64; 3]],
-    order: usize,
-    window: &Window,
-) -> Coefficients {
+pub fn irradiance_coefficients(radiance: &[[f64; 3]], order: usize, window: &Window) -> Coefficients {
     let mut e = windowed(radiance, order, window);
     for (k, c) in e.iter_mut().enumerate() {
         let a = clamped_cosine(band_and_m(k).0);
@@ -347,12 +326,7 @@ pub fn irradiance_coefficients(
 }
 
 /// Evaluates Σ_k c_k Y_k(d) per channel using a prepared basis and scratch.
-pub fn evaluate_with(
-    basis: &ShBasis<f64>,
-    coefficients: &[[f64; 3]],
-    d: [f64; 3],
-    scratch: &mut [f64],
-) -> [f64; 3] {
+pub fn evaluate_with(basis: &ShBasis<f64>, coefficients: &[[f64; 3]], d: [f64; 3], scratch: &mut [f64]) -> [f64; 3] {
     basis.eval(d, scratch);
     let mut sum = [0.0; 3];
     for (c, y) in coefficients.iter().zip(scratch.iter()) {
@@ -368,12 +342,7 @@ pub fn evaluate(coefficients: &[[f64; 3]], d: [f64; 3]) -> [f64; 3] {
     let order = order_of(coefficients).unwrap_or(0);
     let basis = ShBasis::new(order);
     let mut scratch = vec![0.0; basis.len()];
-    evaluate_with(
-        &basis,
-        &coefficients[..basis.len().min(coefficients.len())],
-        d,
-        &mut scratch,
-    )
+    evaluate_with(&basis, &coefficients[..basis.len().min(coefficients.len())], d, &mut scratch)
 }
 
 /// Per-band energy Σ_m L_lm² per channel: invariant under rotation of the
@@ -438,11 +407,7 @@ pub fn irradiance_matrices(radiance: &[[f64; 3]]) -> Option<[[[f64; 4]; 4]; 3]> 
         return None;
     }
     let channel = |ch: usize| -> Vec<f64> { radiance[..9].iter().map(|c| c[ch]).collect() };
-    Some([
-        irradiance_matrix(&channel(0)),
-        irradiance_matrix(&channel(1)),
-        irradiance_matrix(&channel(2)),
-    ])
+    Some([irradiance_matrix(&channel(0)), irradiance_matrix(&channel(1)), irradiance_matrix(&channel(2))])
 }
 
 /// nᵀ M n with n = (x, y, z, 1).
@@ -501,15 +466,9 @@ pub fn min_irradiance(radiance: &[[f64; 3]], order: usize, window: &Window) -> [
 pub fn auto_window(radiance: &[[f64; 3]], order: usize) -> Window {
     // Tolerate round-off: a map that is exactly zero somewhere reconstructs
     // to ±1e-15 there.
-    let scale = radiance
-        .first()
-        .map_or(0.0, |c| c.iter().fold(0.0f64, |a, v| a.max(v.abs())));
+    let scale = radiance.first().map_or(0.0, |c| c.iter().fold(0.0f64, |a, v| a.max(v.abs())));
     let floor = -1e-9 * scale;
-    let ok = |w: &Window| {
-        min_irradiance(radiance, order, w)
-            .iter()
-            .all(|&v| v >= floor)
-    };
+    let ok = |w: &Window| min_irradiance(radiance, order, w).iter().all(|&v| v >= floor);
     if ok(&Window::None) {
         return Window::None;
     }

@@ -14,45 +14,22 @@ fn write_exr(path: &str, w: usize, h: usize, f: impl Fn(usize, usize) -> (f32, f
 }
 
 fn shipped(name: &str) -> Vec<u8> {
-    std::fs::read(format!(
-        "{}/assets/probes/{name}",
-        env!("CARGO_MANIFEST_DIR")
-    ))
-    .expect("shipped probe")
+    std::fs::read(format!("{}/assets/probes/{name}", env!("CARGO_MANIFEST_DIR"))).expect("shipped probe")
 }
 
 fn message(r: Result<Probe, ProbeError>) -> String {
     match r {
-        Ok(p) => panic!(
-            "expected an error, got a {}×{} probe",
-            p.width(),
-            p.height()
-        ),
+        Ok(p) => panic!("expected an error, got a {}×{} probe", p.width(), p.height()),
         Err(e) => e.to_string(),
     }
 }
 
 #[test]
 fn every_shipped_probe_decodes_as_equirect() {
-    for name in [
-        "city.exr",
-        "forest.exr",
-        "interior.exr",
-        "night.exr",
-        "studio.exr",
-        "sunrise.exr",
-    ] {
+    for name in ["city.exr", "forest.exr", "interior.exr", "night.exr", "studio.exr", "sunrise.exr"] {
         let p = Probe::decode(name, &shipped(name), LayoutChoice::Auto).expect(name);
-        assert_eq!(
-            (p.width(), p.height(), p.layout()),
-            (1024, 512, Layout::Equirect),
-            "{name}"
-        );
-        assert!(
-            p.pixels
-                .iter()
-                .all(|px| px.iter().all(|v| v.is_finite() && *v >= 0.0))
-        );
+        assert_eq!((p.width(), p.height(), p.layout()), (1024, 512, Layout::Equirect), "{name}");
+        assert!(p.pixels.iter().all(|px| px.iter().all(|v| v.is_finite() && *v >= 0.0)));
         assert!(p.pixels.iter().any(|px| px[0] > 1.0), "{name} is HDR");
     }
 }
@@ -67,34 +44,18 @@ fn empty_file_is_named() {
 fn truncated_files_give_clear_errors() {
     let exr = shipped("night.exr");
     for cut in [3, 20, 300, exr.len() / 2, exr.len() - 10] {
-        let m = message(Probe::decode(
-            "night-cut.exr",
-            &exr[..cut],
-            LayoutChoice::Auto,
-        ));
+        let m = message(Probe::decode("night-cut.exr", &exr[..cut], LayoutChoice::Auto));
         assert!(m.starts_with("night-cut.exr:"), "{m}");
     }
     // A PNG cut inside its pixel data.
     let path = tmp("ramp.png");
-    let img =
-        image::RgbImage::from_fn(64, 32, |x, y| image::Rgb([(x * 4) as u8, (y * 8) as u8, 7]));
+    let img = image::RgbImage::from_fn(64, 32, |x, y| image::Rgb([(x * 4) as u8, (y * 8) as u8, 7]));
     img.save(&path).expect("png");
     let png = std::fs::read(&path).expect("read");
-    let m = message(Probe::decode(
-        "ramp-cut.png",
-        &png[..png.len() / 2],
-        LayoutChoice::Auto,
-    ));
+    let m = message(Probe::decode("ramp-cut.png", &png[..png.len() / 2], LayoutChoice::Auto));
     assert!(m.starts_with("ramp-cut.png:"), "{m}");
-    let m = message(Probe::decode(
-        "noise.hdr",
-        b"this is not an image at all",
-        LayoutChoice::Auto,
-    ));
-    assert!(
-        m.contains("noise.hdr") && m.contains("unknown format"),
-        "{m}"
-    );
+    let m = message(Probe::decode("noise.hdr", b"this is not an image at all", LayoutChoice::Auto));
+    assert!(m.contains("noise.hdr") && m.contains("unknown format"), "{m}");
 }
 
 #[test]
@@ -103,14 +64,9 @@ fn absurd_sizes_are_refused_from_the_header() {
     // allocating 1.6 GB.
     let hdr = b"#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 8192 +X 16384\n".to_vec();
     let m = message(Probe::decode("huge.hdr", &hdr, LayoutChoice::Auto));
-    assert!(
-        m.contains("huge.hdr") && m.contains("16384×8192") && m.contains(&MAX_TEXELS.to_string()),
-        "{m}"
-    );
+    assert!(m.contains("huge.hdr") && m.contains("16384×8192") && m.contains(&MAX_TEXELS.to_string()), "{m}");
     // The same claim in a PNG header (IHDR only).
-    let mut png = vec![
-        0x89, b'P', b'N', b'G', 0x0d, 0x0a, 0x1a, 0x0a, 0, 0, 0, 13, b'I', b'H', b'D', b'R',
-    ];
+    let mut png = vec![0x89, b'P', b'N', b'G', 0x0d, 0x0a, 0x1a, 0x0a, 0, 0, 0, 13, b'I', b'H', b'D', b'R'];
     png.extend_from_slice(&16384u32.to_be_bytes());
     png.extend_from_slice(&8192u32.to_be_bytes());
     png.extend_from_slice(&[8, 2, 0, 0, 0]);
@@ -131,11 +87,7 @@ fn crc32(bytes: &[u8]) -> u32 {
     for &b in bytes {
         crc ^= b as u32;
         for _ in 0..8 {
-            crc = if crc & 1 != 0 {
-                (crc >> 1) ^ 0xedb8_8320
-            } else {
-                crc >> 1
-            };
+            crc = if crc & 1 != 0 { (crc >> 1) ^ 0xedb8_8320 } else { crc >> 1 };
         }
     }
     !crc
@@ -145,33 +97,15 @@ fn crc32(bytes: &[u8]) -> u32 {
 fn zero_sizes_and_wrong_aspects_are_named() {
     let m = message(Probe::from_pixels("zero", Layout::Equirect, 0, 0, vec![]));
     assert!(m.contains("zero") && m.contains("no pixels"), "{m}");
-    let m = message(Probe::from_pixels(
-        "square.exr",
-        Layout::Equirect,
-        4,
-        4,
-        vec![[1.0; 3]; 16],
-    ));
-    assert!(
-        m.contains("square.exr") && m.contains("equirect") && m.contains("2:1"),
-        "{m}"
-    );
-    let m = message(Probe::from_pixels(
-        "odd.exr",
-        Layout::VCross,
-        4,
-        4,
-        vec![[1.0; 3]; 16],
-    ));
+    let m = message(Probe::from_pixels("square.exr", Layout::Equirect, 4, 4, vec![[1.0; 3]; 16]));
+    assert!(m.contains("square.exr") && m.contains("equirect") && m.contains("2:1"), "{m}");
+    let m = message(Probe::from_pixels("odd.exr", Layout::VCross, 4, 4, vec![[1.0; 3]; 16]));
     assert!(m.contains("vcross"), "{m}");
     // Auto cannot guess 5:3.
     let path = tmp("five-three.exr");
     write_exr(&path, 5, 3, |_, _| (1.0, 1.0, 1.0));
     let m = message(Probe::load(&path, LayoutChoice::Auto));
-    assert!(
-        m.contains("five-three.exr") && m.contains("--layout"),
-        "{m}"
-    );
+    assert!(m.contains("five-three.exr") && m.contains("--layout"), "{m}");
 }
 
 #[test]
@@ -215,58 +149,36 @@ fn tiny_probes_have_stated_behaviour() {
 #[test]
 fn ldr_images_are_srgb_decoded() {
     let path = tmp("grey.png");
-    image::RgbImage::from_pixel(8, 4, image::Rgb([128, 255, 0]))
-        .save(&path)
-        .expect("png");
+    image::RgbImage::from_pixel(8, 4, image::Rgb([128, 255, 0])).save(&path).expect("png");
     let p = Probe::load(&path, LayoutChoice::Auto).expect("png");
     let want = srgb_to_linear(128.0 / 255.0);
     assert!((p.texel(1, 1)[0] - want).abs() < 1e-6 && (want - 0.2158605).abs() < 1e-6);
     assert_eq!(p.texel(1, 1)[1], 1.0);
     let path = tmp("grey.jpg");
-    image::RgbImage::from_pixel(16, 8, image::Rgb([128, 128, 128]))
-        .save(&path)
-        .expect("jpeg");
+    image::RgbImage::from_pixel(16, 8, image::Rgb([128, 128, 128])).save(&path).expect("jpeg");
     let p = Probe::load(&path, LayoutChoice::Auto).expect("jpeg");
-    assert!(
-        (p.texel(3, 3)[0] - want).abs() < 0.01,
-        "jpeg grey {}",
-        p.texel(3, 3)[0]
-    );
+    assert!((p.texel(3, 3)[0] - want).abs() < 0.01, "jpeg grey {}", p.texel(3, 3)[0]);
 }
 
 #[test]
 fn radiance_hdr_and_single_channel_exr_load() {
     let path = tmp("sky.hdr");
-    let pixels: Vec<image::Rgb<f32>> = (0..32)
-        .map(|i| image::Rgb([i as f32 * 10.0, 0.5, 0.25]))
-        .collect();
+    let pixels: Vec<image::Rgb<f32>> = (0..32).map(|i| image::Rgb([i as f32 * 10.0, 0.5, 0.25])).collect();
     let f = std::fs::File::create(&path).expect("create");
-    image::codecs::hdr::HdrEncoder::new(f)
-        .encode(&pixels, 8, 4)
-        .expect("encode");
+    image::codecs::hdr::HdrEncoder::new(f).encode(&pixels, 8, 4).expect("encode");
     let p = Probe::load(&path, LayoutChoice::Auto).expect("hdr");
-    assert!(
-        (p.texel(3, 7)[0] - 310.0).abs() < 2.0,
-        "RGBE keeps HDR values: {}",
-        p.texel(3, 7)[0]
-    );
+    assert!((p.texel(3, 7)[0] - 310.0).abs() < 2.0, "RGBE keeps HDR values: {}", p.texel(3, 7)[0]);
 
     use exr::prelude::*;
     let path = tmp("luma.exr");
-    let channel = AnyChannel::new(
-        "Y",
-        FlatSamples::F16((0..32).map(|i| f16::from_f32(i as f32)).collect()),
-    );
+    let channel = AnyChannel::new("Y", FlatSamples::F16((0..32).map(|i| f16::from_f32(i as f32)).collect()));
     let layer = Layer::new(
         Vec2(8, 4),
         LayerAttributes::default(),
         Encoding::SMALL_LOSSLESS,
         AnyChannels::sort(SmallVec::from_vec(vec![channel])),
     );
-    Image::from_layer(layer)
-        .write()
-        .to_file(&path)
-        .expect("write luma");
+    Image::from_layer(layer).write().to_file(&path).expect("write luma");
     let p = Probe::load(&path, LayoutChoice::Auto).expect("luma exr");
     assert_eq!(p.texel(1, 2), [10.0; 3]);
 }
@@ -280,19 +192,10 @@ fn six_face_files_assemble_into_a_cross() {
         write_exr(&base.replace("{face}", name), 4, 4, move |_, _| (v, v, v));
     }
     let p = Probe::load(&base, LayoutChoice::Auto).expect("six faces");
-    assert_eq!(
-        (p.layout(), p.width(), p.height()),
-        (Layout::HCross, 16, 12)
-    );
+    assert_eq!((p.layout(), p.width(), p.height()), (Layout::HCross, 16, 12));
     // World axes: +X, −X, +Y, −Y, +Z, −Z → faces 1..6.
-    let axes = [
-        [1.0, 0.0, 0.0],
-        [-1.0, 0.0, 0.0],
-        [0.0, 1.0, 0.0],
-        [0.0, -1.0, 0.0],
-        [0.0, 0.0, 1.0],
-        [0.0, 0.0, -1.0],
-    ];
+    let axes =
+        [[1.0, 0.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, -1.0]];
     for (k, a) in axes.iter().enumerate() {
         let v = p.sample(shlab::probe::world_to_probe(*a));
         assert_eq!(v[0], (k + 1) as f32, "face {}", shlab::probe::FACE_NAMES[k]);

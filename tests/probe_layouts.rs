@@ -18,10 +18,7 @@ const LAYOUT_AGREEMENT_TOLERANCE: f64 = 2e-3;
 const MIRROR_BALL_AGREEMENT_TOLERANCE: f64 = 2e-2;
 
 fn sizes(layout: Layout) -> Vec<(usize, usize)> {
-    [1usize, 2, 3, 7, 16, 63, 128]
-        .iter()
-        .map(|&n| layout.image_size(n))
-        .collect()
+    [1usize, 2, 3, 7, 16, 63, 128].iter().map(|&n| layout.image_size(n)).collect()
 }
 
 #[test]
@@ -33,10 +30,7 @@ fn solid_angles_sum_to_4pi_in_every_layout() {
             for r in 0..h {
                 for c in 0..w {
                     let sa = g.texel_solid_angle(r, c);
-                    assert!(
-                        sa >= 0.0,
-                        "{layout:?} {w}×{h} texel ({r},{c}) has solid angle {sa}"
-                    );
+                    assert!(sa >= 0.0, "{layout:?} {w}×{h} texel ({r},{c}) has solid angle {sa}");
                     assert_eq!(
                         sa > 0.0,
                         g.texel_direction(r, c).is_some(),
@@ -68,10 +62,7 @@ fn texel_solid_angle_is_additive_over_subtexels() {
                     .iter()
                     .map(|&(a, b)| fine.texel_solid_angle(2 * r + a, 2 * c + b))
                     .sum();
-                assert!(
-                    (parent - children).abs() < 1e-13,
-                    "{layout:?} ({r},{c}): {parent} vs {children}"
-                );
+                assert!((parent - children).abs() < 1e-13, "{layout:?} ({r},{c}): {parent} vs {children}");
             }
         }
     }
@@ -92,8 +83,7 @@ fn direction_to_texel_round_trips_in_every_layout() {
                     let p = g.direction_to_pixel(d);
                     let (x, y) = (c as f64 + 0.5, r as f64 + 0.5);
                     let (a, b) = (2.0 * x / w as f64 - 1.0, 1.0 - 2.0 * y / h as f64);
-                    if matches!(layout, Layout::Angular | Layout::MirrorBall) && a * a + b * b > 1.0
-                    {
+                    if matches!(layout, Layout::Angular | Layout::MirrorBall) && a * a + b * b > 1.0 {
                         // A rim texel with its centre outside the disc looks
                         // along the nearest rim point: it maps back onto the rim.
                         let (pa, pb) = (2.0 * p.x / w as f64 - 1.0, 1.0 - 2.0 * p.y / h as f64);
@@ -111,14 +101,8 @@ fn direction_to_texel_round_trips_in_every_layout() {
                     } else {
                         p.x - x
                     };
-                    if (dx.abs() > ROUND_TRIP_TOLERANCE_PX
-                        || (p.y - y).abs() > ROUND_TRIP_TOLERANCE_PX)
-                        && w > 1
-                    {
-                        panic!(
-                            "{layout:?} {w}×{h} texel ({r},{c}) → {d:?} → pixel ({}, {})",
-                            p.x, p.y
-                        );
+                    if (dx.abs() > ROUND_TRIP_TOLERANCE_PX || (p.y - y).abs() > ROUND_TRIP_TOLERANCE_PX) && w > 1 {
+                        panic!("{layout:?} {w}×{h} texel ({r},{c}) → {d:?} → pixel ({}, {})", p.x, p.y);
                     }
                 }
             }
@@ -147,10 +131,7 @@ fn world_axes_land_where_the_readme_says() {
     assert_eq!(texel_at(&g, up).0, 0);
     // The probe frame is the SH frame of the CLI: z up, φ from +x.
     assert_eq!(world_to_probe(up), [0.0, 0.0, 1.0]);
-    assert_eq!(
-        probe_to_world(world_to_probe([0.3, -0.2, 0.9])),
-        [0.3, -0.2, 0.9]
-    );
+    assert_eq!(probe_to_world(world_to_probe([0.3, -0.2, 0.9])), [0.3, -0.2, 0.9]);
 
     // Angular map: forward at the centre, right to the right, up at the top.
     let g = Geometry::new(Layout::Angular, 64, 64);
@@ -181,10 +162,7 @@ fn world_axes_land_where_the_readme_says() {
     // Seam continuity: just above the top edge of −Z is +Y's bottom edge.
     let just_up = [0.0, 0.99, -1.0];
     let (r, c) = texel_at(&g, just_up);
-    assert!(
-        (c as i64 - 24).abs() <= 1 && (14..=16).contains(&r),
-        "above front at ({r},{c})"
-    );
+    assert!((c as i64 - 24).abs() <= 1 && (14..=16).contains(&r), "above front at ({r},{c})");
     // Continuing down from −Y reaches the turned +Z face.
     let (r, _) = texel_at(&g, [0.0, -1.0, 0.99]);
     assert!((46..=49).contains(&r), "below −Y at row {r}");
@@ -227,20 +205,12 @@ fn one_environment_in_every_layout_projects_to_the_same_coefficients() {
         for (k, (a, b)) in c.iter().zip(&truth).enumerate() {
             for ch in 0..3 {
                 let err = (a[ch] - b[ch]).abs() / scale;
-                assert!(
-                    err < tolerance,
-                    "{layout:?} k={k} ch={ch}: {} vs {} (rel {err:e})",
-                    a[ch],
-                    b[ch]
-                );
+                assert!(err < tolerance, "{layout:?} k={k} ch={ch}: {} vs {} (rel {err:e})", a[ch], b[ch]);
             }
         }
         // Above band 2 the environment has nothing.
         for a in &c[sh::coefficient_count(2)..] {
-            assert!(
-                a.iter().all(|v| v.abs() / scale < tolerance),
-                "{layout:?}: energy above band 2"
-            );
+            assert!(a.iter().all(|v| v.abs() / scale < tolerance), "{layout:?}: energy above band 2");
         }
     }
 }
@@ -249,21 +219,12 @@ fn one_environment_in_every_layout_projects_to_the_same_coefficients() {
 fn resampling_between_layouts_keeps_band_energies() {
     // A shipped probe, resampled to angular and vcross: rotation-invariant
     // band energies agree within resampling error.
-    let bytes = std::fs::read(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/assets/probes/forest.exr"
-    ))
-    .expect("shipped probe");
-    let probe =
-        Probe::decode("forest.exr", &bytes, shlab::probe::LayoutChoice::Auto).expect("decodes");
+    let bytes = std::fs::read(concat!(env!("CARGO_MANIFEST_DIR"), "/assets/probes/forest.exr")).expect("shipped probe");
+    let probe = Probe::decode("forest.exr", &bytes, shlab::probe::LayoutChoice::Auto).expect("decodes");
     let order = 6;
     let base = sh::band_energies(&project::project(&probe, order));
-    for (layout, n) in [
-        (Layout::Angular, 1024),
-        (Layout::VCross, 256),
-        (Layout::HCross, 256),
-        (Layout::Equirect, 512),
-    ] {
+    for (layout, n) in [(Layout::Angular, 1024), (Layout::VCross, 256), (Layout::HCross, 256), (Layout::Equirect, 512)]
+    {
         let other = sh::band_energies(&project::project(&probe.resample(layout, n), order));
         for l in 0..=order {
             for ch in 0..3 {
@@ -288,16 +249,11 @@ fn bilinear_sample_at_a_texel_centre_returns_the_texel() {
     for layout in Layout::ALL {
         let (w, h) = layout.image_size(8);
         let g = Geometry::new(layout, w, h);
-        let pixels: Vec<[f32; 3]> = (0..w * h)
-            .map(|i| [i as f32, (i % 7) as f32, 1.0])
-            .collect();
+        let pixels: Vec<[f32; 3]> = (0..w * h).map(|i| [i as f32, (i % 7) as f32, 1.0]).collect();
         let probe = Probe::from_pixels("ramp", layout, w, h, pixels.clone()).expect("valid");
         for r in 0..h {
             for c in 0..w {
-                let (a, b) = (
-                    2.0 * (c as f64 + 0.5) / w as f64 - 1.0,
-                    1.0 - 2.0 * (r as f64 + 0.5) / h as f64,
-                );
+                let (a, b) = (2.0 * (c as f64 + 0.5) / w as f64 - 1.0, 1.0 - 2.0 * (r as f64 + 0.5) / h as f64);
                 if matches!(layout, Layout::Angular | Layout::MirrorBall) && a * a + b * b > 1.0 {
                     continue; // rim texel: looks along the rim point, not its centre
                 }
@@ -323,10 +279,7 @@ fn downsampling_preserves_the_integral() {
     let a = project::project(&p, 0)[0];
     let b = project::project(&d, 0)[0];
     for ch in 0..3 {
-        assert!(
-            (a[ch] - b[ch]).abs() < 1e-6 * a[ch].abs(),
-            "L00 {a:?} vs {b:?}"
-        );
+        assert!((a[ch] - b[ch]).abs() < 1e-6 * a[ch].abs(), "L00 {a:?} vs {b:?}");
     }
     assert_eq!(p.downsample_factor_for(128 * 64), 1);
     assert_eq!(p.downsample_factor_for(32 * 16), 4);

@@ -32,9 +32,7 @@ fn probe_from_fn(w: usize, h: usize, f: impl Fn([f64; 3]) -> [f32; 3]) -> Probe 
     let mut pixels = Vec::with_capacity(w * h);
     for r in 0..h {
         for c in 0..w {
-            pixels.push(f(g
-                .texel_direction(r, c)
-                .expect("equirect covers the sphere")));
+            pixels.push(f(g.texel_direction(r, c).expect("equirect covers the sphere")));
         }
     }
     Probe::from_pixels("analytic", Layout::Equirect, w, h, pixels).expect("valid")
@@ -57,11 +55,8 @@ const FURNACE_RESIDUE: [(Layout, f64); 5] = [
 fn furnace_residue(layout: Layout, n: usize) -> (f64, f64) {
     let c = project::project(&constant_probe(layout, n, 1.0), 8);
     let worst = c.iter().skip(1).fold(0.0f64, |m, v| m.max(v[0].abs()));
-    let non_zonal = c
-        .iter()
-        .enumerate()
-        .filter(|(k, _)| sh::band_and_m(*k).1 != 0)
-        .fold(0.0f64, |m, (_, v)| m.max(v[0].abs()));
+    let non_zonal =
+        c.iter().enumerate().filter(|(k, _)| sh::band_and_m(*k).1 != 0).fold(0.0f64, |m, (_, v)| m.max(v[0].abs()));
     (worst, non_zonal)
 }
 
@@ -71,38 +66,20 @@ fn white_furnace_in_every_layout() {
         let p = constant_probe(layout, 128, 1.0);
         let c = project::project(&p, 8);
         // Σ dω = 4π exactly, so L00 is exact in every layout.
-        assert!(
-            (c[0][0] - (4.0 * PI).sqrt()).abs() < FURNACE_TOLERANCE,
-            "{layout:?}: L00 = {}",
-            c[0][0]
-        );
+        assert!((c[0][0] - (4.0 * PI).sqrt()).abs() < FURNACE_TOLERANCE, "{layout:?}: L00 = {}", c[0][0]);
         let (worst, non_zonal) = furnace_residue(layout, 128);
         assert!(worst < residue, "{layout:?}: residue {worst:e}");
         if layout == Layout::Equirect {
-            assert!(
-                non_zonal < FURNACE_TOLERANCE,
-                "equirect m ≠ 0 terms cancel exactly: {non_zonal:e}"
-            );
+            assert!(non_zonal < FURNACE_TOLERANCE, "equirect m ≠ 0 terms cancel exactly: {non_zonal:e}");
         }
         // Irradiance is π everywhere, up to Â_l times that residue.
         let e = sh::irradiance_coefficients(&c, 8, &Window::None);
         let sh_map = reference::sh_irradiance(&e, 16, 8);
-        assert!(
-            sh_map
-                .values
-                .iter()
-                .all(|v| (v[0] - PI).abs() < 10.0 * residue),
-            "{layout:?}: SH irradiance"
-        );
+        assert!(sh_map.values.iter().all(|v| (v[0] - PI).abs() < 10.0 * residue), "{layout:?}: SH irradiance");
     }
-    let exact =
-        reference::exact_irradiance(&constant_probe(Layout::Equirect, 256, 1.0), 16, 8, &|_| {});
+    let exact = reference::exact_irradiance(&constant_probe(Layout::Equirect, 256, 1.0), 16, 8, &|_| {});
     for v in &exact.values {
-        assert!(
-            (v[0] - PI).abs() < BRUTE_FORCE_HEMISPHERE_TOLERANCE * PI,
-            "brute-force furnace: {}",
-            v[0]
-        );
+        assert!((v[0] - PI).abs() < BRUTE_FORCE_HEMISPHERE_TOLERANCE * PI, "brute-force furnace: {}", v[0]);
     }
 }
 
@@ -110,19 +87,11 @@ fn white_furnace_in_every_layout() {
 fn furnace_residue_is_second_order_in_the_texel_size() {
     // Doubling the resolution divides the residue by ~4: it is quadrature
     // error, not a bias in the basis or the weights.
-    for layout in [
-        Layout::Equirect,
-        Layout::Angular,
-        Layout::HCross,
-        Layout::VCross,
-    ] {
+    for layout in [Layout::Equirect, Layout::Angular, Layout::HCross, Layout::VCross] {
         let (coarse, _) = furnace_residue(layout, 64);
         let (fine, _) = furnace_residue(layout, 128);
         let ratio = coarse / fine;
-        assert!(
-            (3.5..4.5).contains(&ratio),
-            "{layout:?}: residue {coarse:e} → {fine:e}, ratio {ratio}"
-        );
+        assert!((3.5..4.5).contains(&ratio), "{layout:?}: residue {coarse:e} → {fine:e}, ratio {ratio}");
     }
 }
 
@@ -190,9 +159,7 @@ fn pseudo_random_probe(w: usize, h: usize, seed: u64) -> Probe {
         state ^= state >> 27;
         (state.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 40) as f32 / (1u64 << 24) as f32
     };
-    let pixels = (0..w * h)
-        .map(|_| [next() * 3.0, next(), next() * next() * 100.0])
-        .collect();
+    let pixels = (0..w * h).map(|_| [next() * 3.0, next(), next() * next() * 100.0]).collect();
     Probe::from_pixels("random", Layout::Equirect, w, h, pixels).expect("valid")
 }
 
@@ -203,10 +170,7 @@ fn separable_and_generic_paths_agree() {
         for order in [0, 1, 2, 5, 16, 32] {
             let a = project::project_generic(&p, order);
             let b = project::project_separable(&p, order);
-            let scale = a
-                .iter()
-                .flat_map(|c| c.iter())
-                .fold(0.0f64, |m, v| m.max(v.abs()));
+            let scale = a.iter().flat_map(|c| c.iter()).fold(0.0f64, |m, v| m.max(v.abs()));
             for (k, (x, y)) in a.iter().zip(&b).enumerate() {
                 for ch in 0..3 {
                     assert!(
@@ -224,11 +188,7 @@ fn separable_and_generic_paths_agree() {
 /// A smooth, not band-limited environment: a soft lobe plus a gradient.
 fn smooth(d: [f64; 3]) -> [f32; 3] {
     let lobe = (4.0 * (0.3 * d[0] + 0.5 * d[1] + 0.812 * d[2] - 1.0)).exp();
-    [
-        (2.0 * lobe + 0.2) as f32,
-        (lobe + 0.1 * (1.0 + d[0])) as f32,
-        (0.5 + 0.4 * d[2]) as f32,
-    ]
+    [(2.0 * lobe + 0.2) as f32, (lobe + 0.1 * (1.0 + d[0])) as f32, (0.5 + 0.4 * d[2]) as f32]
 }
 
 #[test]
@@ -238,29 +198,13 @@ fn brute_force_matches_sh_at_high_order_on_a_smooth_map() {
     let c = project::project(&p, 12);
     let (_, m) = reference::sh_error(&c, 12, &Window::None, &exact);
     for ch in 0..4 {
-        assert!(
-            m.nrms[ch] < BRUTE_VS_SH_TOLERANCE,
-            "channel {ch}: nrms {:e}",
-            m.nrms[ch]
-        );
-        assert!(
-            m.max_rel[ch] < 5.0 * BRUTE_VS_SH_TOLERANCE,
-            "channel {ch}: max rel {:e}",
-            m.max_rel[ch]
-        );
+        assert!(m.nrms[ch] < BRUTE_VS_SH_TOLERANCE, "channel {ch}: nrms {:e}", m.nrms[ch]);
+        assert!(m.max_rel[ch] < 5.0 * BRUTE_VS_SH_TOLERANCE, "channel {ch}: max rel {:e}", m.max_rel[ch]);
     }
     // Error falls with order (the lecture's ladder: 0 → 1 → 2).
-    let nrms: Vec<f64> = (0..=4)
-        .map(|o| {
-            reference::sh_error(&project::project(&p, o), o, &Window::None, &exact)
-                .1
-                .nrms[3]
-        })
-        .collect();
-    assert!(
-        nrms[0] > nrms[1] && nrms[1] > nrms[2] && nrms[2] > nrms[4],
-        "{nrms:?}"
-    );
+    let nrms: Vec<f64> =
+        (0..=4).map(|o| reference::sh_error(&project::project(&p, o), o, &Window::None, &exact).1.nrms[3]).collect();
+    assert!(nrms[0] > nrms[1] && nrms[1] > nrms[2] && nrms[2] > nrms[4], "{nrms:?}");
 }
 
 #[test]
@@ -282,11 +226,7 @@ fn sun_on_black(w: usize, h: usize) -> Probe {
     let sun = sh::direction(0.6, 2.0);
     probe_from_fn(w, h, |d| {
         let c = d[0] * sun[0] + d[1] * sun[1] + d[2] * sun[2];
-        if c > (0.6f64.to_radians()).cos() {
-            [1e5; 3]
-        } else {
-            [0.0; 3]
-        }
+        if c > (0.6f64.to_radians()).cos() { [1e5; 3] } else { [0.0; 3] }
     })
 }
 
@@ -296,19 +236,12 @@ fn a_sun_rings_negative_at_order_2_and_the_auto_window_fixes_it() {
     let c = project::project(&p, 8);
     let peak = sh::min_irradiance(&c, 2, &Window::None);
     let e0 = sh::clamped_cosine(0) * c[0][0] / (4.0 * PI).sqrt(); // mean irradiance
-    assert!(
-        peak[0] < -0.03 * e0,
-        "order-2 ringing of a sun: min E = {} (mean {e0})",
-        peak[0]
-    );
+    assert!(peak[0] < -0.03 * e0, "order-2 ringing of a sun: min E = {} (mean {e0})", peak[0]);
     for order in [2, 3, 4, 8] {
         let w = sh::auto_window(&c, order);
         assert!(matches!(w, Window::Sinc4(_)), "order {order}: {w:?}");
         let min = sh::min_irradiance(&c, order, &w);
-        assert!(
-            min.iter().all(|&v| v >= -1e-9 * c[0][0]),
-            "order {order} {w:?}: min {min:?}"
-        );
+        assert!(min.iter().all(|&v| v >= -1e-9 * c[0][0]), "order {order} {w:?}: min {min:?}");
     }
     // A probe that does not ring keeps the plain series.
     let smooth_c = project::project(&probe_from_fn(128, 64, smooth), 4);
@@ -317,16 +250,8 @@ fn a_sun_rings_negative_at_order_2_and_the_auto_window_fixes_it() {
 
 #[test]
 fn error_metrics_measure_what_they_say() {
-    let exact = IrradianceMap {
-        width: 4,
-        height: 2,
-        values: vec![[1.0, 2.0, 4.0]; 8],
-    };
-    let approx = IrradianceMap {
-        width: 4,
-        height: 2,
-        values: vec![[1.1, 1.8, 4.0]; 8],
-    };
+    let exact = IrradianceMap { width: 4, height: 2, values: vec![[1.0, 2.0, 4.0]; 8] };
+    let approx = IrradianceMap { width: 4, height: 2, values: vec![[1.1, 1.8, 4.0]; 8] };
     let m = reference::error_metrics(&approx, &exact);
     assert!((m.nrms[0] - 0.1).abs() < 1e-12 && (m.nrms[1] - 0.1).abs() < 1e-12 && m.nrms[2] == 0.0);
     assert!((m.max_rel[0] - 0.1).abs() < 1e-12);
@@ -345,12 +270,7 @@ fn f32_accumulation_over_8192x4096_stays_within_1e6_of_f64() {
     for (k, (a, b)) in f64_sum.iter().zip(&f32_sum).enumerate() {
         for ch in 0..3 {
             let err = (a[ch] - b[ch]).abs() / scale;
-            assert!(
-                err < F32_VS_F64_TOLERANCE,
-                "k={k} ch={ch}: f64 {} f32 {} ({err:e})",
-                a[ch],
-                b[ch]
-            );
+            assert!(err < F32_VS_F64_TOLERANCE, "k={k} ch={ch}: f64 {} f32 {} ({err:e})", a[ch], b[ch]);
         }
     }
 }

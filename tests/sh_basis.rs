@@ -23,11 +23,7 @@ fn reference() -> serde_json::Value {
 
 fn dir_of(v: &serde_json::Value) -> [f64; 3] {
     let a = v.as_array().expect("direction array");
-    [
-        a[0].as_f64().unwrap_or(f64::NAN),
-        a[1].as_f64().unwrap_or(f64::NAN),
-        a[2].as_f64().unwrap_or(f64::NAN),
-    ]
+    [a[0].as_f64().unwrap_or(f64::NAN), a[1].as_f64().unwrap_or(f64::NAN), a[2].as_f64().unwrap_or(f64::NAN)]
 }
 
 #[test]
@@ -71,10 +67,7 @@ fn f32_basis_matches_reference_up_to_l16() {
                 continue;
             }
             let got = y[index(l, m)] as f64;
-            assert!(
-                (got - want).abs() <= F32_BASIS_TOLERANCE,
-                "f32 Y_{l},{m}: {got} vs {want}"
-            );
+            assert!((got - want).abs() <= F32_BASIS_TOLERANCE, "f32 Y_{l},{m}: {got} vs {want}");
         }
     }
 }
@@ -105,12 +98,7 @@ fn convention_matches_the_papers_table() {
 fn basis_is_finite_and_bounded_at_the_poles_for_high_orders() {
     let order = 256;
     let basis = ShBasis::<f64>::new(order);
-    for d in [
-        [0.0, 0.0, 1.0],
-        [0.0, 0.0, -1.0],
-        sh::direction(1e-12, 0.3),
-        sh::direction(PI - 1e-300, 5.0),
-    ] {
+    for d in [[0.0, 0.0, 1.0], [0.0, 0.0, -1.0], sh::direction(1e-12, 0.3), sh::direction(PI - 1e-300, 5.0)] {
         let y = basis.eval_vec(d);
         for l in 0..=order {
             // |Y_lm| ≤ sqrt((2l+1)/4π) for every m (addition theorem).
@@ -124,10 +112,7 @@ fn basis_is_finite_and_bounded_at_the_poles_for_high_orders() {
         if d[2].abs() == 1.0 {
             for l in 0..=order {
                 let want = d[2].powi(l as i32) * ((2 * l + 1) as f64 / (4.0 * PI)).sqrt();
-                assert!(
-                    (y[index(l, 0)] - want).abs() < 1e-9 * want.abs().max(1.0),
-                    "Y_{l},0 at pole"
-                );
+                assert!((y[index(l, 0)] - want).abs() < 1e-9 * want.abs().max(1.0), "Y_{l},0 at pole");
             }
         }
     }
@@ -137,16 +122,10 @@ fn basis_is_finite_and_bounded_at_the_poles_for_high_orders() {
 fn addition_theorem_holds_at_order_100() {
     // Σ_m Y_lm(d)² = (2l+1)/4π for every l and d: a check of every m at once.
     let basis = ShBasis::<f64>::new(100);
-    for d in [
-        sh::direction(0.123, 4.5),
-        sh::direction(2.9, -1.0),
-        sh::direction(1e-8, 0.0),
-    ] {
+    for d in [sh::direction(0.123, 4.5), sh::direction(2.9, -1.0), sh::direction(1e-8, 0.0)] {
         let y = basis.eval_vec(d);
         for l in 0..=100usize {
-            let s: f64 = (-(l as i32)..=(l as i32))
-                .map(|m| y[index(l, m)].powi(2))
-                .sum();
+            let s: f64 = (-(l as i32)..=(l as i32)).map(|m| y[index(l, m)].powi(2)).sum();
             let want = (2 * l + 1) as f64 / (4.0 * PI);
             assert!((s - want).abs() < 1e-11 * want, "band {l}: {s} vs {want}");
         }
@@ -207,36 +186,17 @@ fn clamped_cosine_matches_quadrature_up_to_l32() {
     // so 40 Gauss points are exact.
     let nodes = gauss_legendre(40, 0.0, 1.0);
     for l in 0..=32 {
-        let q: f64 = 2.0
-            * PI
-            * nodes
-                .iter()
-                .map(|&(t, w)| w * legendre(l, t) * t)
-                .sum::<f64>();
+        let q: f64 = 2.0 * PI * nodes.iter().map(|&(t, w)| w * legendre(l, t) * t).sum::<f64>();
         let a = clamped_cosine(l);
-        assert!(
-            (a - q).abs() < CLOSED_FORM_TOLERANCE,
-            "Â_{l} = {a}, quadrature {q}"
-        );
+        assert!((a - q).abs() < CLOSED_FORM_TOLERANCE, "Â_{l} = {a}, quadrature {q}");
     }
 }
 
 #[test]
 fn clamped_cosine_known_values_and_no_overflow() {
-    let known = [
-        (0, PI),
-        (1, 2.0 * PI / 3.0),
-        (2, PI / 4.0),
-        (3, 0.0),
-        (4, -PI / 24.0),
-        (5, 0.0),
-        (6, PI / 64.0),
-    ];
+    let known = [(0, PI), (1, 2.0 * PI / 3.0), (2, PI / 4.0), (3, 0.0), (4, -PI / 24.0), (5, 0.0), (6, PI / 64.0)];
     for (l, want) in known {
-        assert!(
-            (clamped_cosine(l) - want).abs() < CLOSED_FORM_TOLERANCE,
-            "Â_{l}"
-        );
+        assert!((clamped_cosine(l) - want).abs() < CLOSED_FORM_TOLERANCE, "Â_{l}");
     }
     // Even bands decay like l^(-5/2) and alternate in sign; nothing overflows.
     let mut previous = f64::INFINITY;
@@ -254,26 +214,15 @@ fn polynomial_constants_are_the_papers() {
     let c = sh::polynomial_constants();
     let paper = [0.429043, 0.511664, 0.743125, 0.886227, 0.247708];
     for (i, (got, want)) in c.iter().zip(paper).enumerate() {
-        assert!(
-            (got - want).abs() < PAPER_DIGITS_TOLERANCE,
-            "c{} = {got}",
-            i + 1
-        );
+        assert!((got - want).abs() < PAPER_DIGITS_TOLERANCE, "c{} = {got}", i + 1);
     }
 }
 
 #[test]
 fn polynomial_and_matrix_equal_the_order_2_sh_irradiance() {
     // Random-ish radiance coefficients; E from the series, the polynomial and nᵀMn.
-    let radiance: Vec<[f64; 3]> = (0..9)
-        .map(|k| {
-            [
-                0.3 + 0.1 * k as f64,
-                (k as f64 * 0.7).sin(),
-                -0.2 * k as f64,
-            ]
-        })
-        .collect();
+    let radiance: Vec<[f64; 3]> =
+        (0..9).map(|k| [0.3 + 0.1 * k as f64, (k as f64 * 0.7).sin(), -0.2 * k as f64]).collect();
     let e = sh::irradiance_coefficients(&radiance, 2, &Window::None);
     let m = sh::irradiance_matrices(&radiance).expect("9 coefficients");
     for i in 0..50 {
@@ -284,15 +233,8 @@ fn polynomial_and_matrix_equal_the_order_2_sh_irradiance() {
             let poly = sh::irradiance_polynomial(&channel, d);
             let mat = sh::apply_matrix(&m[ch], d);
             // The paper's constants are exact here (derived, not typed in).
-            assert!(
-                (series[ch] - poly).abs() < CLOSED_FORM_TOLERANCE,
-                "series {} vs polynomial {poly}",
-                series[ch]
-            );
-            assert!(
-                (poly - mat).abs() < CLOSED_FORM_TOLERANCE,
-                "polynomial {poly} vs matrix {mat}"
-            );
+            assert!((series[ch] - poly).abs() < CLOSED_FORM_TOLERANCE, "series {} vs polynomial {poly}", series[ch]);
+            assert!((poly - mat).abs() < CLOSED_FORM_TOLERANCE, "polynomial {poly} vs matrix {mat}");
         }
         // M is symmetric.
         for mat in &m {

@@ -51,13 +51,8 @@ pub enum Layout {
 }
 
 impl Layout {
-    pub const ALL: [Layout; 5] = [
-        Layout::Equirect,
-        Layout::Angular,
-        Layout::MirrorBall,
-        Layout::HCross,
-        Layout::VCross,
-    ];
+    pub const ALL: [Layout; 5] =
+        [Layout::Equirect, Layout::Angular, Layout::MirrorBall, Layout::HCross, Layout::VCross];
 
     pub fn name(self) -> &'static str {
         match self {
@@ -101,12 +96,7 @@ impl Layout {
             Layout::HCross => "4:3 with width a multiple of 4",
             Layout::VCross => "3:4 with width a multiple of 3",
         };
-        Err(format!(
-            "{}×{} does not fit layout {}: it needs {want}",
-            width,
-            height,
-            self.name()
-        ))
+        Err(format!("{}×{} does not fit layout {}: it needs {want}", width, height, self.name()))
     }
 
     /// Size of an image of this layout with resolution parameter `n`:
@@ -142,68 +132,27 @@ struct Face {
     up: [f64; 3],
 }
 
-const NEG_Z: Face = Face {
-    forward: [0.0, 0.0, -1.0],
-    right: [1.0, 0.0, 0.0],
-    up: [0.0, 1.0, 0.0],
-};
-const POS_X: Face = Face {
-    forward: [1.0, 0.0, 0.0],
-    right: [0.0, 0.0, 1.0],
-    up: [0.0, 1.0, 0.0],
-};
-const POS_Z: Face = Face {
-    forward: [0.0, 0.0, 1.0],
-    right: [-1.0, 0.0, 0.0],
-    up: [0.0, 1.0, 0.0],
-};
-const NEG_X: Face = Face {
-    forward: [-1.0, 0.0, 0.0],
-    right: [0.0, 0.0, -1.0],
-    up: [0.0, 1.0, 0.0],
-};
-const POS_Y: Face = Face {
-    forward: [0.0, 1.0, 0.0],
-    right: [1.0, 0.0, 0.0],
-    up: [0.0, 0.0, 1.0],
-};
-const NEG_Y: Face = Face {
-    forward: [0.0, -1.0, 0.0],
-    right: [1.0, 0.0, 0.0],
-    up: [0.0, 0.0, -1.0],
-};
+const NEG_Z: Face = Face { forward: [0.0, 0.0, -1.0], right: [1.0, 0.0, 0.0], up: [0.0, 1.0, 0.0] };
+const POS_X: Face = Face { forward: [1.0, 0.0, 0.0], right: [0.0, 0.0, 1.0], up: [0.0, 1.0, 0.0] };
+const POS_Z: Face = Face { forward: [0.0, 0.0, 1.0], right: [-1.0, 0.0, 0.0], up: [0.0, 1.0, 0.0] };
+const NEG_X: Face = Face { forward: [-1.0, 0.0, 0.0], right: [0.0, 0.0, -1.0], up: [0.0, 1.0, 0.0] };
+const POS_Y: Face = Face { forward: [0.0, 1.0, 0.0], right: [1.0, 0.0, 0.0], up: [0.0, 0.0, 1.0] };
+const NEG_Y: Face = Face { forward: [0.0, -1.0, 0.0], right: [1.0, 0.0, 0.0], up: [0.0, 0.0, -1.0] };
 /// +Z at the bottom of a vertical cross, turned 180° so it continues −Y.
-const POS_Z_TURNED: Face = Face {
-    forward: [0.0, 0.0, 1.0],
-    right: [1.0, 0.0, 0.0],
-    up: [0.0, -1.0, 0.0],
-};
+const POS_Z_TURNED: Face = Face { forward: [0.0, 0.0, 1.0], right: [1.0, 0.0, 0.0], up: [0.0, -1.0, 0.0] };
 
 /// (cell row, cell column, face) of each face of a cross.
-const HCROSS: [(usize, usize, Face); 6] = [
-    (0, 1, POS_Y),
-    (1, 0, NEG_X),
-    (1, 1, NEG_Z),
-    (1, 2, POS_X),
-    (1, 3, POS_Z),
-    (2, 1, NEG_Y),
-];
-const VCROSS: [(usize, usize, Face); 6] = [
-    (0, 1, POS_Y),
-    (1, 0, NEG_X),
-    (1, 1, NEG_Z),
-    (1, 2, POS_X),
-    (2, 1, NEG_Y),
-    (3, 1, POS_Z_TURNED),
-];
+const HCROSS: [(usize, usize, Face); 6] =
+    [(0, 1, POS_Y), (1, 0, NEG_X), (1, 1, NEG_Z), (1, 2, POS_X), (1, 3, POS_Z), (2, 1, NEG_Y)];
+const VCROSS: [(usize, usize, Face); 6] =
+    [(0, 1, POS_Y), (1, 0, NEG_X), (1, 1, NEG_Z), (1, 2, POS_X), (2, 1, NEG_Y), (3, 1, POS_Z_TURNED)];
 
 /// Six face files are given in this order (OpenGL names), each image
 /// oriented as that face appears in the horizontal cross.
 pub const FACE_NAMES: [&str; 6] = ["px", "nx", "py", "ny", "pz", "nz"];
 
 /// Cell (row, column) in the horizontal cross of each of [`FACE_NAMES`].
-pub const FACE_CELLS_IN_HCROSS: [(usize, usize); 6] =
-    [(1, 2), (1, 0), (0, 1), (2, 1), (1, 3), (1, 1)];
+pub const FACE_CELLS_IN_HCROSS: [(usize, usize); 6] = [(1, 2), (1, 0), (0, 1), (2, 1), (1, 3), (1, 1)];
 
 fn faces(layout: Layout) -> &'static [(usize, usize, Face); 6] {
     match layout {
@@ -242,11 +191,7 @@ pub struct PixelPosition {
 
 impl Geometry {
     pub fn new(layout: Layout, width: usize, height: usize) -> Self {
-        Geometry {
-            layout,
-            width,
-            height,
-        }
+        Geometry { layout, width, height }
     }
 
     fn face_size(&self) -> usize {
@@ -260,10 +205,7 @@ impl Geometry {
     /// Normalised disc coordinates of texel corners: a in [−1, 1] left to
     /// right, b in [−1, 1] bottom to top.
     fn disc_coords(&self, x: f64, y: f64) -> (f64, f64) {
-        (
-            2.0 * x / self.width as f64 - 1.0,
-            1.0 - 2.0 * y / self.height as f64,
-        )
+        (2.0 * x / self.width as f64 - 1.0, 1.0 - 2.0 * y / self.height as f64)
     }
 
     /// The cube face and face coordinates of texel (row, col), if on a face.
@@ -273,10 +215,7 @@ impl Geometry {
             return None;
         }
         let (cr, cc) = (row / n, col / n);
-        faces(self.layout)
-            .iter()
-            .find(|(r, c, _)| *r == cr && *c == cc)
-            .map(|(_, _, f)| (*f, row % n, col % n, n))
+        faces(self.layout).iter().find(|(r, c, _)| *r == cr && *c == cc).map(|(_, _, f)| (*f, row % n, col % n, n))
     }
 
     /// Direction (probe frame, unit) of the centre of texel (row, col), or
@@ -322,8 +261,7 @@ impl Geometry {
                 let t0 = PI * row as f64 / h;
                 let t1 = PI * (row + 1) as f64 / h;
                 // cos t0 − cos t1 = 2 sin((t0+t1)/2) sin((t1−t0)/2): no cancellation near the poles.
-                2.0 * (0.5 * (t0 + t1)).sin() * (0.5 * (t1 - t0)).sin() * 2.0 * PI
-                    / self.width as f64
+                2.0 * (0.5 * (t0 + t1)).sin() * (0.5 * (t1 - t0)).sin() * 2.0 * PI / self.width as f64
             }
             Layout::Angular | Layout::MirrorBall => {
                 let (a0, b1) = self.disc_coords(col as f64, row as f64);
@@ -353,12 +291,7 @@ impl Geometry {
                 if phi < 0.0 {
                     phi += 2.0 * PI;
                 }
-                PixelPosition {
-                    x: phi / (2.0 * PI) * w as f64,
-                    y: theta / PI * h as f64,
-                    bounds: whole,
-                    wrap_x: true,
-                }
+                PixelPosition { x: phi / (2.0 * PI) * w as f64, y: theta / PI * h as f64, bounds: whole, wrap_x: true }
             }
             Layout::Angular | Layout::MirrorBall => {
                 let (a, b) = disc_coords_of(self.layout, probe_to_world(d));
@@ -423,21 +356,13 @@ fn disc_coords_of(layout: Layout, d: [f64; 3]) -> (f64, f64) {
     match layout {
         Layout::Angular => {
             let r = (-d[2]).clamp(-1.0, 1.0).acos() / PI;
-            if planar < 1e-300 {
-                (r, 0.0)
-            } else {
-                (r * d[0] / planar, r * d[1] / planar)
-            }
+            if planar < 1e-300 { (r, 0.0) } else { (r * d[0] / planar, r * d[1] / planar) }
         }
         _ => {
             // N ∝ d − v with v = (0,0,−1); (a, b) = (N_x, N_y).
             let n = [d[0], d[1], d[2] + 1.0];
             let len = dot(n, n).sqrt();
-            if len < 1e-300 {
-                (1.0, 0.0)
-            } else {
-                (n[0] / len, n[1] / len)
-            }
+            if len < 1e-300 { (1.0, 0.0) } else { (n[0] / len, n[1] / len) }
         }
     }
 }
@@ -544,7 +469,5 @@ fn disc_solid_angle(layout: Layout, a0: f64, a1: f64, b0: f64, b1: f64) -> f64 {
     }
     // Counter-clockwise in (a, b).
     let corners = [(a0, b0), (a1, b0), (a1, b1), (a0, b1)];
-    (0..4)
-        .map(|i| edge_integral(layout, corners[i], corners[(i + 1) % 4]))
-        .sum()
+    (0..4).map(|i| edge_integral(layout, corners[i], corners[(i + 1) % 4])).sum()
 }

@@ -21,10 +21,7 @@
 
 mod layout;
 
-pub use layout::{
-    FACE_CELLS_IN_HCROSS, FACE_NAMES, Geometry, Layout, PixelPosition, probe_to_world,
-    world_to_probe,
-};
+pub use layout::{FACE_CELLS_IN_HCROSS, FACE_NAMES, Geometry, Layout, PixelPosition, probe_to_world, world_to_probe};
 
 use std::fmt;
 use std::io::Cursor;
@@ -85,21 +82,13 @@ impl LoadReport {
     pub fn warnings(&self, file: &str) -> Vec<String> {
         let mut out = Vec::new();
         if self.non_finite > 0 {
-            out.push(format!(
-                "{file}: {} pixel(s) had NaN or infinite values; set to 0",
-                self.non_finite
-            ));
+            out.push(format!("{file}: {} pixel(s) had NaN or infinite values; set to 0", self.non_finite));
         }
         if self.negative > 0 {
-            out.push(format!(
-                "{file}: {} pixel(s) had negative values; clamped to 0",
-                self.negative
-            ));
+            out.push(format!("{file}: {} pixel(s) had negative values; clamped to 0", self.negative));
         }
         if let Some((w, h)) = self.downsampled_from {
-            out.push(format!(
-                "{file}: downsampled from {w}×{h} by area averaging"
-            ));
+            out.push(format!("{file}: downsampled from {w}×{h} by area averaging"));
         }
         out
     }
@@ -131,31 +120,18 @@ impl Probe {
         height: usize,
         pixels: Vec<[f32; 3]>,
     ) -> Result<Probe, ProbeError> {
-        let image = Image {
-            width,
-            height,
-            pixels,
-        };
+        let image = Image { width, height, pixels };
         Probe::from_image(name, image, LayoutChoice::Forced(layout))
     }
 
     /// Builds a probe from an image, choosing or checking the layout and
     /// replacing bad pixels.
-    pub fn from_image(
-        name: &str,
-        mut image: Image,
-        choice: LayoutChoice,
-    ) -> Result<Probe, ProbeError> {
+    pub fn from_image(name: &str, mut image: Image, choice: LayoutChoice) -> Result<Probe, ProbeError> {
         check_dimensions(name, image.width, image.height)?;
         if image.pixels.len() != image.width * image.height {
             return Err(ProbeError::Size {
                 file: name.into(),
-                reason: format!(
-                    "{} pixels given for {}×{}",
-                    image.pixels.len(),
-                    image.width,
-                    image.height
-                ),
+                reason: format!("{} pixels given for {}×{}", image.pixels.len(), image.width, image.height),
             });
         }
         let layout = match choice {
@@ -203,10 +179,7 @@ impl Probe {
     /// Assembles six square faces (order px, nx, py, ny, pz, nz) into a
     /// horizontal cross.
     pub fn from_faces(name: &str, faces: Vec<Image>) -> Result<Probe, ProbeError> {
-        let bad = |reason: String| ProbeError::Layout {
-            file: name.into(),
-            reason,
-        };
+        let bad = |reason: String| ProbeError::Layout { file: name.into(), reason };
         if faces.len() != 6 {
             return Err(bad(format!("six faces are needed, {} given", faces.len())));
         }
@@ -227,15 +200,7 @@ impl Probe {
                 pixels[dst..dst + n].copy_from_slice(&face.pixels[r * n..(r + 1) * n]);
             }
         }
-        Probe::from_image(
-            name,
-            Image {
-                width: w,
-                height: h,
-                pixels,
-            },
-            LayoutChoice::Forced(Layout::HCross),
-        )
+        Probe::from_image(name, Image { width: w, height: h, pixels }, LayoutChoice::Forced(Layout::HCross))
     }
 
     pub fn layout(&self) -> Layout {
@@ -274,12 +239,7 @@ impl Probe {
         let row = |r: i64| r.clamp(y0b as i64, y1b as i64 - 1) as usize;
         let (c0, c1) = (col(ix as i64), col(ix as i64 + 1));
         let (r0, r1) = (row(iy as i64), row(iy as i64 + 1));
-        let (a, b, c, d) = (
-            self.texel(r0, c0),
-            self.texel(r0, c1),
-            self.texel(r1, c0),
-            self.texel(r1, c1),
-        );
+        let (a, b, c, d) = (self.texel(r0, c0), self.texel(r0, c1), self.texel(r1, c0), self.texel(r1, c1));
         let mut out = [0.0; 3];
         for ch in 0..3 {
             let top = a[ch] + (b[ch] - a[ch]) * tx;
@@ -322,22 +282,14 @@ impl Probe {
                 }
             }
         }
-        Probe {
-            name: format!("{} as {}", self.name, layout.name()),
-            geometry,
-            pixels,
-            report: self.report.clone(),
-        }
+        Probe { name: format!("{} as {}", self.name, layout.name()), geometry, pixels, report: self.report.clone() }
     }
 
     /// Area-averaging downsample by an integer factor (each output texel is
     /// the solid-angle-weighted mean of a factor×factor block), so ∫L dω is
     /// preserved. The size must divide; crosses keep whole faces.
     pub fn downsample(&self, factor: usize) -> Probe {
-        if factor <= 1
-            || !self.width().is_multiple_of(factor)
-            || !self.height().is_multiple_of(factor)
-        {
+        if factor <= 1 || !self.width().is_multiple_of(factor) || !self.height().is_multiple_of(factor) {
             return self.clone();
         }
         let (w, h) = (self.width() / factor, self.height() / factor);
@@ -362,15 +314,8 @@ impl Probe {
             }
         }
         let mut report = self.report.clone();
-        report
-            .downsampled_from
-            .get_or_insert((self.width(), self.height()));
-        Probe {
-            name: self.name.clone(),
-            geometry: Geometry::new(self.layout(), w, h),
-            pixels,
-            report,
-        }
+        report.downsampled_from.get_or_insert((self.width(), self.height()));
+        Probe { name: self.name.clone(), geometry: Geometry::new(self.layout(), w, h), pixels, report }
     }
 
     /// The smallest power-of-two factor that brings the probe to at most
@@ -389,10 +334,7 @@ impl Probe {
 
 fn check_dimensions(name: &str, width: usize, height: usize) -> Result<(), ProbeError> {
     if width == 0 || height == 0 {
-        return Err(ProbeError::Size {
-            file: name.into(),
-            reason: format!("{width}×{height} has no pixels"),
-        });
+        return Err(ProbeError::Size { file: name.into(), reason: format!("{width}×{height} has no pixels") });
     }
     let texels = width.saturating_mul(height);
     if texels > MAX_TEXELS {
@@ -423,10 +365,7 @@ fn sanitize(pixels: &mut [[f32; 3]]) -> LoadReport {
 
 #[cfg(not(target_arch = "wasm32"))]
 fn read_file(path: &str) -> Result<Vec<u8>, ProbeError> {
-    std::fs::read(path).map_err(|e| ProbeError::Io {
-        file: path.into(),
-        reason: e.to_string(),
-    })
+    std::fs::read(path).map_err(|e| ProbeError::Io { file: path.into(), reason: e.to_string() })
 }
 
 const EXR_MAGIC: [u8; 4] = [0x76, 0x2f, 0x31, 0x01];
@@ -436,29 +375,18 @@ pub fn decode_image(name: &str, bytes: &[u8]) -> Result<Image, ProbeError> {
     if bytes.is_empty() {
         return Err(ProbeError::Empty { file: name.into() });
     }
-    if bytes.starts_with(&EXR_MAGIC) {
-        decode_exr(name, bytes)
-    } else {
-        decode_with_image_crate(name, bytes)
-    }
+    if bytes.starts_with(&EXR_MAGIC) { decode_exr(name, bytes) } else { decode_with_image_crate(name, bytes) }
 }
 
 fn decode_err(name: &str, reason: impl fmt::Display) -> ProbeError {
-    ProbeError::Decode {
-        file: name.into(),
-        reason: reason.to_string(),
-    }
+    ProbeError::Decode { file: name.into(), reason: reason.to_string() }
 }
 
 fn decode_exr(name: &str, bytes: &[u8]) -> Result<Image, ProbeError> {
     use exr::prelude::{ReadChannels, ReadLayers};
     // Header first: refuse absurd sizes before allocating pixels.
-    let meta = exr::meta::MetaData::read_from_buffered(Cursor::new(bytes), false)
-        .map_err(|e| decode_err(name, e))?;
-    let header = meta
-        .headers
-        .first()
-        .ok_or_else(|| decode_err(name, "no layers"))?;
+    let meta = exr::meta::MetaData::read_from_buffered(Cursor::new(bytes), false).map_err(|e| decode_err(name, e))?;
+    let header = meta.headers.first().ok_or_else(|| decode_err(name, "no layers"))?;
     check_dimensions(name, header.layer_size.width(), header.layer_size.height())?;
 
     let reader = exr::prelude::read()
@@ -469,9 +397,7 @@ fn decode_exr(name: &str, bytes: &[u8]) -> Result<Image, ProbeError> {
         .all_attributes();
     #[cfg(target_arch = "wasm32")]
     let reader = reader.non_parallel();
-    let image = reader
-        .from_buffered(Cursor::new(bytes))
-        .map_err(|e| decode_err(name, e))?;
+    let image = reader.from_buffered(Cursor::new(bytes)).map_err(|e| decode_err(name, e))?;
     let layer = &image.layer_data;
     let (width, height) = (layer.size.width(), layer.size.height());
     check_dimensions(name, width, height)?;
@@ -493,87 +419,50 @@ fn decode_exr(name: &str, bytes: &[u8]) -> Result<Image, ProbeError> {
         _ if channels.len() == 1 => values(0).into_iter().map(|v| [v; 3]).collect(),
         _ => {
             let names: Vec<String> = channels.iter().map(|c| c.name.to_string()).collect();
-            return Err(decode_err(
-                name,
-                format!("no R,G,B or Y channels (found {})", names.join(", ")),
-            ));
+            return Err(decode_err(name, format!("no R,G,B or Y channels (found {})", names.join(", "))));
         }
     };
     if pixels.len() != width * height {
-        return Err(decode_err(
-            name,
-            "channel data does not match the image size",
-        ));
+        return Err(decode_err(name, "channel data does not match the image size"));
     }
-    Ok(Image {
-        width,
-        height,
-        pixels,
-    })
+    Ok(Image { width, height, pixels })
 }
 
 fn decode_with_image_crate(name: &str, bytes: &[u8]) -> Result<Image, ProbeError> {
-    let reader = image::ImageReader::new(Cursor::new(bytes))
-        .with_guessed_format()
-        .map_err(|e| decode_err(name, e))?;
+    let reader = image::ImageReader::new(Cursor::new(bytes)).with_guessed_format().map_err(|e| decode_err(name, e))?;
     if reader.format().is_none() {
-        return Err(decode_err(
-            name,
-            "unknown format (expected OpenEXR, Radiance .hdr, PNG or JPEG)",
-        ));
+        return Err(decode_err(name, "unknown format (expected OpenEXR, Radiance .hdr, PNG or JPEG)"));
     }
     let (width, height) = reader.into_dimensions().map_err(|e| decode_err(name, e))?;
     check_dimensions(name, width as usize, height as usize)?;
-    let reader = image::ImageReader::new(Cursor::new(bytes))
-        .with_guessed_format()
-        .map_err(|e| decode_err(name, e))?;
+    let reader = image::ImageReader::new(Cursor::new(bytes)).with_guessed_format().map_err(|e| decode_err(name, e))?;
     let decoded = reader.decode().map_err(|e| decode_err(name, e))?;
     let (width, height) = (decoded.width() as usize, decoded.height() as usize);
     use image::DynamicImage as D;
     let pixels: Vec<[f32; 3]> = match decoded {
         // Float images (Radiance .hdr) are linear already.
-        D::ImageRgb32F(_) | D::ImageRgba32F(_) => {
-            decoded.into_rgb32f().pixels().map(|p| p.0).collect()
-        }
+        D::ImageRgb32F(_) | D::ImageRgba32F(_) => decoded.into_rgb32f().pixels().map(|p| p.0).collect(),
         // 16-bit PNG: sRGB-encoded like 8-bit.
-        D::ImageRgb16(_) | D::ImageRgba16(_) | D::ImageLuma16(_) | D::ImageLumaA16(_) => decoded
-            .into_rgb16()
-            .pixels()
-            .map(|p| p.0.map(|v| srgb_to_linear(v as f32 / 65535.0)))
-            .collect(),
+        D::ImageRgb16(_) | D::ImageRgba16(_) | D::ImageLuma16(_) | D::ImageLumaA16(_) => {
+            decoded.into_rgb16().pixels().map(|p| p.0.map(|v| srgb_to_linear(v as f32 / 65535.0))).collect()
+        }
         _ => {
             let lut: Vec<f32> = (0..256).map(|v| srgb_to_linear(v as f32 / 255.0)).collect();
-            decoded
-                .into_rgb8()
-                .pixels()
-                .map(|p| p.0.map(|v| lut[v as usize]))
-                .collect()
+            decoded.into_rgb8().pixels().map(|p| p.0.map(|v| lut[v as usize])).collect()
         }
     };
-    Ok(Image {
-        width,
-        height,
-        pixels,
-    })
+    Ok(Image { width, height, pixels })
 }
 
 /// The sRGB transfer function, decoded (IEC 61966-2-1).
 pub fn srgb_to_linear(v: f32) -> f32 {
-    if v <= 0.04045 {
-        v / 12.92
-    } else {
-        ((v + 0.055) / 1.055).powf(2.4)
-    }
+    if v <= 0.04045 { v / 12.92 } else { ((v + 0.055) / 1.055).powf(2.4) }
 }
 
 /// The sRGB transfer function, encoded.
 pub fn linear_to_srgb(v: f32) -> f32 {
     let v = v.clamp(0.0, 1.0);
-    if v <= 0.003_130_8 {
-        v * 12.92
-    } else {
-        1.055 * v.powf(1.0 / 2.4) - 0.055
-    }
+    if v <= 0.003_130_8 { v * 12.92 } else { 1.055 * v.powf(1.0 / 2.4) - 0.055 }
 }
 
 /// Writes linear RGB pixels to `.exr` (float), `.hdr` (RGBE) or `.png`
@@ -586,15 +475,8 @@ pub fn write_image(
     pixels: &[[f32; 3]],
     png_scale: f32,
 ) -> Result<(), ProbeError> {
-    let werr = |e: &dyn fmt::Display| ProbeError::Write {
-        file: path.into(),
-        reason: e.to_string(),
-    };
-    let ext = std::path::Path::new(path)
-        .extension()
-        .and_then(|e| e.to_str())
-        .unwrap_or("")
-        .to_ascii_lowercase();
+    let werr = |e: &dyn fmt::Display| ProbeError::Write { file: path.into(), reason: e.to_string() };
+    let ext = std::path::Path::new(path).extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
     match ext.as_str() {
         "exr" => exr::prelude::write_rgb_file(path, width, height, |x, y| {
             let p = pixels[y * width + x];
@@ -609,21 +491,11 @@ pub fn write_image(
                 .map_err(|e| werr(&e))
         }
         "png" => {
-            let bytes: Vec<u8> = pixels
-                .iter()
-                .flat_map(|p| p.map(|v| (linear_to_srgb(v * png_scale) * 255.0 + 0.5) as u8))
-                .collect();
-            image::save_buffer(
-                path,
-                &bytes,
-                width as u32,
-                height as u32,
-                image::ExtendedColorType::Rgb8,
-            )
-            .map_err(|e| werr(&e))
+            let bytes: Vec<u8> =
+                pixels.iter().flat_map(|p| p.map(|v| (linear_to_srgb(v * png_scale) * 255.0 + 0.5) as u8)).collect();
+            image::save_buffer(path, &bytes, width as u32, height as u32, image::ExtendedColorType::Rgb8)
+                .map_err(|e| werr(&e))
         }
-        _ => Err(werr(&format!(
-            "unknown extension '.{ext}' (use .exr, .hdr or .png)"
-        ))),
+        _ => Err(werr(&format!("unknown extension '.{ext}' (use .exr, .hdr or .png)"))),
     }
 }
