@@ -8,8 +8,12 @@
 //! the brute-force ground truth and error metrics. Everything here builds
 //! for wasm32 too: IO sits at the edges and threads behind `cfg`.
 
+pub mod assets;
+pub mod lab;
 pub mod parallel;
 pub mod probe;
 pub mod project;
 pub mod reference;
+pub mod render;
+pub mod scene;
 pub mod sh;

@@ -1,0 +1,174 @@
+// The lit mesh and the background. Composed per Effects key by
+// src/render/shader.rs: only the blocks of the effects that are on remain,
+// and only the bindings those blocks read are declared and bound.
+
+struct VertexIn {
+    @location(0) position: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+    @location(2) tangent: vec3<f32>,
+    @location(3) uv: vec2<f32>,
+};
+
+struct VertexOut {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) world: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+    @location(2) tangent: vec3<f32>,
+    @location(3) uv: vec2<f32>,
+};
+
+#ifdef EFFECT_REFLECTION || EFFECT_BACKGROUND
+@group(0) @binding(2) var environment: texture_2d<f32>;
+
+// Radiance of the probe seen along a world direction.
+fn environment_radiance(world_dir: vec3<f32>) -> vec3<f32> {
+    return equirect_bilinear(environment, to_probe(normalize(world_dir)));
+}
+#endif
+
+#ifdef EFFECT_EXACT || EFFECT_ERROR
+@group(0) @binding(3) var exact_irradiance_map: texture_2d<f32>;
+
+// The brute-force irradiance map (equirect grid of normals, probe frame).
+fn exact_irradiance(d: vec3<f32>) -> vec3<f32> {
+    return equirect_bilinear(exact_irradiance_map, d);
+}
+#endif
+
+#ifdef EFFECT_ERROR
+// Relative error → colour: black (0) through blue, green, yellow to red at
+// params.w; negative SH irradiance (ringing) in magenta.
+fn error_colour(approx: vec3<f32>, truth: vec3<f32>) -> vec3<f32> {
+    if (min(approx.r, min(approx.g, approx.b)) < 0.0) {
+        return vec3<f32>(1.0, 0.0, 1.0);
+    }
+    let a = (approx.r + approx.g + approx.b) / 3.0;
+    let e = (truth.r + truth.g + truth.b) / 3.0;
+    let t = clamp(abs(a - e) / max(e, 1e-6) / max(globals.params.w, 1e-6), 0.0, 1.0);
+    let stops = array<vec3<f32>, 5>(
+        vec3<f32>(0.0, 0.0, 0.0), vec3<f32>(0.1, 0.2, 0.9), vec3<f32>(0.1, 0.8, 0.3),
+        vec3<f32>(0.95, 0.9, 0.1), vec3<f32>(0.9, 0.1, 0.05));
+    let f = t * 4.0;
+    let i = min(u32(floor(f)), 3u);
+    return mix(stops[i], stops[i + 1u], f - f32(i));
+}
+#endif
+
+#ifdef EFFECT_BUMP
+// Blinn 1978: the height map h(u, v) = sin(2πku) sin(2πkv) / (2πk) with
+// k = 8 bumps per unit of uv; the normal leans against its gradient.
+fn bumped_normal(n: vec3<f32>, tangent: vec3<f32>, uv: vec2<f32>) -> vec3<f32> {
+    let k = 8.0;
+    let w = 2.0 * PI * k;
+    let dh_du = cos(w * uv.x) * sin(w * uv.y);
+    let dh_dv = sin(w * uv.x) * cos(w * uv.y);
+    let t = normalize(tangent - n * dot(n, tangent));
+    let b = cross(n, t);
+    return normalize(n - globals.params.z * (dh_du * t - dh_dv * b));
+}
+#endif
+
+@vertex
+fn vs_mesh(v: VertexIn) -> VertexOut {
+    var out: VertexOut;
+    out.clip = globals.view_proj * vec4<f32>(v.position, 1.0);
+    out.world = v.position;
+    out.normal = v.normal;
+    out.tangent = v.tangent;
+    out.uv = v.uv;
+    return out;
+}
+
+@fragment
+fn fs_mesh(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
+    var n = normalize(in.normal);
+    if (!front) {
+        n = -n;
+    }
+#ifdef EFFECT_BUMP
+    n = bumped_normal(n, in.tangent, in.uv);
+#endif
+    let view = normalize(globals.eye.xyz - in.world);
+    let ka = globals.material.x;
+    let kd = globals.material.y;
+    let ks = globals.material.z;
+    let m = globals.material.w;
+    let albedo = globals.albedo.rgb;
+    var colour = vec3<f32>(0.0);
+#ifdef EFFECT_AMBIENT
+    colour = colour + globals.ambient.rgb * ka * albedo;
+#endif
+#ifdef EFFECT_DIFFUSE || EFFECT_SPECULAR
+    for (var i = 0u; i < min(globals.counts.x, MAX_LIGHTS); i = i + 1u) {
+        let light = globals.lights[i];
+        if (light.attenuation.w < 0.5) {
+            continue;
+        }
+        var l = light.position.xyz;
+        var f_att = 1.0;
+        if (light.position.w > 0.5) {
+            let to_light = light.position.xyz - in.world;
+            let d = length(to_light);
+            l = to_light / max(d, 1e-6);
+            let a = light.attenuation.xyz;
+            f_att = 1.0 / max(a.x + a.y * d + a.z * d * d, 1e-6);
+        } else {
+            l = normalize(l);
+        }
+        let n_dot_l = max(dot(n, l), 0.0);
+#ifdef EFFECT_DIFFUSE
+        colour = colour + f_att * light.color.rgb * kd * n_dot_l * albedo;
+#endif
+#ifdef EFFECT_SPECULAR
+#ifdef EFFECT_BLINN
+        let cosine = max(dot(n, normalize(l + view)), 0.0);
+#else
+        let cosine = max(dot(reflect(-l, n), view), 0.0);
+#endif
+        // pow(0, m) is 0; exp2(m · log2 x) never overflows for x ≤ 1.
+        let highlight = select(0.0, exp2(m * log2(max(cosine, 1e-30))), cosine > 0.0 && n_dot_l > 0.0);
+        colour = colour + f_att * light.color.rgb * ks * highlight;
+#endif
+    }
+#endif
+    let n_probe = to_probe(n);
+#ifdef EFFECT_SH
+    // Lambertian: radiance out = k_d E / π.
+    colour = colour + kd * albedo * sh_irradiance(n_probe) / PI;
+#endif
+#ifdef EFFECT_EXACT
+    colour = colour + kd * albedo * exact_irradiance(n_probe) / PI;
+#endif
+#ifdef EFFECT_REFLECTION
+    colour = colour + ks * environment_radiance(reflect(-view, n));
+#endif
+#ifdef EFFECT_ERROR
+    return vec4<f32>(error_colour(sh_irradiance(n_probe), exact_irradiance(n_probe)), 1.0);
+#else
+    return vec4<f32>(colour * globals.params.x, 1.0);
+#endif
+}
+
+#ifdef EFFECT_BACKGROUND
+struct BackgroundOut {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) ndc: vec2<f32>,
+};
+
+// One triangle that covers the screen, at the far plane.
+@vertex
+fn vs_background(@builtin(vertex_index) i: u32) -> BackgroundOut {
+    let ndc = vec2<f32>(f32((i << 1u) & 2u) * 2.0 - 1.0, f32(i & 2u) * 2.0 - 1.0);
+    var out: BackgroundOut;
+    out.clip = vec4<f32>(ndc, 1.0, 1.0);
+    out.ndc = ndc;
+    return out;
+}
+
+@fragment
+fn fs_background(in: BackgroundOut) -> @location(0) vec4<f32> {
+    let far = globals.inv_view_proj * vec4<f32>(in.ndc, 1.0, 1.0);
+    let dir = far.xyz / far.w - globals.eye.xyz;
+    return vec4<f32>(environment_radiance(dir) * globals.params.x, 1.0);
+}
+#endif

@@ -1,0 +1,106 @@
+//! The derived state of one loaded probe, computed only as far as the
+//! scene asks: SH radiance coefficients once at the maximum order (the
+//! order slider truncates, so moving it projects nothing), and the
+//! brute-force irradiance map only when the exact or error view is on.
+
+use crate::probe::Probe;
+use crate::reference::{self, IrradianceMap};
+use crate::render::Renderer;
+use crate::scene::{Effects, MAX_ORDER, Scene};
+use crate::sh::Coefficients;
+use crate::{project, sh};
+
+/// Grid of normals of the exact irradiance map the renderer looks up.
+pub const EXACT_GRID: (usize, usize) = (64, 32);
+/// The brute force runs on the probe area-downsampled to at most this many
+/// texels (stated in the UI): 512×256 keeps it near a second on 2 cores.
+pub const EXACT_MAX_TEXELS: usize = 512 * 256;
+
+/// A probe and what has been computed from it.
+#[derive(Debug)]
+pub struct ProbeState {
+    pub probe: Probe,
+    /// L_lm up to [`MAX_ORDER`].
+    pub radiance: Coefficients,
+    pub project_seconds: f64,
+    pub exact: Option<IrradianceMap>,
+    pub exact_seconds: f64,
+    /// Texels the brute force summed over (after downsampling).
+    pub exact_texels: usize,
+}
+
+impl ProbeState {
+    /// Projects once at the maximum order.
+    pub fn new(probe: Probe) -> ProbeState {
+        let timer = Timer::start();
+        let radiance = project::project(&probe, MAX_ORDER);
+        let project_seconds = timer.seconds();
+        ProbeState { probe, radiance, project_seconds, exact: None, exact_seconds: 0.0, exact_texels: 0 }
+    }
+
+    /// The brute-force irradiance map, computed on first need.
+    pub fn ensure_exact(&mut self, progress: &(dyn Fn(f64) + Sync)) -> &IrradianceMap {
+        if self.exact.is_none() {
+            let factor = self.probe.downsample_factor_for(EXACT_MAX_TEXELS);
+            let small = self.probe.downsample(factor);
+            let timer = Timer::start();
+            let map = reference::exact_irradiance(&small, EXACT_GRID.0, EXACT_GRID.1, progress);
+            self.exact_seconds = timer.seconds();
+            self.exact_texels = small.width() * small.height();
+            self.exact = Some(map);
+        }
+        self.exact.as_ref().expect("just computed")
+    }
+
+    /// Error of the SH irradiance at `order` with `window` against the exact
+    /// map, if it has been computed.
+    pub fn error(&self, order: usize, window: &sh::Window) -> Option<reference::ErrorMetrics> {
+        self.exact.as_ref().map(|exact| reference::sh_error(&self.radiance, order, window, exact).1)
+    }
+}
+
+/// Wall-clock timer (web-time's `Instant` is `performance.now()` on wasm,
+/// where `std::time::Instant` panics).
+#[derive(Debug, Clone, Copy)]
+pub struct Timer(web_time::Instant);
+
+impl Timer {
+    pub fn start() -> Timer {
+        Timer(web_time::Instant::now())
+    }
+
+    pub fn seconds(&self) -> f64 {
+        self.0.elapsed().as_secs_f64()
+    }
+}
+
+/// An exposure that maps the probe's mean radiance to about 0.6 of white,
+/// so any probe, dim or blinding, shows detail at first sight.
+pub fn auto_exposure(radiance: &[[f64; 3]]) -> f32 {
+    let mean = radiance.first().map_or(0.0, |c| (c[0] + c[1] + c[2]) / 3.0) / (4.0 * std::f64::consts::PI).sqrt();
+    if mean > 0.0 { (0.6 / mean) as f32 } else { 1.0 }
+}
+
+/// Hands the renderer what `scene.effects` reads from `state`, and nothing
+/// else: the environment only for reflection/background, the exact map
+/// only for the exact/error views (computing it if needed).
+pub fn prepare(renderer: &mut Renderer, scene: &Scene, state: &mut ProbeState, progress: &(dyn Fn(f64) + Sync)) {
+    renderer.set_radiance(&state.radiance);
+    if scene.effects.intersects(Effects::ENVIRONMENT) {
+        renderer.set_environment(&state.probe);
+    }
+    if scene.effects.intersects(Effects::EXACT_MAP) {
+        let map = state.ensure_exact(progress);
+        renderer.set_exact_irradiance(Some(map));
+    }
+}
+
+/// Renders a scene offscreen on a headless device: `shlab render` and tests.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn render_offscreen(scene: &Scene, probe: Probe, width: u32, height: u32) -> Result<Vec<u8>, String> {
+    let (device, queue, _) = crate::render::headless_device()?;
+    let mut renderer = Renderer::new(device, queue);
+    let mut state = ProbeState::new(probe);
+    prepare(&mut renderer, scene, &mut state, &|_| {});
+    renderer.render_to_rgba8(scene, width, height)
+}

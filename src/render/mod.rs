@@ -1,0 +1,694 @@
+//! wgpu only: the device, one pipeline per [`Effects`] key (built lazily,
+//! cached), its bind group layout binding only what the key reads, the
+//! passes, and offscreen render + readback.
+//!
+//! Bindings (group 0), each present only when its effects are on:
+//!
+//! | binding | resource | for |
+//! |---|---|---|
+//! | 0 | `Globals` uniform: camera, material, lights, exposure | always |
+//! | 1 | `ShCoefficients` uniform: E_lm = Â_l w_l L_lm, order | sh, error |
+//! | 2 | environment, equirect rgba32float | reflection, background |
+//! | 3 | exact irradiance map, equirect rgba32float | exact, error |
+//!
+//! Float textures are read with `textureLoad` and filtered in the shader,
+//! so the same code runs where float32 filtering is missing (WebGL2).
+
+pub mod shader;
+
+use crate::probe::{Layout, Probe};
+use crate::reference::IrradianceMap;
+use crate::scene::{Effects, MAX_LIGHTS, MAX_ORDER, Mesh, MeshKind, Scene, Vertex};
+use crate::sh::{self, Coefficients, Window};
+use shader::ShaderStats;
+use std::collections::HashMap;
+
+/// Colour target: 8-bit sRGB, so the hardware encodes linear output.
+pub const TARGET_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+const FLOAT_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Float;
+/// Environment textures are kept at most this wide (area-downsampled).
+pub const MAX_ENVIRONMENT_WIDTH: usize = 2048;
+
+#[repr(C)]
+#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+struct LightUniform {
+    position: [f32; 4],
+    color: [f32; 4],
+    attenuation: [f32; 4],
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+struct GlobalsUniform {
+    view_proj: [[f32; 4]; 4],
+    inv_view_proj: [[f32; 4]; 4],
+    eye: [f32; 4],
+    material: [f32; 4],
+    albedo: [f32; 4],
+    ambient: [f32; 4],
+    params: [f32; 4],
+    counts: [u32; 4],
+    lights: [LightUniform; MAX_LIGHTS],
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+struct ShUniform {
+    values: [[f32; 4]; 289],
+    order: [u32; 4],
+}
+
+/// One Effects key's compiled state.
+#[derive(Debug)]
+pub struct Variant {
+    pub effects: Effects,
+    pub stats: ShaderStats,
+    layout: wgpu::BindGroupLayout,
+    mesh: wgpu::RenderPipeline,
+    background: Option<wgpu::RenderPipeline>,
+}
+
+impl Variant {
+    /// Which bindings this key's layout has, by name (for the UI and tests).
+    pub fn binding_names(&self) -> Vec<&'static str> {
+        binding_entries(self.effects).iter().map(|(_, name)| *name).collect()
+    }
+}
+
+fn binding_entries(effects: Effects) -> Vec<(wgpu::BindGroupLayoutEntry, &'static str)> {
+    let uniform = |binding| wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Uniform,
+            has_dynamic_offset: false,
+            min_binding_size: None,
+        },
+        count: None,
+    };
+    let texture = |binding| wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::FRAGMENT,
+        ty: wgpu::BindingType::Texture {
+            sample_type: wgpu::TextureSampleType::Float { filterable: false },
+            view_dimension: wgpu::TextureViewDimension::D2,
+            multisampled: false,
+        },
+        count: None,
+    };
+    let mut entries = vec![(uniform(0), "globals")];
+    if effects.intersects(Effects::SH_COEFFICIENTS) {
+        entries.push((uniform(1), "sh"));
+    }
+    if effects.intersects(Effects::ENVIRONMENT) {
+        entries.push((texture(2), "environment"));
+    }
+    if effects.intersects(Effects::EXACT_MAP) {
+        entries.push((texture(3), "exact_irradiance_map"));
+    }
+    entries
+}
+
+struct GpuMesh {
+    vertices: wgpu::Buffer,
+    indices: wgpu::Buffer,
+    count: u32,
+}
+
+struct FloatTexture {
+    _texture: wgpu::Texture,
+    view: wgpu::TextureView,
+}
+
+/// The renderer: owns GPU resources and the per-key pipeline cache.
+pub struct Renderer {
+    device: wgpu::Device,
+    queue: wgpu::Queue,
+    globals: wgpu::Buffer,
+    sh_buffer: wgpu::Buffer,
+    /// Radiance coefficients at the maximum order; the shown order truncates.
+    radiance: Coefficients,
+    /// (order, window) last uploaded to `sh_buffer`.
+    uploaded_sh: Option<(usize, Window)>,
+    environment: Option<FloatTexture>,
+    exact: Option<FloatTexture>,
+    black: Option<FloatTexture>,
+    meshes: HashMap<MeshKind, GpuMesh>,
+    variants: HashMap<Effects, Variant>,
+    irradiance_map: Option<(wgpu::BindGroupLayout, wgpu::RenderPipeline)>,
+    depth: Option<(wgpu::Texture, wgpu::TextureView, (u32, u32))>,
+}
+
+impl std::fmt::Debug for Renderer {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Renderer").field("variants", &self.variants.keys().collect::<Vec<_>>()).finish_non_exhaustive()
+    }
+}
+
+/// A headless device and queue (lavapipe in CI), for `shlab render` and tests.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn headless_device() -> Result<(wgpu::Device, wgpu::Queue, wgpu::AdapterInfo), String> {
+    let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env());
+    let adapter = pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
+        power_preference: wgpu::PowerPreference::HighPerformance,
+        ..Default::default()
+    }))
+    .map_err(|e| format!("no GPU adapter (install mesa-vulkan-drivers for lavapipe): {e}"))?;
+    let info = adapter.get_info();
+    let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+        label: Some("shlab headless"),
+        required_limits: wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits()),
+        ..Default::default()
+    }))
+    .map_err(|e| format!("cannot open the GPU device {}: {e}", info.name))?;
+    Ok((device, queue, info))
+}
+
+impl Renderer {
+    pub fn new(device: wgpu::Device, queue: wgpu::Queue) -> Renderer {
+        let buffer = |label, size| {
+            device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some(label),
+                size,
+                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            })
+        };
+        let globals = buffer("globals", std::mem::size_of::<GlobalsUniform>() as u64);
+        let sh_buffer = buffer("sh coefficients", std::mem::size_of::<ShUniform>() as u64);
+        Renderer {
+            device,
+            queue,
+            globals,
+            sh_buffer,
+            radiance: vec![[0.0; 3]; sh::coefficient_count(MAX_ORDER)],
+            uploaded_sh: None,
+            environment: None,
+            exact: None,
+            black: None,
+            meshes: HashMap::new(),
+            variants: HashMap::new(),
+            irradiance_map: None,
+            depth: None,
+        }
+    }
+
+    pub fn device(&self) -> &wgpu::Device {
+        &self.device
+    }
+
+    pub fn queue(&self) -> &wgpu::Queue {
+        &self.queue
+    }
+
+    /// The keys compiled so far.
+    pub fn compiled_keys(&self) -> Vec<Effects> {
+        let mut keys: Vec<Effects> = self.variants.keys().copied().collect();
+        keys.sort();
+        keys
+    }
+
+    /// Radiance coefficients of the probe (any order; padded or cut to
+    /// [`MAX_ORDER`]). The shown order and window are applied at upload.
+    pub fn set_radiance(&mut self, radiance: &[[f64; 3]]) {
+        self.radiance = sh::windowed(radiance, MAX_ORDER, &Window::None);
+        self.uploaded_sh = None;
+    }
+
+    /// The probe shown as background and reflected: converted to equirect
+    /// (at most [`MAX_ENVIRONMENT_WIDTH`] wide) and uploaded.
+    pub fn set_environment(&mut self, probe: &Probe) {
+        let equirect = environment_image(probe);
+        let pixels: Vec<[f32; 4]> = equirect.pixels.iter().map(|p| [p[0], p[1], p[2], 1.0]).collect();
+        self.environment = Some(self.float_texture("environment", equirect.width(), equirect.height(), &pixels));
+    }
+
+    /// The brute-force irradiance map, or None to drop it.
+    pub fn set_exact_irradiance(&mut self, map: Option<&IrradianceMap>) {
+        self.exact = map.map(|m| {
+            let pixels: Vec<[f32; 4]> = m.values.iter().map(|v| [v[0] as f32, v[1] as f32, v[2] as f32, 1.0]).collect();
+            self.float_texture("exact irradiance", m.width, m.height, &pixels)
+        });
+    }
+
+    pub fn has_exact_irradiance(&self) -> bool {
+        self.exact.is_some()
+    }
+
+    fn float_texture(&self, label: &str, width: usize, height: usize, pixels: &[[f32; 4]]) -> FloatTexture {
+        let size = wgpu::Extent3d { width: width as u32, height: height as u32, depth_or_array_layers: 1 };
+        let texture = self.device.create_texture(&wgpu::TextureDescriptor {
+            label: Some(label),
+            size,
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: FLOAT_FORMAT,
+            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+            view_formats: &[],
+        });
+        self.queue.write_texture(
+            texture.as_image_copy(),
+            bytemuck::cast_slice(pixels),
+            wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(16 * width as u32), rows_per_image: None },
+            size,
+        );
+        let view = texture.create_view(&Default::default());
+        FloatTexture { _texture: texture, view }
+    }
+
+    /// The compiled state of one key, building it on first use.
+    pub fn variant(&mut self, effects: Effects) -> Result<&Variant, String> {
+        if !self.variants.contains_key(&effects) {
+            let v = self.build_variant(effects)?;
+            self.variants.insert(effects, v);
+        }
+        self.variants.get(&effects).ok_or_else(|| "variant vanished".to_string())
+    }
+
+    fn build_variant(&self, effects: Effects) -> Result<Variant, String> {
+        let source = shader::scene_source(effects)?;
+        let (_, stats) = shader::validate(&source)?;
+        let module = self.device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some(&format!("scene {effects}")),
+            source: wgpu::ShaderSource::Wgsl(source.into()),
+        });
+        let entries: Vec<wgpu::BindGroupLayoutEntry> = binding_entries(effects).into_iter().map(|(e, _)| e).collect();
+        let layout = self
+            .device
+            .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor { label: Some("scene"), entries: &entries });
+        let pipeline_layout = self.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("scene"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let target =
+            [Some(wgpu::ColorTargetState { format: TARGET_FORMAT, blend: None, write_mask: wgpu::ColorWrites::ALL })];
+        let attributes = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x3, 3 => Float32x2];
+        let mesh = self.device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("mesh"),
+            layout: Some(&pipeline_layout),
+            vertex: wgpu::VertexState {
+                module: &module,
+                entry_point: Some("vs_mesh"),
+                compilation_options: Default::default(),
+                buffers: &[Some(wgpu::VertexBufferLayout {
+                    array_stride: std::mem::size_of::<Vertex>() as u64,
+                    step_mode: wgpu::VertexStepMode::Vertex,
+                    attributes: &attributes,
+                })],
+            },
+            primitive: wgpu::PrimitiveState::default(),
+            depth_stencil: Some(wgpu::DepthStencilState {
+                format: DEPTH_FORMAT,
+                depth_write_enabled: Some(true),
+                depth_compare: Some(wgpu::CompareFunction::Less),
+                stencil: Default::default(),
+                bias: Default::default(),
+            }),
+            multisample: Default::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &module,
+                entry_point: Some("fs_mesh"),
+                compilation_options: Default::default(),
+                targets: &target,
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        let background = effects.contains(Effects::BACKGROUND).then(|| {
+            self.device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some("background"),
+                layout: Some(&pipeline_layout),
+                vertex: wgpu::VertexState {
+                    module: &module,
+                    entry_point: Some("vs_background"),
+                    compilation_options: Default::default(),
+                    buffers: &[],
+                },
+                primitive: wgpu::PrimitiveState::default(),
+                depth_stencil: Some(wgpu::DepthStencilState {
+                    format: DEPTH_FORMAT,
+                    depth_write_enabled: Some(false),
+                    depth_compare: Some(wgpu::CompareFunction::Always),
+                    stencil: Default::default(),
+                    bias: Default::default(),
+                }),
+                multisample: Default::default(),
+                fragment: Some(wgpu::FragmentState {
+                    module: &module,
+                    entry_point: Some("fs_background"),
+                    compilation_options: Default::default(),
+                    targets: &target,
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        });
+        Ok(Variant { effects, stats, layout, mesh, background })
+    }
+
+    fn upload_sh(&mut self, order: usize, window: Window) {
+        if self.uploaded_sh == Some((order, window)) {
+            return;
+        }
+        let order = order.min(MAX_ORDER);
+        let e = sh::irradiance_coefficients(&self.radiance, order, &window);
+        let mut uniform = ShUniform { values: [[0.0; 4]; 289], order: [order as u32, 0, 0, 0] };
+        for (dst, c) in uniform.values.iter_mut().zip(&e) {
+            *dst = [c[0] as f32, c[1] as f32, c[2] as f32, 0.0];
+        }
+        self.queue.write_buffer(&self.sh_buffer, 0, bytemuck::bytes_of(&uniform));
+        self.uploaded_sh = Some((order, window));
+    }
+
+    fn write_globals(&self, scene: &Scene, aspect: f32, map_size: (u32, u32)) {
+        let vp = scene.camera.view_projection(aspect);
+        let mut lights =
+            [LightUniform { position: [0.0; 4], color: [0.0; 4], attenuation: [1.0, 0.0, 0.0, 0.0] }; MAX_LIGHTS];
+        for (dst, l) in lights.iter_mut().zip(scene.lights.iter().take(MAX_LIGHTS)) {
+            let w = if l.kind == crate::scene::LightKind::Point { 1.0 } else { 0.0 };
+            let c = l.color.map(|v| v * l.intensity);
+            dst.position = [l.position[0], l.position[1], l.position[2], w];
+            dst.color = [c[0], c[1], c[2], 0.0];
+            dst.attenuation = [l.attenuation[0], l.attenuation[1], l.attenuation[2], if l.enabled { 1.0 } else { 0.0 }];
+        }
+        let eye = scene.camera.eye();
+        let m = &scene.material;
+        let uniform = GlobalsUniform {
+            view_proj: vp.to_cols_array_2d(),
+            inv_view_proj: vp.inverse().to_cols_array_2d(),
+            eye: [eye[0], eye[1], eye[2], 1.0],
+            material: [m.ka, m.kd, m.ks, m.shininess.clamp(1.0, crate::scene::MAX_SHININESS)],
+            albedo: [m.color[0], m.color[1], m.color[2], 1.0],
+            ambient: [scene.ambient[0], scene.ambient[1], scene.ambient[2], 0.0],
+            params: [scene.exposure, scene.environment_rotation, scene.bump_strength, scene.error_range],
+            counts: [scene.lights.len().min(MAX_LIGHTS) as u32, map_size.0, map_size.1, 0],
+            lights,
+        };
+        self.queue.write_buffer(&self.globals, 0, bytemuck::bytes_of(&uniform));
+    }
+
+    /// A 1×1 black texture bound where a key reads a texture that is not
+    /// loaded (yet): the exact map while it is being computed.
+    fn ensure_black(&mut self) {
+        if self.black.is_none() {
+            self.black = Some(self.float_texture("black", 1, 1, &[[0.0; 4]]));
+        }
+    }
+
+    fn bind_group(&mut self, effects: Effects) -> Result<wgpu::BindGroup, String> {
+        if effects.intersects(Effects::ENVIRONMENT | Effects::EXACT_MAP) {
+            self.ensure_black();
+        }
+        let variant = self.variants.get(&effects).ok_or("variant not built")?;
+        let black = self.black.as_ref().map(|t| &t.view);
+        let mut entries = vec![wgpu::BindGroupEntry { binding: 0, resource: self.globals.as_entire_binding() }];
+        if effects.intersects(Effects::SH_COEFFICIENTS) {
+            entries.push(wgpu::BindGroupEntry { binding: 1, resource: self.sh_buffer.as_entire_binding() });
+        }
+        if effects.intersects(Effects::ENVIRONMENT) {
+            let view = self.environment.as_ref().map(|t| &t.view).or(black).ok_or("no texture")?;
+            entries.push(wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::TextureView(view) });
+        }
+        if effects.intersects(Effects::EXACT_MAP) {
+            let view = self.exact.as_ref().map(|t| &t.view).or(black).ok_or("no texture")?;
+            entries.push(wgpu::BindGroupEntry { binding: 3, resource: wgpu::BindingResource::TextureView(view) });
+        }
+        Ok(self.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("scene"),
+            layout: &variant.layout,
+            entries: &entries,
+        }))
+    }
+
+    fn mesh(&mut self, kind: MeshKind) -> &GpuMesh {
+        let device = &self.device;
+        self.meshes.entry(kind).or_insert_with(|| {
+            use wgpu::util::DeviceExt;
+            let mesh = Mesh::build(kind);
+            GpuMesh {
+                vertices: device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                    label: Some(kind.name()),
+                    contents: bytemuck::cast_slice(&mesh.vertices),
+                    usage: wgpu::BufferUsages::VERTEX,
+                }),
+                indices: device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                    label: Some(kind.name()),
+                    contents: bytemuck::cast_slice(&mesh.indices),
+                    usage: wgpu::BufferUsages::INDEX,
+                }),
+                count: mesh.indices.len() as u32,
+            }
+        })
+    }
+
+    fn depth_view(&mut self, width: u32, height: u32) -> wgpu::TextureView {
+        if self.depth.as_ref().is_none_or(|d| d.2 != (width, height)) {
+            let texture = self.device.create_texture(&wgpu::TextureDescriptor {
+                label: Some("depth"),
+                size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: DEPTH_FORMAT,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+                view_formats: &[],
+            });
+            let view = texture.create_view(&Default::default());
+            self.depth = Some((texture, view, (width, height)));
+        }
+        self.depth.as_ref().map(|d| d.1.clone()).expect("just created")
+    }
+
+    /// Records the scene into `target` (a [`TARGET_FORMAT`] view of
+    /// `width`×`height`): the background pass if on, then the mesh.
+    pub fn render(&mut self, scene: &Scene, target: &wgpu::TextureView, width: u32, height: u32) -> Result<(), String> {
+        let effects = scene.effects;
+        self.variant(effects)?;
+        if effects.intersects(Effects::SH_COEFFICIENTS) {
+            self.upload_sh(scene.order, scene.window);
+        }
+        self.write_globals(scene, width as f32 / height.max(1) as f32, (0, 0));
+        let bind_group = self.bind_group(effects)?;
+        let depth = self.depth_view(width, height);
+        self.mesh(scene.mesh);
+        let mesh = &self.meshes[&scene.mesh];
+        let variant = &self.variants[&effects];
+        let mut encoder = self.device.create_command_encoder(&Default::default());
+        {
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("scene"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: target,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color { r: 0.02, g: 0.02, b: 0.025, a: 1.0 }),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                    view: &depth,
+                    depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
+                    stencil_ops: None,
+                }),
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            pass.set_bind_group(0, &bind_group, &[]);
+            if let Some(background) = &variant.background {
+                pass.set_pipeline(background);
+                pass.draw(0..3, 0..1);
+            }
+            pass.set_pipeline(&variant.mesh);
+            pass.set_vertex_buffer(0, mesh.vertices.slice(..));
+            pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
+            pass.draw_indexed(0..mesh.count, 0, 0..1);
+        }
+        self.queue.submit([encoder.finish()]);
+        Ok(())
+    }
+
+    /// Renders offscreen and reads back RGBA8 (sRGB-encoded) rows.
+    pub fn render_to_rgba8(&mut self, scene: &Scene, width: u32, height: u32) -> Result<Vec<u8>, String> {
+        let texture = self.device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("offscreen"),
+            size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: TARGET_FORMAT,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+            view_formats: &[],
+        });
+        let view = texture.create_view(&Default::default());
+        self.render(scene, &view, width, height)?;
+        self.read_texture(&texture, width, height, 4)
+    }
+
+    /// SH irradiance of the uploaded coefficients evaluated by the GPU on a
+    /// `width`×`height` equirect grid of normals (probe frame), read back.
+    pub fn sh_irradiance_map(
+        &mut self,
+        order: usize,
+        window: Window,
+        width: u32,
+        height: u32,
+    ) -> Result<Vec<[f32; 4]>, String> {
+        if self.irradiance_map.is_none() {
+            let source = shader::irradiance_map_source();
+            shader::validate(&source)?;
+            let module = self.device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some("irradiance map"),
+                source: wgpu::ShaderSource::Wgsl(source.into()),
+            });
+            let entries: Vec<_> = binding_entries(Effects::SH_IRRADIANCE).into_iter().map(|(e, _)| e).collect();
+            let layout = self.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                label: Some("irradiance map"),
+                entries: &entries,
+            });
+            let pipeline_layout = self.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some("irradiance map"),
+                bind_group_layouts: &[Some(&layout)],
+                immediate_size: 0,
+            });
+            let pipeline = self.device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some("irradiance map"),
+                layout: Some(&pipeline_layout),
+                vertex: wgpu::VertexState {
+                    module: &module,
+                    entry_point: Some("vs_fullscreen"),
+                    compilation_options: Default::default(),
+                    buffers: &[],
+                },
+                primitive: Default::default(),
+                depth_stencil: None,
+                multisample: Default::default(),
+                fragment: Some(wgpu::FragmentState {
+                    module: &module,
+                    entry_point: Some("fs_irradiance_map"),
+                    compilation_options: Default::default(),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format: FLOAT_FORMAT,
+                        blend: None,
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            });
+            self.irradiance_map = Some((layout, pipeline));
+        }
+        self.upload_sh(order, window);
+        self.write_globals(&Scene::default(), 1.0, (width, height));
+        let (layout, pipeline) = self.irradiance_map.as_ref().ok_or("irradiance pipeline")?;
+        let bind_group = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("irradiance map"),
+            layout,
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: self.globals.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 1, resource: self.sh_buffer.as_entire_binding() },
+            ],
+        });
+        let texture = self.device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("irradiance map"),
+            size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: FLOAT_FORMAT,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+            view_formats: &[],
+        });
+        let view = texture.create_view(&Default::default());
+        let mut encoder = self.device.create_command_encoder(&Default::default());
+        {
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("irradiance map"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: None,
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            pass.set_pipeline(pipeline);
+            pass.set_bind_group(0, &bind_group, &[]);
+            pass.draw(0..3, 0..1);
+        }
+        self.queue.submit([encoder.finish()]);
+        let bytes = self.read_texture(&texture, width, height, 16)?;
+        Ok(bytemuck::cast_slice::<u8, [f32; 4]>(&bytes).to_vec())
+    }
+
+    fn read_texture(
+        &self,
+        texture: &wgpu::Texture,
+        width: u32,
+        height: u32,
+        texel_bytes: u32,
+    ) -> Result<Vec<u8>, String> {
+        let row = width * texel_bytes;
+        let padded = row.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+        let buffer = self.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("readback"),
+            size: (padded * height) as u64,
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        let mut encoder = self.device.create_command_encoder(&Default::default());
+        encoder.copy_texture_to_buffer(
+            texture.as_image_copy(),
+            wgpu::TexelCopyBufferInfo {
+                buffer: &buffer,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(padded),
+                    rows_per_image: Some(height),
+                },
+            },
+            wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
+        );
+        self.queue.submit([encoder.finish()]);
+        let (sender, receiver) = std::sync::mpsc::channel();
+        buffer.map_async(wgpu::MapMode::Read, .., move |r| {
+            let _ = sender.send(r);
+        });
+        self.device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| format!("GPU poll failed: {e}"))?;
+        receiver.recv().map_err(|e| e.to_string())?.map_err(|e| format!("readback failed: {e}"))?;
+        let data = buffer.get_mapped_range(..).map_err(|e| format!("readback mapping: {e}"))?;
+        let mut out = Vec::with_capacity((row * height) as usize);
+        for r in 0..height {
+            let start = (r * padded) as usize;
+            out.extend_from_slice(&data[start..start + row as usize]);
+        }
+        drop(data);
+        buffer.unmap();
+        Ok(out)
+    }
+}
+
+/// The probe as the GPU sees it: equirect, at most [`MAX_ENVIRONMENT_WIDTH`] wide.
+pub fn environment_image(probe: &Probe) -> Probe {
+    let mut p = if probe.layout() == Layout::Equirect {
+        probe.clone()
+    } else {
+        // Resample at about the same texel count.
+        let n = ((probe.width() * probe.height()) as f64 / 2.0).sqrt().ceil() as usize;
+        probe.resample(Layout::Equirect, n.clamp(16, MAX_ENVIRONMENT_WIDTH / 2))
+    };
+    while p.width() > MAX_ENVIRONMENT_WIDTH && p.width().is_multiple_of(2) && p.height().is_multiple_of(2) {
+        p = p.downsample(2);
+    }
+    p
+}

@@ -1,0 +1,100 @@
+//! Shader composition: one WGSL module per [`Effects`] key.
+//!
+//! The sources in `shaders/` are embedded at build time. A small
+//! preprocessor keeps the lines between `#ifdef A || B` … `#else` …
+//! `#endif` whose condition holds for the key's defines (`EFFECT_SH`,
+//! `EFFECT_BUMP`, …) and drops the rest, so a variant holds only the code
+//! of its effects. naga then parses and validates the result; the same
+//! function runs in the app, in `shlab render` and in the tests.
+
+use crate::scene::Effects;
+
+const COMMON: &str = include_str!("../../shaders/common.wgsl");
+const SH: &str = include_str!("../../shaders/sh.wgsl");
+const SCENE: &str = include_str!("../../shaders/scene.wgsl");
+const IRRADIANCE_MAP: &str = include_str!("../../shaders/irradiance_map.wgsl");
+
+/// Keeps or drops `#ifdef`/`#ifndef`/`#else`/`#endif` blocks. A condition
+/// is one name or several joined by `||`. Errors name the line.
+pub fn preprocess(source: &str, defines: &[String]) -> Result<String, String> {
+    let defined = |cond: &str| cond.split("||").map(str::trim).any(|name| defines.iter().any(|d| d == name));
+    // Stack of (this block's condition holds, the enclosing blocks are live).
+    let mut stack: Vec<(bool, bool)> = Vec::new();
+    let mut out = String::with_capacity(source.len());
+    for (number, line) in source.lines().enumerate() {
+        let trimmed = line.trim_start();
+        let live = stack.last().is_none_or(|&(cond, parent)| cond && parent);
+        if let Some(cond) = trimmed.strip_prefix("#ifdef ") {
+            stack.push((defined(cond), live));
+        } else if let Some(cond) = trimmed.strip_prefix("#ifndef ") {
+            stack.push((!defined(cond), live));
+        } else if trimmed.starts_with("#else") {
+            let top = stack.last_mut().ok_or_else(|| format!("line {}: #else without #ifdef", number + 1))?;
+            top.0 = !top.0;
+        } else if trimmed.starts_with("#endif") {
+            stack.pop().ok_or_else(|| format!("line {}: #endif without #ifdef", number + 1))?;
+        } else if trimmed.starts_with('#') {
+            return Err(format!("line {}: unknown directive '{trimmed}'", number + 1));
+        } else if live {
+            out.push_str(line);
+            out.push('\n');
+        }
+    }
+    if !stack.is_empty() {
+        return Err(format!("{} #ifdef block(s) left open at the end", stack.len()));
+    }
+    Ok(out)
+}
+
+/// The WGSL of the scene shader (mesh and background) for one key.
+pub fn scene_source(effects: Effects) -> Result<String, String> {
+    let defines = effects.defines();
+    let mut source = String::from(COMMON);
+    if effects.intersects(Effects::SH_COEFFICIENTS) {
+        source.push_str(SH);
+    }
+    source.push_str(SCENE);
+    preprocess(&source, &defines)
+}
+
+/// The WGSL of the SH irradiance-map pass.
+pub fn irradiance_map_source() -> String {
+    format!("{COMMON}{SH}{IRRADIANCE_MAP}")
+}
+
+/// How big a composed shader is: what "only what the scene calls for"
+/// saves, shown in the app.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ShaderStats {
+    /// Non-empty WGSL lines after composition.
+    pub wgsl_lines: usize,
+    /// naga IR: functions (entry points included).
+    pub functions: usize,
+    /// naga IR: expressions over all functions.
+    pub expressions: usize,
+    /// naga IR: global resources (uniforms, textures) the module binds.
+    pub bindings: Vec<String>,
+}
+
+/// Parses and validates a WGSL module with naga, returning its size.
+pub fn validate(source: &str) -> Result<(naga::Module, ShaderStats), String> {
+    let module = naga::front::wgsl::parse_str(source).map_err(|e| e.emit_to_string(source))?;
+    naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::default())
+        .validate(&module)
+        .map_err(|e| e.emit_to_string(source))?;
+    let expressions = module.functions.iter().map(|(_, f)| f.expressions.len()).sum::<usize>()
+        + module.entry_points.iter().map(|e| e.function.expressions.len()).sum::<usize>();
+    let bindings = module
+        .global_variables
+        .iter()
+        .filter(|(_, g)| g.binding.is_some())
+        .map(|(_, g)| g.name.clone().unwrap_or_default())
+        .collect();
+    let stats = ShaderStats {
+        wgsl_lines: source.lines().filter(|l| !l.trim().is_empty()).count(),
+        functions: module.functions.len() + module.entry_points.len(),
+        expressions,
+        bindings,
+    };
+    Ok((module, stats))
+}
