@@ -30,6 +30,7 @@ struct Globals {
 
 @group(0) @binding(0) var<uniform> globals: Globals;
 
+#ifdef EFFECT_SH || EFFECT_EXACT || EFFECT_ERROR || EFFECT_REFLECTION || EFFECT_BACKGROUND
 // World (+Y up, −Z forward) to probe frame (z up), after turning the
 // environment by `params.y` about +Y: (x, y, z)_probe = (Z, −X, Y)_world.
 fn to_probe(world: vec3<f32>) -> vec3<f32> {
@@ -66,3 +67,4 @@ fn equirect_bilinear(t: texture_2d<f32>, d: vec3<f32>) -> vec3<f32> {
     let bottom = mix(textureLoad(t, vec2<i32>(xa, yb), 0).rgb, textureLoad(t, vec2<i32>(xb, yb), 0).rgb, f.x);
     return mix(top, bottom, f.y);
 }
+#endif

@@ -131,7 +131,9 @@ fn fs_mesh(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
 #endif
     }
 #endif
+#ifdef EFFECT_SH || EFFECT_EXACT || EFFECT_ERROR
     let n_probe = to_probe(n);
+#endif
 #ifdef EFFECT_SH
     // Lambertian: radiance out = k_d E / π.
     colour = colour + kd * albedo * sh_irradiance(n_probe) / PI;

@@ -72,8 +72,14 @@ pub struct Variant {
 impl Variant {
     /// Which bindings this key's layout has, by name (for the UI and tests).
     pub fn binding_names(&self) -> Vec<&'static str> {
-        binding_entries(self.effects).iter().map(|(_, name)| *name).collect()
+        binding_names(self.effects)
     }
+}
+
+/// The bind group layout of a key, by binding name: the shader variable
+/// each binding feeds.
+pub fn binding_names(effects: Effects) -> Vec<&'static str> {
+    binding_entries(effects).iter().map(|(_, name)| *name).collect()
 }
 
 fn binding_entries(effects: Effects) -> Vec<(wgpu::BindGroupLayoutEntry, &'static str)> {
@@ -539,7 +545,7 @@ impl Renderer {
         height: u32,
     ) -> Result<Vec<[f32; 4]>, String> {
         if self.irradiance_map.is_none() {
-            let source = shader::irradiance_map_source();
+            let source = shader::irradiance_map_source()?;
             shader::validate(&source)?;
             let module = self.device.create_shader_module(wgpu::ShaderModuleDescriptor {
                 label: Some("irradiance map"),

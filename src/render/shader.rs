@@ -15,7 +15,8 @@ const SCENE: &str = include_str!("../../shaders/scene.wgsl");
 const IRRADIANCE_MAP: &str = include_str!("../../shaders/irradiance_map.wgsl");
 
 /// Keeps or drops `#ifdef`/`#ifndef`/`#else`/`#endif` blocks. A condition
-/// is one name or several joined by `||`. Errors name the line.
+/// is one name or several joined by `||`. Whole-line comments are dropped,
+/// so the output is the code a variant runs. Errors name the line.
 pub fn preprocess(source: &str, defines: &[String]) -> Result<String, String> {
     let defined = |cond: &str| cond.split("||").map(str::trim).any(|name| defines.iter().any(|d| d == name));
     // Stack of (this block's condition holds, the enclosing blocks are live).
@@ -35,7 +36,7 @@ pub fn preprocess(source: &str, defines: &[String]) -> Result<String, String> {
             stack.pop().ok_or_else(|| format!("line {}: #endif without #ifdef", number + 1))?;
         } else if trimmed.starts_with('#') {
             return Err(format!("line {}: unknown directive '{trimmed}'", number + 1));
-        } else if live {
+        } else if live && !trimmed.starts_with("//") {
             out.push_str(line);
             out.push('\n');
         }
@@ -58,8 +59,8 @@ pub fn scene_source(effects: Effects) -> Result<String, String> {
 }
 
 /// The WGSL of the SH irradiance-map pass.
-pub fn irradiance_map_source() -> String {
-    format!("{COMMON}{SH}{IRRADIANCE_MAP}")
+pub fn irradiance_map_source() -> Result<String, String> {
+    preprocess(&format!("{COMMON}{SH}{IRRADIANCE_MAP}"), &["EFFECT_SH".to_string()])
 }
 
 /// How big a composed shader is: what "only what the scene calls for"

@@ -1,0 +1,255 @@
+//! On a real (software) GPU: lavapipe in CI (`mesa-vulkan-drivers`).
+//! The GPU's SH irradiance against `sh` on the CPU, reference images of
+//! every effect, and which way the probe faces.
+//!
+//! Reference images live in tests/reference/. A missing or different image
+//! fails and writes `<name>-actual.png` and `<name>-difference.png` to
+//! target/tmp/gpu/. After checking the actual image by eye, run with
+//! `SHLAB_BLESS=1` to accept it.
+
+use shlab::lab::{self, ProbeState};
+use shlab::probe::{Geometry, Layout, LayoutChoice, Probe, world_to_probe};
+use shlab::render::{Renderer, headless_device};
+use shlab::scene::{Camera, Effects, MeshKind, Scene};
+use shlab::sh::{self, ShBasis, Window};
+
+/// GPU f32 recurrence vs CPU f64, relative to the largest |E| of the map:
+/// ~16 f32 steps of rounding.
+const GPU_VS_CPU_RELATIVE: f64 = 1e-4;
+/// Per channel, in 8-bit steps: drivers may round or rasterise a little
+/// differently from lavapipe.
+const PIXEL_TOLERANCE: u8 = 6;
+/// Share of pixels allowed past PIXEL_TOLERANCE: silhouette edges.
+const PIXEL_OUTLIER_SHARE: f64 = 0.01;
+const SIZE: u32 = 96;
+
+fn renderer() -> Renderer {
+    let (device, queue, info) = headless_device().unwrap_or_else(|e| panic!("{e}"));
+    eprintln!("adapter: {} ({:?})", info.name, info.backend);
+    Renderer::new(device, queue)
+}
+
+fn shipped(name: &str) -> Probe {
+    let bytes = std::fs::read(format!("{}/assets/probes/{name}", env!("CARGO_MANIFEST_DIR"))).expect("probe");
+    Probe::decode(name, &bytes, LayoutChoice::Auto).expect("decodes")
+}
+
+#[test]
+fn gpu_sh_irradiance_matches_the_cpu_for_orders_0_to_8() {
+    let mut r = renderer();
+    let probe = shipped("forest.exr");
+    let radiance = shlab::project::project(&probe, 16);
+    r.set_radiance(&radiance);
+    let (w, h) = (32u32, 16u32);
+    for order in 0..=8 {
+        for window in [Window::None, Window::Hann(order as f64 + 1.0)] {
+            let gpu = r.sh_irradiance_map(order, window, w, h).expect("GPU irradiance map");
+            let e = sh::irradiance_coefficients(&radiance, order, &window);
+            let basis = ShBasis::<f64>::new(order);
+            let mut scratch = vec![0.0; basis.len()];
+            let cpu: Vec<[f64; 3]> = (0..h as usize)
+                .flat_map(|i| (0..w as usize).map(move |j| (i, j)))
+                .map(|(i, j)| {
+                    let theta = std::f64::consts::PI * (i as f64 + 0.5) / h as f64;
+                    let phi = 2.0 * std::f64::consts::PI * (j as f64 + 0.5) / w as f64;
+                    sh::evaluate_with(&basis, &e, sh::direction(theta, phi), &mut scratch)
+                })
+                .collect();
+            let scale = cpu.iter().flat_map(|v| v.iter()).fold(0.0f64, |m, v| m.max(v.abs()));
+            for (k, (g, c)) in gpu.iter().zip(&cpu).enumerate() {
+                for ch in 0..3 {
+                    let err = (g[ch] as f64 - c[ch]).abs() / scale;
+                    assert!(
+                        err < GPU_VS_CPU_RELATIVE,
+                        "order {order} {window:?} texel {k} ch {ch}: GPU {} CPU {} ({err:e})",
+                        g[ch],
+                        c[ch]
+                    );
+                }
+            }
+        }
+    }
+}
+
+fn scene(mesh: MeshKind, effects: &str, order: usize) -> Scene {
+    Scene { mesh, effects: Effects::parse(effects).expect("effects"), order, ..Default::default() }
+}
+
+/// Renders through the same path as `shlab render` and the app.
+fn render(r: &mut Renderer, state: &mut ProbeState, mut scene: Scene) -> Vec<u8> {
+    if scene.effects.intersects(Effects::SH_IRRADIANCE | Effects::EXACT_IRRADIANCE | Effects::ENVIRONMENT) {
+        scene.exposure = lab::auto_exposure(&state.radiance);
+    }
+    lab::prepare(r, &scene, state, &|_| {});
+    r.render_to_rgba8(&scene, SIZE, SIZE).expect("render")
+}
+
+fn compare_with_reference(name: &str, rgba: &[u8]) -> Result<(), String> {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/reference");
+    let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("gpu");
+    std::fs::create_dir_all(&out).map_err(|e| e.to_string())?;
+    let path = dir.join(format!("{name}.png"));
+    let actual = image::RgbaImage::from_raw(SIZE, SIZE, rgba.to_vec()).ok_or("bad buffer")?;
+    let bless = std::env::var_os("SHLAB_BLESS").is_some();
+    let expected = match image::open(&path) {
+        Ok(img) => img.to_rgba8(),
+        Err(_) if bless => {
+            actual.save(&path).map_err(|e| e.to_string())?;
+            return Ok(());
+        }
+        Err(e) => {
+            let a = out.join(format!("{name}-actual.png"));
+            actual.save(&a).map_err(|e| e.to_string())?;
+            return Err(format!("missing reference {} ({e}); actual written to {}", path.display(), a.display()));
+        }
+    };
+    let mut outliers = 0usize;
+    let mut diff = image::RgbaImage::new(SIZE, SIZE);
+    for (x, y, p) in actual.enumerate_pixels() {
+        let q = expected.get_pixel(x, y);
+        let d = (0..3).map(|c| p[c].abs_diff(q[c])).max().unwrap_or(0);
+        if d > PIXEL_TOLERANCE {
+            outliers += 1;
+        }
+        diff.put_pixel(x, y, image::Rgba([d.saturating_mul(8), d.saturating_mul(8), d.saturating_mul(8), 255]));
+    }
+    let share = outliers as f64 / (SIZE * SIZE) as f64;
+    if share > PIXEL_OUTLIER_SHARE {
+        if bless {
+            actual.save(&path).map_err(|e| e.to_string())?;
+            return Ok(());
+        }
+        let a = out.join(format!("{name}-actual.png"));
+        let d = out.join(format!("{name}-difference.png"));
+        actual.save(&a).map_err(|e| e.to_string())?;
+        diff.save(&d).map_err(|e| e.to_string())?;
+        return Err(format!(
+            "{name}: {:.2}% of pixels differ by more than {PIXEL_TOLERANCE}; see {} and {}",
+            share * 100.0,
+            a.display(),
+            d.display()
+        ));
+    }
+    Ok(())
+}
+
+#[test]
+fn reference_images_of_every_effect() {
+    let mut r = renderer();
+    let mut state = ProbeState::new(shipped("sunrise.exr"));
+    let cases = [
+        ("phong-sphere", scene(MeshKind::Sphere, "ambient,diffuse,specular", 2)),
+        ("blinn-sphere", scene(MeshKind::Sphere, "ambient,diffuse,specular,blinn", 2)),
+        ("sh-order0", scene(MeshKind::Sphere, "sh", 0)),
+        ("sh-order1", scene(MeshKind::Sphere, "sh", 1)),
+        ("sh-order2", scene(MeshKind::Sphere, "sh", 2)),
+        ("exact", scene(MeshKind::Sphere, "exact", 2)),
+        ("error-order2", Scene { error_range: 1.0, ..scene(MeshKind::Sphere, "error", 2) }),
+        ("reflection", scene(MeshKind::Sphere, "reflection,background", 2)),
+        ("bump-plane", scene(MeshKind::Plane, "ambient,diffuse,specular,bump", 2)),
+        ("teapot-everything", scene(MeshKind::Teapot, "ambient,diffuse,specular,sh,reflection,bump,background", 2)),
+    ];
+    let mut failures = Vec::new();
+    for (name, s) in cases {
+        let rgba = render(&mut r, &mut state, s);
+        // Never blank: a picture that is one flat colour is a failure.
+        let first = &rgba[..4];
+        assert!(rgba.chunks_exact(4).any(|p| p != first), "{name} is a uniform image");
+        if let Err(e) = compare_with_reference(name, &rgba) {
+            failures.push(e);
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+    // Only the keys asked for were compiled: the three SH orders share one
+    // key (the order is a uniform, not a shader variant).
+    assert_eq!(r.compiled_keys().len(), 8);
+}
+
+/// A black probe with one bright spot of angular radius 4° around the
+/// world direction `d`.
+fn spot_probe(d: [f64; 3]) -> Probe {
+    let p = world_to_probe(d);
+    let (w, h) = (256, 128);
+    let g = Geometry::new(Layout::Equirect, w, h);
+    let cos_radius = 4f64.to_radians().cos();
+    let pixels = (0..h)
+        .flat_map(|r| (0..w).map(move |c| (r, c)))
+        .map(|(r, c)| {
+            let t = g.texel_direction(r, c).expect("direction");
+            if t[0] * p[0] + t[1] * p[1] + t[2] * p[2] > cos_radius { [1000.0f32; 3] } else { [0.0; 3] }
+        })
+        .collect();
+    Probe::from_pixels("spot", Layout::Equirect, w, h, pixels).expect("valid")
+}
+
+fn normalize(v: [f64; 3]) -> [f64; 3] {
+    let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    v.map(|x| x / n)
+}
+
+/// Centroid of the pixels within two 8-bit steps of the brightest: the
+/// peak of a broad, quantised highlight.
+fn brightest(rgba: &[u8]) -> (f64, f64) {
+    let lum = |p: &[u8]| p[0] as u32 + p[1] as u32 + p[2] as u32;
+    let max = rgba.chunks_exact(4).map(lum).max().unwrap_or(0);
+    let (mut sx, mut sy, mut n) = (0.0, 0.0, 0.0);
+    for (i, p) in rgba.chunks_exact(4).enumerate() {
+        if lum(p) + 6 >= max {
+            sx += (i as u32 % SIZE) as f64 + 0.5;
+            sy += (i as u32 / SIZE) as f64 + 0.5;
+            n += 1.0;
+        }
+    }
+    (sx / n, sy / n)
+}
+
+/// Where a world point lands in the image (pixels, y down).
+fn project(camera: &Camera, p: [f64; 3]) -> (f64, f64) {
+    let clip = camera.view_projection(1.0) * glam::Vec4::new(p[0] as f32, p[1] as f32, p[2] as f32, 1.0);
+    let ndc = (clip.x / clip.w, clip.y / clip.w);
+    (((ndc.0 + 1.0) * 0.5 * SIZE as f32) as f64, ((1.0 - ndc.1) * 0.5 * SIZE as f32) as f64)
+}
+
+#[test]
+fn a_bright_spot_lights_the_sphere_at_its_normal_and_shows_where_the_camera_looks() {
+    let mut r = renderer();
+    // Up, right and towards the camera: visible on the sphere.
+    let d = normalize([0.5, 0.4, 1.0]);
+    let mut state = ProbeState::new(spot_probe(d));
+    let mut s = scene(MeshKind::Sphere, "sh", 8);
+    s.exposure = 0.15; // the peak stays below white
+    let rgba = render_exposed(&mut r, &mut state, &s);
+    let (x, y) = brightest(&rgba);
+    let (px, py) = project(&s.camera, d); // the unit sphere's point with normal d
+    assert!((x - px).abs() < 4.0 && (y - py).abs() < 4.0, "brightest at ({x}, {y}), normal d projects to ({px}, {py})");
+
+    // The camera looking along d sees the spot in the middle of the
+    // background; a spot to the camera's right shows on the right.
+    let mut s = scene(MeshKind::Sphere, "background", 2);
+    s.camera.distance = 40.0; // the sphere shrinks to a dot
+    s.camera.yaw = (-d[0]).atan2(-d[2]) as f32;
+    s.camera.pitch = (-d[1]).asin() as f32;
+    s.exposure = 0.01;
+    let rgba = render_exposed(&mut r, &mut state, &s);
+    let (x, y) = brightest(&rgba);
+    let c = SIZE as f64 / 2.0;
+    assert!((x - c).abs() < 3.0 && (y - c).abs() < 3.0, "spot at ({x}, {y}), expected the centre");
+
+    let mut state = ProbeState::new(spot_probe(normalize([0.3, 0.0, -1.0])));
+    let mut s = scene(MeshKind::Sphere, "background", 2);
+    s.camera.distance = 40.0;
+    s.exposure = 0.01;
+    let rgba = render_exposed(&mut r, &mut state, &s);
+    let (x, y) = brightest(&rgba);
+    let (px, py) = project(&s.camera, [s.camera.eye()[0] as f64 + 0.3 * 100.0, 0.0, s.camera.eye()[2] as f64 - 100.0]);
+    assert!(px > c + 5.0, "the spot's direction projects right of centre");
+    assert!(
+        (x - px).abs() < 3.0 && (y - py).abs() < 3.0,
+        "a spot right of forward shows at ({x}, {y}), expected ({px}, {py})"
+    );
+}
+
+fn render_exposed(r: &mut Renderer, state: &mut ProbeState, s: &Scene) -> Vec<u8> {
+    lab::prepare(r, s, state, &|_| {});
+    r.render_to_rgba8(s, SIZE, SIZE).expect("render")
+}

@@ -1,0 +1,90 @@
+//! Every Effects key composes to WGSL that naga parses and validates, holds
+//! only its effects' code, and binds exactly what its bind group layout
+//! provides. No GPU needed.
+
+use shlab::render::{binding_names, shader};
+use shlab::scene::Effects;
+
+fn all_keys() -> impl Iterator<Item = Effects> {
+    (0..1u32 << Effects::ALL.len()).map(Effects::from_bits)
+}
+
+#[test]
+fn every_key_composes_and_validates() {
+    let mut count = 0;
+    for key in all_keys() {
+        let source = shader::scene_source(key).unwrap_or_else(|e| panic!("{key}: {e}"));
+        let (_, stats) = shader::validate(&source).unwrap_or_else(|e| panic!("{key}:\n{e}"));
+        // The shader declares exactly the bindings the layout provides.
+        let mut declared = stats.bindings.clone();
+        declared.sort();
+        let mut layout: Vec<String> = binding_names(key).iter().map(|s| s.to_string()).collect();
+        layout.sort();
+        assert_eq!(declared, layout, "{key}");
+        count += 1;
+    }
+    assert_eq!(count, 1024);
+    shader::validate(&shader::irradiance_map_source().expect("composes")).expect("irradiance map shader validates");
+}
+
+#[test]
+fn a_key_holds_only_its_effects_code() {
+    let diffuse = shader::scene_source(Effects::DIFFUSE).expect("composes");
+    for absent in [
+        "sh_irradiance",
+        "environment",
+        "exact_irradiance",
+        "bumped_normal",
+        "error_colour",
+        "fs_background",
+        "highlight",
+        "globals.ambient",
+    ] {
+        assert!(!diffuse.contains(absent), "diffuse-only shader contains '{absent}'");
+    }
+    assert!(diffuse.contains("n_dot_l"));
+    let full = Effects::from_bits(u32::MAX);
+    let everything = shader::scene_source(full).expect("composes");
+    for present in
+        ["sh_irradiance", "environment_radiance", "exact_irradiance", "bumped_normal", "error_colour", "fs_background"]
+    {
+        assert!(everything.contains(present), "full shader lacks '{present}'");
+    }
+}
+
+#[test]
+fn diffuse_only_binds_no_environment_and_is_smaller() {
+    assert_eq!(binding_names(Effects::DIFFUSE), ["globals"]);
+    let full = Effects::from_bits(u32::MAX);
+    assert_eq!(binding_names(full), ["globals", "sh", "environment", "exact_irradiance_map"]);
+    let (_, small) = shader::validate(&shader::scene_source(Effects::DIFFUSE).expect("composes")).expect("valid");
+    let (_, big) = shader::validate(&shader::scene_source(full).expect("composes")).expect("valid");
+    assert!(small.expressions * 2 < big.expressions, "diffuse {small:?} vs full {big:?}");
+    assert!(small.wgsl_lines < big.wgsl_lines && small.functions < big.functions);
+    // Each texture appears only with the effects that read it.
+    assert_eq!(binding_names(Effects::BACKGROUND), ["globals", "environment"]);
+    assert_eq!(binding_names(Effects::EXACT_IRRADIANCE), ["globals", "exact_irradiance_map"]);
+    assert_eq!(binding_names(Effects::ERROR_VIEW), ["globals", "sh", "exact_irradiance_map"]);
+}
+
+#[test]
+fn preprocessor_nests_and_reports_errors() {
+    let src = "a\n#ifdef X\nb\n#ifdef Y || Z\nc\n#else\nd\n#endif\n#endif\n#ifndef X\ne\n#endif\n";
+    let defs = |v: &[&str]| v.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+    assert_eq!(shader::preprocess(src, &defs(&["X", "Z"])).expect("ok"), "a\nb\nc\n");
+    assert_eq!(shader::preprocess("a\n  // note\nb\n", &[]).expect("ok"), "a\nb\n");
+    assert_eq!(shader::preprocess(src, &defs(&["X"])).expect("ok"), "a\nb\nd\n");
+    assert_eq!(shader::preprocess(src, &defs(&[])).expect("ok"), "a\ne\n");
+    assert!(shader::preprocess("#ifdef X\n", &[]).is_err_and(|e| e.contains("open")));
+    assert!(shader::preprocess("#endif\n", &[]).is_err_and(|e| e.contains("line 1")));
+    assert!(shader::preprocess("#include x\n", &[]).is_err_and(|e| e.contains("unknown directive")));
+}
+
+#[test]
+fn effect_names_round_trip() {
+    for key in all_keys() {
+        let text = key.names().join(",");
+        assert_eq!(Effects::parse(&text).expect("parses"), key);
+    }
+    assert!(Effects::parse("ambient,glow").is_err_and(|e| e.contains("glow")));
+}
