@@ -10,8 +10,21 @@ use std::time::Instant;
 #[derive(Parser, Debug)]
 #[command(name = "shlab", version, about = "SH Lab: spherical-harmonic lighting, measured")]
 struct Cli {
+    /// Without a subcommand: open the app window, with this probe (default:
+    /// the embedded sunrise.exr)…
+    #[arg(long)]
+    probe: Option<String>,
+    /// …these effects on (comma-separated, as for `render`)…
+    #[arg(long)]
+    effects: Option<String>,
+    /// …this mesh (sphere, torus, plane, teapot)…
+    #[arg(long)]
+    mesh: Option<String>,
+    /// …and this SH order.
+    #[arg(long)]
+    order: Option<usize>,
     #[command(subcommand)]
-    command: Command,
+    command: Option<Command>,
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -186,13 +199,37 @@ const MAX_ORDER: usize = 256;
 
 pub fn run() -> ExitCode {
     let cli = Cli::parse();
-    match execute(cli.command) {
+    let result = match cli.command {
+        Some(command) => execute(command),
+        None => open_app(cli.probe, cli.effects, cli.mesh, cli.order),
+    };
+    match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(message) => {
             eprintln!("shlab: {message}");
             ExitCode::FAILURE
         }
     }
+}
+
+fn open_app(
+    probe: Option<String>,
+    effects: Option<String>,
+    mesh: Option<String>,
+    order: Option<usize>,
+) -> Result<(), String> {
+    let probe = match probe {
+        Some(path) => Some(shlab::lab::ProbeState::new(load(&ProbeArgs { probe: path, layout: LayoutArg::Auto })?)),
+        None => None,
+    };
+    let effects = effects.map(|e| shlab::scene::Effects::parse(&e)).transpose()?;
+    let mesh = mesh
+        .map(|m| {
+            shlab::scene::MeshKind::from_name(&m)
+                .ok_or_else(|| format!("unknown mesh '{m}' (sphere, torus, plane, teapot)"))
+        })
+        .transpose()?;
+    shlab::app::run_native(shlab::app::AppStart { probe, effects, mesh, order })
 }
 
 fn load(args: &ProbeArgs) -> Result<Probe, String> {

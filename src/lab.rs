@@ -27,6 +27,9 @@ pub struct ProbeState {
     pub exact_seconds: f64,
     /// Texels the brute force summed over (after downsampling).
     pub exact_texels: usize,
+    /// A published coefficient table with no probe image: `probe` is the
+    /// reconstruction from those coefficients, and there is no exact view.
+    pub coefficients_only: bool,
 }
 
 impl ProbeState {
@@ -35,7 +38,43 @@ impl ProbeState {
         let timer = Timer::start();
         let radiance = project::project(&probe, MAX_ORDER);
         let project_seconds = timer.seconds();
-        ProbeState { probe, radiance, project_seconds, exact: None, exact_seconds: 0.0, exact_texels: 0 }
+        ProbeState {
+            probe,
+            radiance,
+            project_seconds,
+            exact: None,
+            exact_seconds: 0.0,
+            exact_texels: 0,
+            coefficients_only: false,
+        }
+    }
+
+    /// A coefficient-only preset: the radiance is the table itself; the
+    /// probe image (for background and reflection) is its reconstruction
+    /// Σ L_lm Y_lm on a 128×64 equirect grid, clamped at 0.
+    pub fn from_coefficients(name: &str, radiance: &[[f64; 3]]) -> ProbeState {
+        let order = sh::order_of(radiance).unwrap_or(0);
+        let basis = sh::ShBasis::<f64>::new(order);
+        let mut scratch = vec![0.0; basis.len()];
+        let g = crate::probe::Geometry::new(crate::probe::Layout::Equirect, 128, 64);
+        let pixels = (0..64)
+            .flat_map(|r| (0..128).map(move |c| (r, c)))
+            .map(|(r, c)| {
+                let d = g.texel_direction(r, c).unwrap_or([0.0, 0.0, 1.0]);
+                sh::evaluate_with(&basis, radiance, d, &mut scratch).map(|v| v.max(0.0) as f32)
+            })
+            .collect();
+        let probe = Probe::from_pixels(name, crate::probe::Layout::Equirect, 128, 64, pixels)
+            .expect("a 128×64 equirect grid is valid");
+        ProbeState {
+            probe,
+            radiance: sh::windowed(radiance, MAX_ORDER, &sh::Window::None),
+            project_seconds: 0.0,
+            exact: None,
+            exact_seconds: 0.0,
+            exact_texels: 0,
+            coefficients_only: true,
+        }
     }
 
     /// The brute-force irradiance map, computed on first need.
@@ -89,7 +128,7 @@ pub fn prepare(renderer: &mut Renderer, scene: &Scene, state: &mut ProbeState, p
     if scene.effects.intersects(Effects::ENVIRONMENT) {
         renderer.set_environment(&state.probe);
     }
-    if scene.effects.intersects(Effects::EXACT_MAP) {
+    if scene.effects.intersects(Effects::EXACT_MAP) && !state.coefficients_only {
         let map = state.ensure_exact(progress);
         renderer.set_exact_irradiance(Some(map));
     }

@@ -8,6 +8,7 @@
 //! the brute-force ground truth and error metrics. Everything here builds
 //! for wasm32 too: IO sits at the edges and threads behind `cfg`.
 
+pub mod app;
 pub mod assets;
 pub mod lab;
 pub mod parallel;

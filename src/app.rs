@@ -1,0 +1,699 @@
+//! The window a student looks at: controls on the left, the live 3D
+//! viewport in the middle, numbers and status at the bottom.
+//!
+//! Heavy work (decoding, projection, the brute force) runs on a worker
+//! thread natively; the UI keeps drawing the previous probe meanwhile and
+//! shows progress. A file that fails to load leaves the previous probe in
+//! place and says why.
+
+use crate::lab::{self, ProbeState, Timer};
+use crate::probe::{LayoutChoice, Probe};
+use crate::reference::{ErrorMetrics, IrradianceMap};
+use crate::render::{Renderer, TARGET_FORMAT};
+use crate::scene::{Camera, Effects, LightKind, MAX_LIGHTS, MAX_ORDER, MAX_SHININESS, MeshKind, Scene};
+use crate::sh::{self, Window};
+use eframe::egui;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU32, Ordering};
+use std::sync::mpsc::{Receiver, channel};
+
+/// Window shape chosen in the UI; the cutoff follows the order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum WindowChoice {
+    None,
+    Hann,
+    Lanczos,
+    Sinc4,
+    Auto,
+}
+
+impl WindowChoice {
+    const ALL: [(WindowChoice, &'static str); 5] = [
+        (WindowChoice::None, "none"),
+        (WindowChoice::Hann, "Hann"),
+        (WindowChoice::Lanczos, "Lanczos σ"),
+        (WindowChoice::Sinc4, "sinc⁴"),
+        (WindowChoice::Auto, "auto (non-negative)"),
+    ];
+
+    pub fn resolve(self, radiance: &[[f64; 3]], order: usize) -> Window {
+        let cutoff = Window::default_cutoff(order);
+        match self {
+            WindowChoice::None => Window::None,
+            WindowChoice::Hann => Window::Hann(cutoff),
+            WindowChoice::Lanczos => Window::Lanczos(cutoff),
+            WindowChoice::Sinc4 => Window::Sinc4(cutoff),
+            WindowChoice::Auto => sh::auto_window(radiance, order),
+        }
+    }
+}
+
+#[cfg_attr(target_arch = "wasm32", allow(dead_code))]
+enum JobResult {
+    Probe(Result<ProbeState, String>),
+    Exact(IrradianceMap, f64, usize),
+}
+
+struct Job {
+    what: String,
+    progress: Arc<AtomicU32>,
+    result: Receiver<JobResult>,
+}
+
+impl Job {
+    fn fraction(&self) -> f32 {
+        self.progress.load(Ordering::Relaxed) as f32 / 1000.0
+    }
+}
+
+/// Runs `work` off the UI thread natively (inline on wasm, for now) and
+/// wakes the UI when it is done.
+fn spawn(
+    ctx: &egui::Context,
+    what: String,
+    work: impl FnOnce(&(dyn Fn(f64) + Sync)) -> JobResult + Send + 'static,
+) -> Job {
+    let (sender, result) = channel();
+    let progress = Arc::new(AtomicU32::new(0));
+    let p = progress.clone();
+    let ctx = ctx.clone();
+    let run = move || {
+        let report = |f: f64| {
+            p.store((f.clamp(0.0, 1.0) * 1000.0) as u32, Ordering::Relaxed);
+        };
+        let _ = sender.send(work(&report));
+        ctx.request_repaint();
+    };
+    #[cfg(not(target_arch = "wasm32"))]
+    std::thread::spawn(run);
+    #[cfg(target_arch = "wasm32")]
+    run();
+    Job { what, progress, result }
+}
+
+/// Decodes bytes into a probe and projects it: the loading job.
+#[cfg_attr(target_arch = "wasm32", allow(dead_code))]
+fn load_job(name: String, bytes: Vec<u8>) -> impl FnOnce(&(dyn Fn(f64) + Sync)) -> JobResult + Send + 'static {
+    move |progress| {
+        let probe = Probe::decode(&name, &bytes, LayoutChoice::Auto).map_err(|e| e.to_string());
+        progress(0.5);
+        JobResult::Probe(probe.map(|p| {
+            // Big probes are area-averaged to the budget first, and say so.
+            let factor = p.downsample_factor_for(4096 * 2048);
+            ProbeState::new(p.downsample(factor))
+        }))
+    }
+}
+
+struct Viewport {
+    texture: wgpu::Texture,
+    view: wgpu::TextureView,
+    id: egui::TextureId,
+    size: (u32, u32),
+}
+
+/// Cached numbers that change only with probe, order, window or exact map.
+#[derive(Default)]
+struct Numbers {
+    key: Option<(usize, Window, bool, usize)>,
+    error: Option<ErrorMetrics>,
+    min_irradiance: [f64; 3],
+}
+
+pub struct ShLabApp {
+    scene: Scene,
+    window_choice: WindowChoice,
+    state: ProbeState,
+    probe_generation: usize,
+    renderer: Option<Renderer>,
+    viewport: Option<Viewport>,
+    jobs: Vec<Job>,
+    messages: Vec<String>,
+    numbers: Numbers,
+    #[cfg(not(target_arch = "wasm32"))]
+    open_path: String,
+    frame_ms: f32,
+    render_ms: f32,
+    adapter: String,
+    uploaded_generation: Option<(usize, Effects)>,
+    dark: bool,
+}
+
+impl std::fmt::Debug for ShLabApp {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ShLabApp")
+            .field("scene", &self.scene)
+            .field("probe", &self.state.probe.name)
+            .finish_non_exhaustive()
+    }
+}
+
+impl ShLabApp {
+    pub fn new(cc: &eframe::CreationContext<'_>, start: AppStart) -> ShLabApp {
+        let (renderer, adapter) = match cc.wgpu_render_state.as_ref() {
+            Some(rs) => {
+                let info = rs.adapter.get_info();
+                (
+                    Some(Renderer::new(rs.device.clone(), rs.queue.clone())),
+                    format!("{} ({:?})", info.name, info.backend),
+                )
+            }
+            None => (None, "no wgpu device".to_string()),
+        };
+        let state = start.probe.unwrap_or_else(|| ProbeState::new(crate::assets::default_probe()));
+        let default_effects = Effects::DIFFUSE | Effects::SPECULAR | Effects::SH_IRRADIANCE | Effects::BACKGROUND;
+        let scene = Scene {
+            exposure: lab::auto_exposure(&state.radiance),
+            effects: start.effects.unwrap_or(default_effects),
+            mesh: start.mesh.unwrap_or(MeshKind::Sphere),
+            order: start.order.unwrap_or(2).min(MAX_ORDER),
+            material: crate::scene::Material { ka: 0.0, ..Default::default() },
+            ..Default::default()
+        };
+        ShLabApp {
+            scene,
+            window_choice: WindowChoice::None,
+            state,
+            probe_generation: 0,
+            renderer,
+            viewport: None,
+            jobs: Vec::new(),
+            messages: Vec::new(),
+            numbers: Numbers::default(),
+            #[cfg(not(target_arch = "wasm32"))]
+            open_path: String::new(),
+            frame_ms: 0.0,
+            render_ms: 0.0,
+            adapter,
+            uploaded_generation: None,
+            dark: true,
+        }
+    }
+
+    #[cfg_attr(target_arch = "wasm32", allow(dead_code))]
+    fn load_bytes(&mut self, ctx: &egui::Context, name: String, bytes: Vec<u8>) {
+        self.jobs.push(spawn(ctx, format!("loading {name}"), load_job(name, bytes)));
+    }
+
+    #[cfg(not(target_arch = "wasm32"))]
+    fn load_path(&mut self, ctx: &egui::Context, path: &std::path::Path) {
+        let name = path.display().to_string();
+        match std::fs::read(path) {
+            Ok(bytes) => self.load_bytes(ctx, name, bytes),
+            Err(e) => self.messages.push(format!("{name}: cannot read: {e}")),
+        }
+    }
+
+    fn set_state(&mut self, state: ProbeState) {
+        for w in state.probe.report.warnings(&state.probe.name) {
+            self.messages.push(w);
+        }
+        self.scene.exposure = lab::auto_exposure(&state.radiance);
+        self.state = state;
+        self.probe_generation += 1;
+        self.numbers = Numbers::default();
+        if self.state.coefficients_only {
+            self.scene.effects.set(Effects::EXACT_IRRADIANCE | Effects::ERROR_VIEW, false);
+        }
+    }
+
+    fn poll_jobs(&mut self) {
+        let mut finished = Vec::new();
+        for (i, job) in self.jobs.iter().enumerate() {
+            if let Ok(result) = job.result.try_recv() {
+                finished.push((i, result));
+            }
+        }
+        for (i, result) in finished.into_iter().rev() {
+            self.jobs.remove(i);
+            match result {
+                JobResult::Probe(Ok(state)) => self.set_state(state),
+                JobResult::Probe(Err(message)) => self.messages.push(format!("{message} (kept the previous probe)")),
+                JobResult::Exact(map, seconds, texels) => {
+                    self.state.exact = Some(map);
+                    self.state.exact_seconds = seconds;
+                    self.state.exact_texels = texels;
+                    self.uploaded_generation = None;
+                    self.numbers = Numbers::default();
+                }
+            }
+        }
+    }
+
+    /// Starts the brute force when a view needs it and it is not there.
+    fn ensure_exact(&mut self, ctx: &egui::Context) {
+        let needed = self.scene.effects.intersects(Effects::EXACT_MAP) && !self.state.coefficients_only;
+        let running = self.jobs.iter().any(|j| j.what.starts_with("exact"));
+        if needed && self.state.exact.is_none() && !running {
+            let probe = self.state.probe.clone();
+            self.jobs.push(spawn(ctx, "exact irradiance (brute force)".into(), move |progress| {
+                let factor = probe.downsample_factor_for(lab::EXACT_MAX_TEXELS);
+                let small = probe.downsample(factor);
+                let timer = Timer::start();
+                let map = crate::reference::exact_irradiance(&small, lab::EXACT_GRID.0, lab::EXACT_GRID.1, progress);
+                JobResult::Exact(map, timer.seconds(), small.width() * small.height())
+            }));
+        }
+    }
+
+    fn update_numbers(&mut self) {
+        let window = self.window_choice.resolve(&self.state.radiance, self.scene.order);
+        self.scene.window = window;
+        let key = (self.scene.order, window, self.state.exact.is_some(), self.probe_generation);
+        if self.numbers.key == Some(key) {
+            return;
+        }
+        self.numbers.error = self.state.error(self.scene.order, &window);
+        self.numbers.min_irradiance = sh::min_irradiance(&self.state.radiance, self.scene.order, &window);
+        self.numbers.key = Some(key);
+    }
+
+    #[cfg_attr(target_arch = "wasm32", allow(unused_variables))]
+    fn controls_ui(&mut self, ui: &mut egui::Ui, ctx: &egui::Context) {
+        ui.heading("SH Lab");
+        ui.horizontal(|ui| {
+            if ui.selectable_label(self.dark, "dark").clicked() {
+                self.dark = true;
+            }
+            if ui.selectable_label(!self.dark, "light").clicked() {
+                self.dark = false;
+            }
+        });
+        ui.separator();
+        ui.strong("Probe");
+        ui.label(format!(
+            "{} — {} {}×{}{}",
+            self.state.probe.name,
+            self.state.probe.layout().name(),
+            self.state.probe.width(),
+            self.state.probe.height(),
+            if self.state.coefficients_only { " (9 coefficients, no image: no exact view)" } else { "" }
+        ));
+        #[cfg(not(target_arch = "wasm32"))]
+        ui.horizontal_wrapped(|ui| {
+            for (name, bytes) in crate::assets::BUNDLED_PROBES {
+                if ui.small_button(name.trim_end_matches(".exr")).clicked() {
+                    self.load_bytes(ctx, name.to_string(), bytes.to_vec());
+                }
+            }
+        });
+        ui.horizontal_wrapped(|ui| {
+            for (name, coefficients) in crate::assets::PAPER_PRESETS {
+                if ui.small_button(name).clicked() {
+                    self.set_state(ProbeState::from_coefficients(name, &coefficients));
+                }
+            }
+        });
+        #[cfg(not(target_arch = "wasm32"))]
+        ui.horizontal(|ui| {
+            ui.add(egui::TextEdit::singleline(&mut self.open_path).hint_text("path/to/probe.exr").desired_width(150.0));
+            if ui.button("Open probe…").clicked() && !self.open_path.trim().is_empty() {
+                let path = std::path::PathBuf::from(self.open_path.trim());
+                self.load_path(ctx, &path);
+            }
+        });
+        ui.label(egui::RichText::new("or drop a .exr/.hdr/.png/.jpg onto the window").small());
+        ui.separator();
+
+        ui.strong("Scene");
+        egui::ComboBox::from_label("mesh").selected_text(self.scene.mesh.name()).show_ui(ui, |ui| {
+            for m in MeshKind::ALL {
+                ui.selectable_value(&mut self.scene.mesh, m, m.name());
+            }
+        });
+        ui.strong("Effects");
+        let mut effects = self.scene.effects;
+        for (e, name) in Effects::ALL {
+            let mut on = effects.contains(*e);
+            let enabled = !(self.state.coefficients_only && Effects::EXACT_MAP.contains(*e));
+            if ui.add_enabled(enabled, egui::Checkbox::new(&mut on, *name)).changed() {
+                effects.set(*e, on);
+            }
+        }
+        self.scene.effects = effects;
+        ui.separator();
+
+        ui.strong("Spherical harmonics");
+        ui.add(egui::Slider::new(&mut self.scene.order, 0..=MAX_ORDER).text("order L"));
+        egui::ComboBox::from_label("window")
+            .selected_text(WindowChoice::ALL.iter().find(|(w, _)| *w == self.window_choice).map_or("", |(_, n)| n))
+            .show_ui(ui, |ui| {
+                for (w, name) in WindowChoice::ALL {
+                    ui.selectable_value(&mut self.window_choice, w, name);
+                }
+            });
+        ui.add(egui::Slider::new(&mut self.scene.exposure, 0.001..=100.0).logarithmic(true).text("exposure"));
+        ui.add(
+            egui::Slider::new(&mut self.scene.environment_rotation, -std::f32::consts::PI..=std::f32::consts::PI)
+                .text("probe rotation"),
+        );
+        ui.add(egui::Slider::new(&mut self.scene.error_range, 0.01..=2.0).logarithmic(true).text("error scale top"));
+        ui.separator();
+
+        ui.strong("Material");
+        let m = &mut self.scene.material;
+        ui.add(egui::Slider::new(&mut m.ka, 0.0..=1.0).text("k_a"));
+        ui.add(egui::Slider::new(&mut m.kd, 0.0..=1.0).text("k_d"));
+        ui.add(egui::Slider::new(&mut m.ks, 0.0..=1.0).text("k_s"));
+        ui.add(egui::Slider::new(&mut m.shininess, 1.0..=MAX_SHININESS).logarithmic(true).text("m"));
+        ui.add(egui::Slider::new(&mut self.scene.bump_strength, 0.0..=2.0).text("bump strength"));
+        ui.separator();
+
+        ui.strong("Lights");
+        let mut remove = None;
+        for (i, light) in self.scene.lights.iter_mut().enumerate() {
+            ui.push_id(i, |ui| {
+                ui.horizontal(|ui| {
+                    ui.checkbox(&mut light.enabled, format!("light {}", i + 1));
+                    ui.selectable_value(&mut light.kind, LightKind::Point, "point");
+                    ui.selectable_value(&mut light.kind, LightKind::Directional, "directional");
+                    if ui.small_button("✕").clicked() {
+                        remove = Some(i);
+                    }
+                });
+                ui.horizontal(|ui| {
+                    for (k, axis) in ["x", "y", "z"].iter().enumerate() {
+                        ui.add(egui::DragValue::new(&mut light.position[k]).speed(0.05).prefix(format!("{axis} ")));
+                    }
+                });
+                ui.horizontal(|ui| {
+                    ui.color_edit_button_rgb(&mut light.color);
+                    ui.add(egui::Slider::new(&mut light.intensity, 0.0..=10.0).text("I"));
+                });
+                if light.kind == LightKind::Point {
+                    ui.horizontal(|ui| {
+                        ui.label("f_att = 1/(a+bd+cd²)");
+                        for (k, name) in ["a", "b", "c"].iter().enumerate() {
+                            ui.add(
+                                egui::DragValue::new(&mut light.attenuation[k])
+                                    .speed(0.01)
+                                    .range(0.0..=10.0)
+                                    .prefix(format!("{name} ")),
+                            );
+                        }
+                    });
+                }
+            });
+        }
+        if let Some(i) = remove {
+            self.scene.lights.remove(i);
+        }
+        if self.scene.lights.len() < MAX_LIGHTS && ui.button("add light").clicked() {
+            self.scene.lights.push(crate::scene::Light::point([-2.0, 1.0, 2.0], 0.8));
+        }
+    }
+
+    fn equation_ui(&self, ui: &mut egui::Ui) {
+        let e = self.scene.effects;
+        let m = &self.scene.material;
+        let mut terms = Vec::new();
+        if e.contains(Effects::AMBIENT) {
+            terms.push(format!("I_a·{:.2}", m.ka));
+        }
+        let spec = if e.contains(Effects::BLINN) { "(N·H)" } else { "(R·V)" };
+        match (e.contains(Effects::DIFFUSE), e.contains(Effects::SPECULAR)) {
+            (true, true) => {
+                terms.push(format!("Σ f_att I_i [{:.2}(N·L) + {:.2}{spec}^{:.0}]", m.kd, m.ks, m.shininess))
+            }
+            (true, false) => terms.push(format!("Σ f_att I_i {:.2}(N·L)", m.kd)),
+            (false, true) => terms.push(format!("Σ f_att I_i {:.2}{spec}^{:.0}", m.ks, m.shininess)),
+            _ => {}
+        }
+        if e.contains(Effects::SH_IRRADIANCE) {
+            terms.push(format!("{:.2}·E_{}(N)/π", m.kd, self.scene.order));
+        }
+        if e.contains(Effects::EXACT_IRRADIANCE) {
+            terms.push(format!("{:.2}·E(N)/π", m.kd));
+        }
+        if e.contains(Effects::REFLECTION) {
+            terms.push(format!("{:.2}·L(R)", m.ks));
+        }
+        let text = if e.contains(Effects::ERROR_VIEW) {
+            "colour = |E_L − E| / E (magenta: E_L < 0)".to_string()
+        } else if terms.is_empty() {
+            "I = 0 (no term on)".to_string()
+        } else {
+            format!("I = {}", terms.join(" + "))
+        };
+        ui.label(egui::RichText::new(text).monospace());
+    }
+
+    fn numbers_ui(&self, ui: &mut egui::Ui) {
+        let order = self.scene.order;
+        ui.horizontal_wrapped(|ui| {
+            ui.label(format!(
+                "order {order} · {} coefficients · window {}",
+                sh::coefficient_count(order),
+                self.scene.window.name()
+            ));
+            ui.separator();
+            match &self.numbers.error {
+                Some(m) => {
+                    ui.label(format!("nrms {:.2}% · max rel {:.1}%", m.nrms[3] * 100.0, m.max_rel[3] * 100.0));
+                }
+                None if self.state.coefficients_only => {
+                    ui.label("error: no exact view for a coefficient-only preset");
+                }
+                None => {
+                    ui.label("error: turn on 'exact' or 'error' to compute the truth");
+                }
+            }
+            ui.separator();
+            let min = self.numbers.min_irradiance.iter().fold(f64::INFINITY, |a, &b| a.min(b));
+            let text = format!("min E_L {min:.3e}");
+            if min < 0.0 {
+                ui.colored_label(egui::Color32::from_rgb(230, 60, 230), format!("{text} (ringing)"));
+            } else {
+                ui.label(text);
+            }
+            ui.separator();
+            ui.label(format!("projection (L = {MAX_ORDER}) {:.1} ms", self.state.project_seconds * 1e3));
+            if self.state.exact.is_some() {
+                ui.label(format!(
+                    "· brute force {:.2} s over {} texels",
+                    self.state.exact_seconds, self.state.exact_texels
+                ));
+            }
+            ui.separator();
+            ui.label(format!("frame {:.1} ms · render {:.1} ms", self.frame_ms, self.render_ms));
+        });
+    }
+
+    fn shader_ui(&mut self, ui: &mut egui::Ui) {
+        let key = self.scene.effects;
+        let Some(renderer) = self.renderer.as_mut() else { return };
+        match renderer.variant(key) {
+            Ok(v) => {
+                ui.label(
+                    egui::RichText::new(format!(
+                        "key {key}: {} WGSL lines, {} functions, {} naga expressions; binds {}",
+                        v.stats.wgsl_lines,
+                        v.stats.functions,
+                        v.stats.expressions,
+                        v.binding_names().join(", ")
+                    ))
+                    .small(),
+                );
+            }
+            Err(e) => {
+                ui.colored_label(egui::Color32::RED, e);
+            }
+        }
+        ui.label(
+            egui::RichText::new(format!(
+                "{} pipeline(s) compiled so far; backend {}",
+                renderer.compiled_keys().len(),
+                self.adapter
+            ))
+            .small(),
+        );
+    }
+
+    fn viewport_ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        let size = ui.available_size();
+        let (rect, response) = ui.allocate_exact_size(size, egui::Sense::click_and_drag());
+        if response.dragged() {
+            let d = response.drag_delta();
+            self.scene.camera.orbit(d.x * 0.01, d.y * 0.01);
+        }
+        if response.double_clicked() {
+            self.scene.camera = Camera::default();
+        }
+        if response.hovered() {
+            let scroll = ui.input(|i| i.smooth_scroll_delta.y);
+            if scroll != 0.0 {
+                self.scene.camera.zoom((-scroll * 0.002).exp());
+            }
+        }
+        let ppp = ui.pixels_per_point();
+        let px = ((rect.width() * ppp).round().max(1.0) as u32, (rect.height() * ppp).round().max(1.0) as u32);
+        let (Some(renderer), Some(rs)) = (self.renderer.as_mut(), frame.wgpu_render_state()) else {
+            ui.painter().text(
+                rect.center(),
+                egui::Align2::CENTER_CENTER,
+                "no GPU device",
+                egui::FontId::proportional(20.0),
+                egui::Color32::RED,
+            );
+            return;
+        };
+        // Upload what the key reads when the probe or the key changes.
+        if self.uploaded_generation != Some((self.probe_generation, self.scene.effects)) {
+            renderer.set_radiance(&self.state.radiance);
+            if self.scene.effects.intersects(Effects::ENVIRONMENT) {
+                renderer.set_environment(&self.state.probe);
+            }
+            renderer.set_exact_irradiance(self.state.exact.as_ref());
+            self.uploaded_generation = Some((self.probe_generation, self.scene.effects));
+        }
+        if self.viewport.as_ref().is_none_or(|v| v.size != px) {
+            let texture = renderer.device().create_texture(&wgpu::TextureDescriptor {
+                label: Some("viewport"),
+                size: wgpu::Extent3d { width: px.0, height: px.1, depth_or_array_layers: 1 },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: TARGET_FORMAT,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
+                view_formats: &[],
+            });
+            let view = texture.create_view(&Default::default());
+            let mut egui_renderer = rs.renderer.write();
+            let id = match self.viewport.take() {
+                Some(old) => {
+                    egui_renderer.update_egui_texture_from_wgpu_texture(
+                        renderer.device(),
+                        &view,
+                        wgpu::FilterMode::Linear,
+                        old.id,
+                    );
+                    old.id
+                }
+                None => egui_renderer.register_native_texture(renderer.device(), &view, wgpu::FilterMode::Linear),
+            };
+            self.viewport = Some(Viewport { texture, view, id, size: px });
+        }
+        let Some(viewport) = self.viewport.as_ref() else { return };
+        let timer = Timer::start();
+        if let Err(e) = renderer.render(&self.scene, &viewport.view, px.0, px.1) {
+            self.messages.push(format!("render: {e}"));
+        }
+        let _ = &viewport.texture;
+        self.render_ms = (timer.seconds() * 1e3) as f32;
+        ui.painter().image(
+            viewport.id,
+            rect,
+            egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
+            egui::Color32::WHITE,
+        );
+        if self.scene.effects.contains(Effects::ERROR_VIEW) {
+            error_legend(ui, rect, self.scene.error_range);
+        }
+    }
+}
+
+/// The error view's colour scale, drawn over the viewport's corner.
+fn error_legend(ui: &egui::Ui, rect: egui::Rect, range: f32) {
+    let stops = [(0, 0, 0), (26, 51, 230), (26, 204, 77), (242, 230, 26), (230, 26, 13)];
+    let bar = egui::Rect::from_min_size(rect.left_bottom() + egui::vec2(12.0, -36.0), egui::vec2(200.0, 12.0));
+    let painter = ui.painter();
+    for i in 0..4 {
+        let x0 = bar.left() + bar.width() * i as f32 / 4.0;
+        let seg = egui::Rect::from_min_max(egui::pos2(x0, bar.top()), egui::pos2(x0 + bar.width() / 4.0, bar.bottom()));
+        let (r, g, b) = stops[i + 1];
+        painter.rect_filled(seg, 0.0, egui::Color32::from_rgb(r, g, b));
+    }
+    let font = egui::FontId::proportional(12.0);
+    painter.text(
+        bar.left_bottom() + egui::vec2(0.0, 2.0),
+        egui::Align2::LEFT_TOP,
+        "0%",
+        font.clone(),
+        egui::Color32::WHITE,
+    );
+    painter.text(
+        bar.right_bottom() + egui::vec2(0.0, 2.0),
+        egui::Align2::RIGHT_TOP,
+        format!("≥ {:.0}%", range * 100.0),
+        font.clone(),
+        egui::Color32::WHITE,
+    );
+    painter.text(
+        bar.right_top() + egui::vec2(8.0, 0.0),
+        egui::Align2::LEFT_TOP,
+        "magenta: E_L < 0",
+        font,
+        egui::Color32::from_rgb(255, 0, 255),
+    );
+}
+
+impl eframe::App for ShLabApp {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        let frame_timer = Timer::start();
+        let ctx = ui.ctx().clone();
+        ctx.set_visuals(if self.dark { egui::Visuals::dark() } else { egui::Visuals::light() });
+        self.poll_jobs();
+        // Dropped files (the browser build reads them asynchronously: the web issue).
+        #[cfg(not(target_arch = "wasm32"))]
+        for file in ctx.input(|i| i.raw.dropped_files.clone()) {
+            let name = file.path().display().to_string();
+            match file.bytes() {
+                Ok(bytes) => self.load_bytes(&ctx, name, bytes),
+                Err(e) => self.messages.push(format!("{name}: cannot read the dropped file: {e}")),
+            }
+        }
+        self.ensure_exact(&ctx);
+        self.update_numbers();
+
+        egui::Panel::left("controls").resizable(true).show(ui, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| self.controls_ui(ui, &ctx));
+        });
+        egui::Panel::bottom("status").show(ui, |ui| {
+            self.equation_ui(ui);
+            self.numbers_ui(ui);
+            self.shader_ui(ui);
+            for job in &self.jobs {
+                ui.add(egui::ProgressBar::new(job.fraction()).text(job.what.clone()).show_percentage());
+            }
+            let mut clear = false;
+            for m in self.messages.iter().rev().take(3) {
+                ui.colored_label(egui::Color32::from_rgb(255, 170, 60), m);
+            }
+            if !self.messages.is_empty() && ui.small_button("clear messages").clicked() {
+                clear = true;
+            }
+            if clear {
+                self.messages.clear();
+            }
+        });
+        egui::CentralPanel::default().show(ui, |ui| self.viewport_ui(ui, frame));
+        if !self.jobs.is_empty() {
+            ctx.request_repaint_after(std::time::Duration::from_millis(50));
+        }
+        self.frame_ms = (frame_timer.seconds() * 1e3) as f32;
+    }
+}
+
+/// How the app opens: a probe and a scene to start from (a lecturer's
+/// command line), each defaulting to the embedded probe and an SH scene.
+#[derive(Debug, Default)]
+pub struct AppStart {
+    pub probe: Option<ProbeState>,
+    pub effects: Option<Effects>,
+    pub mesh: Option<MeshKind>,
+    pub order: Option<usize>,
+}
+
+/// Opens the native window.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn run_native(start: AppStart) -> Result<(), String> {
+    let options = eframe::NativeOptions {
+        viewport: egui::ViewportBuilder::default()
+            .with_inner_size([1280.0, 800.0])
+            .with_title("SH Lab")
+            .with_drag_and_drop(true),
+        ..Default::default()
+    };
+    eframe::run_native("SH Lab", options, Box::new(move |cc| Ok(Box::new(ShLabApp::new(cc, start)))))
+        .map_err(|e| format!("cannot open the window: {e}"))
+}
