@@ -51,6 +51,8 @@ impl WindowChoice {
 #[cfg_attr(target_arch = "wasm32", allow(dead_code))]
 enum JobResult {
     Probe(Result<ProbeState, String>),
+    /// The file dialog was closed without a choice.
+    Cancelled,
     Exact(IrradianceMap, f64, usize),
 }
 
@@ -229,6 +231,7 @@ impl ShLabApp {
             match result {
                 JobResult::Probe(Ok(state)) => self.set_state(state),
                 JobResult::Probe(Err(message)) => self.messages.push(format!("{message} (kept the previous probe)")),
+                JobResult::Cancelled => {}
                 JobResult::Exact(map, seconds, texels) => {
                     self.state.exact = Some(map);
                     self.state.exact_seconds = seconds;
@@ -278,6 +281,11 @@ impl ShLabApp {
             if ui.selectable_label(!self.dark, "light").clicked() {
                 self.dark = false;
             }
+            // Larger type for a projector.
+            let mut zoom = ctx.zoom_factor();
+            if ui.add(egui::Slider::new(&mut zoom, 0.75..=2.5).text("text size")).changed() {
+                ctx.set_zoom_factor(zoom);
+            }
         });
         ui.separator();
         ui.strong("Probe");
@@ -305,13 +313,32 @@ impl ShLabApp {
             }
         });
         #[cfg(not(target_arch = "wasm32"))]
-        ui.horizontal(|ui| {
-            ui.add(egui::TextEdit::singleline(&mut self.open_path).hint_text("path/to/probe.exr").desired_width(150.0));
-            if ui.button("Open probe…").clicked() && !self.open_path.trim().is_empty() {
-                let path = std::path::PathBuf::from(self.open_path.trim());
-                self.load_path(ctx, &path);
+        {
+            if ui.button("Open probe…").clicked() {
+                // The dialog blocks, so it runs on the worker with the decoding.
+                self.jobs.push(spawn(ctx, "choosing a probe".into(), |progress| {
+                    let picked = rfd::FileDialog::new()
+                        .add_filter("light probes", &["exr", "hdr", "png", "jpg", "jpeg"])
+                        .pick_file();
+                    match picked {
+                        None => JobResult::Cancelled,
+                        Some(path) => match std::fs::read(&path) {
+                            Ok(bytes) => load_job(path.display().to_string(), bytes)(progress),
+                            Err(e) => JobResult::Probe(Err(format!("{}: cannot read: {e}", path.display()))),
+                        },
+                    }
+                }));
             }
-        });
+            ui.horizontal(|ui| {
+                ui.add(
+                    egui::TextEdit::singleline(&mut self.open_path).hint_text("or type a path").desired_width(150.0),
+                );
+                if ui.button("Load").clicked() && !self.open_path.trim().is_empty() {
+                    let path = std::path::PathBuf::from(self.open_path.trim());
+                    self.load_path(ctx, &path);
+                }
+            });
+        }
         ui.label(egui::RichText::new("or drop a .exr/.hdr/.png/.jpg onto the window").small());
         ui.separator();
 
@@ -696,4 +723,33 @@ pub fn run_native(start: AppStart) -> Result<(), String> {
     };
     eframe::run_native("SH Lab", options, Box::new(move |cc| Ok(Box::new(ShLabApp::new(cc, start)))))
         .map_err(|e| format!("cannot open the window: {e}"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_bad_file_is_an_error_naming_it_and_a_good_one_loads() {
+        let noop = |_: f64| {};
+        match load_job("broken.exr".into(), b"garbage".to_vec())(&noop) {
+            JobResult::Probe(Err(message)) => assert!(message.contains("broken.exr"), "{message}"),
+            _ => panic!("garbage must not load"),
+        }
+        match load_job("empty.hdr".into(), Vec::new())(&noop) {
+            JobResult::Probe(Err(message)) => assert!(message.contains("empty.hdr") && message.contains("empty")),
+            _ => panic!("an empty file must not load"),
+        }
+        match load_job(crate::assets::DEFAULT_PROBE_NAME.into(), crate::assets::DEFAULT_PROBE.to_vec())(&noop) {
+            JobResult::Probe(Ok(state)) => assert_eq!(state.radiance.len(), sh::coefficient_count(MAX_ORDER)),
+            _ => panic!("the default probe loads"),
+        }
+    }
+
+    #[test]
+    fn windows_follow_the_order() {
+        let radiance = vec![[1.0; 3]; 9];
+        assert_eq!(WindowChoice::Hann.resolve(&radiance, 4), Window::Hann(5.0));
+        assert_eq!(WindowChoice::None.resolve(&radiance, 4), Window::None);
+    }
 }
