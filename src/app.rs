@@ -53,7 +53,8 @@ enum JobResult {
     Probe(Result<ProbeState, String>),
     /// The file dialog was closed without a choice.
     Cancelled,
-    Exact(IrradianceMap, f64, usize),
+    /// The brute-force map, its time, texel count, and the probe generation it belongs to.
+    Exact(IrradianceMap, f64, usize, usize),
 }
 
 struct Job {
@@ -114,6 +115,14 @@ struct Viewport {
     size: (u32, u32),
 }
 
+/// Probe generation of what the renderer holds.
+#[derive(Default)]
+struct Uploaded {
+    radiance: Option<usize>,
+    environment: Option<usize>,
+    exact: Option<usize>,
+}
+
 /// Cached numbers that change only with probe, order, window or exact map.
 #[derive(Default)]
 struct Numbers {
@@ -137,7 +146,7 @@ pub struct ShLabApp {
     frame_ms: f32,
     render_ms: f32,
     adapter: String,
-    uploaded_generation: Option<(usize, Effects)>,
+    uploaded: Uploaded,
     dark: bool,
 }
 
@@ -187,7 +196,7 @@ impl ShLabApp {
             frame_ms: 0.0,
             render_ms: 0.0,
             adapter,
-            uploaded_generation: None,
+            uploaded: Uploaded::default(),
             dark: true,
         }
     }
@@ -232,13 +241,14 @@ impl ShLabApp {
                 JobResult::Probe(Ok(state)) => self.set_state(state),
                 JobResult::Probe(Err(message)) => self.messages.push(format!("{message} (kept the previous probe)")),
                 JobResult::Cancelled => {}
-                JobResult::Exact(map, seconds, texels) => {
+                // A map for a probe replaced meanwhile is dropped.
+                JobResult::Exact(map, seconds, texels, generation) if generation == self.probe_generation => {
                     self.state.exact = Some(map);
                     self.state.exact_seconds = seconds;
                     self.state.exact_texels = texels;
-                    self.uploaded_generation = None;
                     self.numbers = Numbers::default();
                 }
+                JobResult::Exact(..) => {}
             }
         }
     }
@@ -249,12 +259,13 @@ impl ShLabApp {
         let running = self.jobs.iter().any(|j| j.what.starts_with("exact"));
         if needed && self.state.exact.is_none() && !running {
             let probe = self.state.probe.clone();
+            let generation = self.probe_generation;
             self.jobs.push(spawn(ctx, "exact irradiance (brute force)".into(), move |progress| {
                 let factor = probe.downsample_factor_for(lab::EXACT_MAX_TEXELS);
                 let small = probe.downsample(factor);
                 let timer = Timer::start();
                 let map = crate::reference::exact_irradiance(&small, lab::EXACT_GRID.0, lab::EXACT_GRID.1, progress);
-                JobResult::Exact(map, timer.seconds(), small.width() * small.height())
+                JobResult::Exact(map, timer.seconds(), small.width() * small.height(), generation)
             }));
         }
     }
@@ -564,14 +575,20 @@ impl ShLabApp {
             );
             return;
         };
-        // Upload what the key reads when the probe or the key changes.
-        if self.uploaded_generation != Some((self.probe_generation, self.scene.effects)) {
+        // Upload each resource once per probe, and only when a key reads it.
+        let generation = self.probe_generation;
+        if self.uploaded.radiance != Some(generation) {
             renderer.set_radiance(&self.state.radiance);
-            if self.scene.effects.intersects(Effects::ENVIRONMENT) {
-                renderer.set_environment(&self.state.probe);
-            }
+            self.uploaded.radiance = Some(generation);
+        }
+        if self.scene.effects.intersects(Effects::ENVIRONMENT) && self.uploaded.environment != Some(generation) {
+            renderer.set_environment(&self.state.probe);
+            self.uploaded.environment = Some(generation);
+        }
+        let exact = self.state.exact.is_some().then_some(generation);
+        if self.scene.effects.intersects(Effects::EXACT_MAP) && self.uploaded.exact != exact {
             renderer.set_exact_irradiance(self.state.exact.as_ref());
-            self.uploaded_generation = Some((self.probe_generation, self.scene.effects));
+            self.uploaded.exact = exact;
         }
         if self.viewport.as_ref().is_none_or(|v| v.size != px) {
             let texture = renderer.device().create_texture(&wgpu::TextureDescriptor {
@@ -624,12 +641,22 @@ fn error_legend(ui: &egui::Ui, rect: egui::Rect, range: f32) {
     let stops = [(0, 0, 0), (26, 51, 230), (26, 204, 77), (242, 230, 26), (230, 26, 13)];
     let bar = egui::Rect::from_min_size(rect.left_bottom() + egui::vec2(12.0, -36.0), egui::vec2(200.0, 12.0));
     let painter = ui.painter();
-    for i in 0..4 {
-        let x0 = bar.left() + bar.width() * i as f32 / 4.0;
-        let seg = egui::Rect::from_min_max(egui::pos2(x0, bar.top()), egui::pos2(x0 + bar.width() / 4.0, bar.bottom()));
-        let (r, g, b) = stops[i + 1];
-        painter.rect_filled(seg, 0.0, egui::Color32::from_rgb(r, g, b));
+    // The shader's ramp, sampled in 40 steps.
+    let steps = 40;
+    for i in 0..steps {
+        let t = (i as f32 + 0.5) / steps as f32 * 4.0;
+        let k = (t.floor() as usize).min(3);
+        let f = t - k as f32;
+        let mix = |a: u8, b: u8| (a as f32 + (b as f32 - a as f32) * f) as u8;
+        let (a, b) = (stops[k], stops[k + 1]);
+        let x0 = bar.left() + bar.width() * i as f32 / steps as f32;
+        let seg = egui::Rect::from_min_max(
+            egui::pos2(x0, bar.top()),
+            egui::pos2(x0 + bar.width() / steps as f32 + 0.5, bar.bottom()),
+        );
+        painter.rect_filled(seg, 0.0, egui::Color32::from_rgb(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2)));
     }
+    painter.rect_stroke(bar, 0.0, egui::Stroke::new(1.0, egui::Color32::GRAY), egui::StrokeKind::Outside);
     let font = egui::FontId::proportional(12.0);
     painter.text(
         bar.left_bottom() + egui::vec2(0.0, 2.0),

@@ -142,6 +142,8 @@ pub struct Renderer {
     black: Option<FloatTexture>,
     meshes: HashMap<MeshKind, GpuMesh>,
     variants: HashMap<Effects, Variant>,
+    /// Bind groups per key, dropped whenever a bound texture is replaced.
+    bind_groups: HashMap<Effects, wgpu::BindGroup>,
     irradiance_map: Option<(wgpu::BindGroupLayout, wgpu::RenderPipeline)>,
     depth: Option<(wgpu::Texture, wgpu::TextureView, (u32, u32))>,
 }
@@ -195,6 +197,7 @@ impl Renderer {
             black: None,
             meshes: HashMap::new(),
             variants: HashMap::new(),
+            bind_groups: HashMap::new(),
             irradiance_map: None,
             depth: None,
         }
@@ -228,6 +231,7 @@ impl Renderer {
         let equirect = environment_image(probe);
         let pixels: Vec<[f32; 4]> = equirect.pixels.iter().map(|p| [p[0], p[1], p[2], 1.0]).collect();
         self.environment = Some(self.float_texture("environment", equirect.width(), equirect.height(), &pixels));
+        self.bind_groups.clear();
     }
 
     /// The brute-force irradiance map, or None to drop it.
@@ -236,6 +240,7 @@ impl Renderer {
             let pixels: Vec<[f32; 4]> = m.values.iter().map(|v| [v[0] as f32, v[1] as f32, v[2] as f32, 1.0]).collect();
             self.float_texture("exact irradiance", m.width, m.height, &pixels)
         });
+        self.bind_groups.clear();
     }
 
     pub fn has_exact_irradiance(&self) -> bool {
@@ -477,11 +482,15 @@ impl Renderer {
             self.upload_sh(scene.order, scene.window);
         }
         self.write_globals(scene, width as f32 / height.max(1) as f32, (0, 0));
-        let bind_group = self.bind_group(effects)?;
+        if !self.bind_groups.contains_key(&effects) {
+            let group = self.bind_group(effects)?;
+            self.bind_groups.insert(effects, group);
+        }
         let depth = self.depth_view(width, height);
         self.mesh(scene.mesh);
         let mesh = &self.meshes[&scene.mesh];
         let variant = &self.variants[&effects];
+        let bind_group = &self.bind_groups[&effects];
         let mut encoder = self.device.create_command_encoder(&Default::default());
         {
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
@@ -504,7 +513,7 @@ impl Renderer {
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
-            pass.set_bind_group(0, &bind_group, &[]);
+            pass.set_bind_group(0, bind_group, &[]);
             if let Some(background) = &variant.background {
                 pass.set_pipeline(background);
                 pass.draw(0..3, 0..1);
