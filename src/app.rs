@@ -201,6 +201,11 @@ impl ShLabApp {
         }
     }
 
+    /// The backend and adapter in use, as shown in the status line.
+    pub fn adapter_name(&self) -> &str {
+        &self.adapter
+    }
+
     #[cfg_attr(target_arch = "wasm32", allow(dead_code))]
     fn load_bytes(&mut self, ctx: &egui::Context, name: String, bytes: Vec<u8>) {
         self.jobs.push(spawn(ctx, format!("loading {name}"), load_job(name, bytes)));
@@ -682,6 +687,12 @@ fn error_legend(ui: &egui::Ui, rect: egui::Rect, range: f32) {
 }
 
 impl eframe::App for ShLabApp {
+    /// Lets web.rs reach the app through eframe's WebRunner.
+    #[cfg(target_arch = "wasm32")]
+    fn as_any_mut(&mut self) -> Option<&mut dyn std::any::Any> {
+        Some(self)
+    }
+
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         let frame_timer = Timer::start();
         let ctx = ui.ctx().clone();

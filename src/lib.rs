@@ -18,3 +18,5 @@ pub mod reference;
 pub mod render;
 pub mod scene;
 pub mod sh;
+#[cfg(target_arch = "wasm32")]
+pub mod web;

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Builds the static web folder: web/dist/{index.html, shlab.js, shlab_bg.wasm}.
+# Needs the wasm32 target and wasm-bindgen-cli at the Cargo.lock version
+# (installed here when missing); runs wasm-opt when it is on PATH.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out="${1:-web/dist}"
+version=$(awk '/^name = "wasm-bindgen"$/ { getline; gsub(/[^0-9.]/, ""); print; exit }' Cargo.lock)
+if ! command -v wasm-bindgen >/dev/null || [ "$(wasm-bindgen --version | awk '{print $2}')" != "$version" ]; then
+  echo "installing wasm-bindgen-cli $version"
+  cargo install wasm-bindgen-cli --version "$version"
+fi
+rustup target add wasm32-unknown-unknown >/dev/null 2>&1 || true
+cargo rustc --release --locked --lib --target wasm32-unknown-unknown --crate-type cdylib
+mkdir -p "$out"
+wasm-bindgen --target web --no-typescript --out-dir "$out" --out-name shlab \
+  target/wasm32-unknown-unknown/release/shlab.wasm
+if command -v wasm-opt >/dev/null; then
+  wasm-opt -Oz --enable-bulk-memory --enable-nontrapping-float-to-int -o "$out/shlab_bg.wasm" "$out/shlab_bg.wasm" || echo "wasm-opt failed; keeping the unoptimised wasm"
+fi
+cp web/index.html "$out/"
+echo "built $out: $(du -h "$out/shlab_bg.wasm" | cut -f1) wasm, $(gzip -9c "$out/shlab_bg.wasm" | wc -c | awk '{printf "%.1f MB", $1/1e6}') gzipped"
