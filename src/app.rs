@@ -749,6 +749,28 @@ pub struct AppStart {
     pub order: Option<usize>,
 }
 
+impl AppStart {
+    /// Reads a deep link's `#order=2&effects=sh,background&mesh=teapot`.
+    /// Unknown keys and bad values are skipped with a warning in the log:
+    /// a bad link opens the default scene, never a crash.
+    pub fn from_hash(hash: &str) -> AppStart {
+        let mut start = AppStart::default();
+        for pair in hash.trim_start_matches('#').split('&').filter(|p| !p.is_empty()) {
+            let (key, value) = pair.split_once('=').unwrap_or((pair, ""));
+            let ok = match key {
+                "order" => value.parse::<usize>().map(|o| start.order = Some(o.min(MAX_ORDER))).is_ok(),
+                "effects" => Effects::parse(value).map(|e| start.effects = Some(e)).is_ok(),
+                "mesh" => MeshKind::from_name(value).map(|m| start.mesh = Some(m)).is_some(),
+                _ => false,
+            };
+            if !ok {
+                log::warn!("ignoring '{pair}' in the URL hash");
+            }
+        }
+        start
+    }
+}
+
 /// Opens the native window.
 #[cfg(not(target_arch = "wasm32"))]
 pub fn run_native(start: AppStart) -> Result<(), String> {
@@ -782,6 +804,16 @@ mod tests {
             JobResult::Probe(Ok(state)) => assert_eq!(state.radiance.len(), sh::coefficient_count(MAX_ORDER)),
             _ => panic!("the default probe loads"),
         }
+    }
+
+    #[test]
+    fn deep_links_set_what_they_name_and_skip_the_rest() {
+        let s = AppStart::from_hash("#order=4&effects=sh,background&mesh=teapot");
+        assert_eq!((s.order, s.mesh), (Some(4), Some(MeshKind::Teapot)));
+        assert_eq!(s.effects, Some(Effects::SH_IRRADIANCE | Effects::BACKGROUND));
+        let bad = AppStart::from_hash("#order=lots&effects=glow&zoom=3&mesh=cube&order=99");
+        assert_eq!((bad.order, bad.effects, bad.mesh), (Some(MAX_ORDER), None, None));
+        assert!(AppStart::from_hash("").order.is_none());
     }
 
     #[test]

@@ -35,7 +35,8 @@ impl WebHandle {
             create.instance_descriptor.backends =
                 if backend == "webgl" { wgpu::Backends::GL } else { wgpu::Backends::BROWSER_WEBGPU };
         }
-        self.runner.start(canvas, options, Box::new(|cc| Ok(Box::new(ShLabApp::new(cc, AppStart::default()))))).await
+        let start = AppStart::from_hash(&web_sys::window().and_then(|w| w.location().hash().ok()).unwrap_or_default());
+        self.runner.start(canvas, options, Box::new(|cc| Ok(Box::new(ShLabApp::new(cc, start))))).await
     }
 
     /// Which backend and adapter the app runs on, for the page and tests.

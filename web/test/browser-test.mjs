@@ -1,0 +1,134 @@
+// Drives the built web folder (web/dist) in headless Chromium, once on
+// WebGPU (SwiftShader), once forced to WebGL2 (?backend=webgl) and once with
+// WebGPU unavailable, which must fall back to WebGL2 by itself. Checks real
+// pixels (a blank canvas with no console error is a known failure mode) and
+// fails on any console error or uncaught exception.
+//
+// Usage: node web/test/browser-test.mjs [DIST_DIR] [OUT_DIR]
+import { chromium } from "playwright-core";
+import http from "node:http";
+import fs from "node:fs";
+import path from "node:path";
+import zlib from "node:zlib";
+
+const dist = path.resolve(process.argv[2] || "web/dist");
+const out = path.resolve(process.argv[3] || "target/browser-test");
+fs.mkdirSync(out, { recursive: true });
+
+const BASE_FLAGS = ["--headless", "--no-sandbox", "--disable-quic", "--no-first-run",
+  "--disable-background-networking", "--disable-component-update", "--disable-sync"];
+const WEBGPU_FLAGS = ["--enable-unsafe-webgpu", "--enable-features=Vulkan", "--use-vulkan=swiftshader",
+  "--use-angle=swiftshader", "--enable-unsafe-swiftshader"];
+/// Loading the wasm and the first frames on SwiftShader take a while.
+const START_TIMEOUT_MS = 180_000;
+/// Frames to settle after start (probe projection, first renders).
+const SETTLE_MS = 4_000;
+
+const MIME = { ".html": "text/html", ".js": "text/javascript", ".wasm": "application/wasm", ".exr": "application/octet-stream" };
+const server = http.createServer((req, res) => {
+  const url = new URL(req.url, "http://127.0.0.1");
+  const file = path.join(dist, url.pathname === "/" ? "index.html" : decodeURIComponent(url.pathname));
+  if (!file.startsWith(dist) || !fs.existsSync(file)) { res.writeHead(404); res.end(); return; }
+  res.writeHead(200, { "Content-Type": MIME[path.extname(file)] || "application/octet-stream" });
+  fs.createReadStream(file).pipe(res);
+});
+await new Promise((ok) => server.listen(0, "127.0.0.1", ok));
+const origin = `http://127.0.0.1:${server.address().port}`;
+
+/// Minimal PNG decoder (8-bit RGB/RGBA, all five filters): node has zlib.
+function decodePng(buf) {
+  let pos = 8, width = 0, height = 0, channels = 4;
+  const idat = [];
+  while (pos < buf.length) {
+    const len = buf.readUInt32BE(pos), type = buf.toString("ascii", pos + 4, pos + 8);
+    const data = buf.subarray(pos + 8, pos + 8 + len);
+    if (type === "IHDR") { width = data.readUInt32BE(0); height = data.readUInt32BE(4); channels = data[9] === 6 ? 4 : 3; }
+    if (type === "IDAT") idat.push(data);
+    pos += 12 + len;
+  }
+  const raw = zlib.inflateSync(Buffer.concat(idat));
+  const stride = width * channels, px = Buffer.alloc(stride * height);
+  for (let y = 0; y < height; y++) {
+    const f = raw[y * (stride + 1)], row = raw.subarray(y * (stride + 1) + 1, (y + 1) * (stride + 1));
+    for (let x = 0; x < stride; x++) {
+      const a = x >= channels ? px[y * stride + x - channels] : 0, b = y > 0 ? px[(y - 1) * stride + x] : 0;
+      const c = x >= channels && y > 0 ? px[(y - 1) * stride + x - channels] : 0;
+      let v = row[x];
+      if (f === 1) v += a; else if (f === 2) v += b; else if (f === 3) v += (a + b) >> 1;
+      else if (f === 4) { const p = a + b - c, pa = Math.abs(p - a), pb = Math.abs(p - b), pc = Math.abs(p - c); v += pa <= pb && pa <= pc ? a : pb <= pc ? b : c; }
+      px[y * stride + x] = v & 255;
+    }
+  }
+  return { width, height, channels, px };
+}
+
+/// Mean and spread of luminance in a box given as fractions of the image.
+function stats(img, x0, y0, x1, y1) {
+  let sum = 0, sum2 = 0, n = 0;
+  for (let y = Math.floor(y0 * img.height); y < y1 * img.height; y++) {
+    for (let x = Math.floor(x0 * img.width); x < x1 * img.width; x++) {
+      const i = (y * img.width + x) * img.channels;
+      const l = (img.px[i] + img.px[i + 1] + img.px[i + 2]) / 3;
+      sum += l; sum2 += l * l; n++;
+    }
+  }
+  const mean = sum / n;
+  return { mean, sd: Math.sqrt(Math.max(sum2 / n - mean * mean, 0)) };
+}
+
+function meanDifference(a, b) {
+  let d = 0;
+  for (let i = 0; i < a.px.length; i++) d += Math.abs(a.px[i] - b.px[i]);
+  return d / a.px.length;
+}
+
+const failures = [];
+async function run(name, flags, query, expectBackend) {
+  const browser = await chromium.launch({ executablePath: "/usr/bin/chromium", args: [...BASE_FLAGS, ...flags] });
+  const page = await browser.newPage({ viewport: { width: 1100, height: 700 } });
+  const errors = [];
+  page.on("console", (m) => { if (m.type() === "error") errors.push(m.text()); });
+  page.on("pageerror", (e) => errors.push(String(e)));
+  const shots = {};
+  for (const [label, hash] of [["order2", "#order=2&effects=diffuse,specular,sh,background"], ["order0", "#order=0&effects=diffuse,specular,sh,background"]]) {
+    await page.goto(`${origin}/${query}${hash}`);
+    await page.waitForFunction(() => document.getElementById("status").style.display === "none" || document.getElementById("status").className === "error", null, { timeout: START_TIMEOUT_MS });
+    const failed = await page.evaluate(() => document.getElementById("status").className === "error" ? document.getElementById("status").innerText : "");
+    if (failed) { errors.push(`page reports: ${failed}`); break; }
+    await page.waitForTimeout(SETTLE_MS);
+    const file = path.join(out, `${name}-${label}.png`);
+    const png = await page.screenshot({ path: file });
+    shots[label] = decodePng(png);
+    console.log(`${name}: screenshot ${file}`);
+  }
+  const backend = await page.evaluate(() => (window.shlab ? window.shlab.backend() : "") + " / chose " + window.shlabBackend).catch(() => "?");
+  console.log(`${name}: backend ${backend}`);
+  await browser.close();
+  const check = (ok, what) => { if (!ok) failures.push(`${name}: ${what}`); };
+  check(errors.length === 0, `console errors: ${errors.join(" | ")}`);
+  check(backend.includes(expectBackend), `expected backend ${expectBackend}, got ${backend}`);
+  if (shots.order2 && shots.order0) {
+    // The viewport is right of the ~300 px control panel: its centre holds the sphere.
+    const sphere = stats(shots.order2, 0.55, 0.35, 0.75, 0.55);
+    const whole = stats(shots.order2, 0.3, 0.0, 1.0, 0.85);
+    check(sphere.mean > 40, `the sphere is dark (mean ${sphere.mean.toFixed(1)})`);
+    check(whole.sd > 10, `the viewport is uniform (sd ${whole.sd.toFixed(1)}): blank canvas?`);
+    const changed = meanDifference(shots.order2, shots.order0);
+    check(changed > 2, `changing the SH order did not change the image (mean difference ${changed.toFixed(2)})`);
+    console.log(`${name}: sphere mean ${sphere.mean.toFixed(1)}, viewport sd ${whole.sd.toFixed(1)}, order 2 vs 0 differ by ${changed.toFixed(2)}`);
+  } else {
+    failures.push(`${name}: no screenshots`);
+  }
+}
+
+try {
+  await run("webgpu", WEBGPU_FLAGS, "", "WebGpu");
+  await run("webgl", [], "?backend=webgl", "Gl");
+  await run("no-webgpu", [], "", "Gl");
+} finally {
+  server.close();
+}
+const total = 3;
+console.log(`screenshots in ${out}`);
+console.log(`${total - new Set(failures.map((f) => f.split(":")[0])).size} passed, ${new Set(failures.map((f) => f.split(":")[0])).size} failed`);
+if (failures.length) { console.error(failures.join("\n")); process.exit(1); }
