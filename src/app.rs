@@ -596,16 +596,14 @@ impl ShLabApp {
             self.uploaded.exact = exact;
         }
         if self.viewport.as_ref().is_none_or(|v| v.size != px) {
-            let texture = renderer.device().create_texture(&wgpu::TextureDescriptor {
-                label: Some("viewport"),
-                size: wgpu::Extent3d { width: px.0, height: px.1, depth_or_array_layers: 1 },
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format: TARGET_FORMAT,
-                usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
-                view_formats: &[],
-            });
+            let texture = crate::render::texture_2d(
+                renderer.device(),
+                "viewport",
+                px.0,
+                px.1,
+                TARGET_FORMAT,
+                wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
+            );
             let view = texture.create_view(&Default::default());
             let mut egui_renderer = rs.renderer.write();
             let id = match self.viewport.take() {

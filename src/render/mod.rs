@@ -249,16 +249,8 @@ impl Renderer {
 
     fn float_texture(&self, label: &str, width: usize, height: usize, pixels: &[[f32; 4]]) -> FloatTexture {
         let size = wgpu::Extent3d { width: width as u32, height: height as u32, depth_or_array_layers: 1 };
-        let texture = self.device.create_texture(&wgpu::TextureDescriptor {
-            label: Some(label),
-            size,
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format: FLOAT_FORMAT,
-            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
-            view_formats: &[],
-        });
+        let usage = wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST;
+        let texture = texture_2d(&self.device, label, size.width, size.height, FLOAT_FORMAT, usage);
         self.queue.write_texture(
             texture.as_image_copy(),
             bytemuck::cast_slice(pixels),
@@ -457,16 +449,8 @@ impl Renderer {
 
     fn depth_view(&mut self, width: u32, height: u32) -> wgpu::TextureView {
         if self.depth.as_ref().is_none_or(|d| d.2 != (width, height)) {
-            let texture = self.device.create_texture(&wgpu::TextureDescriptor {
-                label: Some("depth"),
-                size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format: DEPTH_FORMAT,
-                usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
-                view_formats: &[],
-            });
+            let texture =
+                texture_2d(&self.device, "depth", width, height, DEPTH_FORMAT, wgpu::TextureUsages::RENDER_ATTACHMENT);
             let view = texture.create_view(&Default::default());
             self.depth = Some((texture, view, (width, height)));
         }
@@ -529,16 +513,14 @@ impl Renderer {
 
     /// Renders offscreen and reads back RGBA8 (sRGB-encoded) rows.
     pub fn render_to_rgba8(&mut self, scene: &Scene, width: u32, height: u32) -> Result<Vec<u8>, String> {
-        let texture = self.device.create_texture(&wgpu::TextureDescriptor {
-            label: Some("offscreen"),
-            size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format: TARGET_FORMAT,
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-            view_formats: &[],
-        });
+        let texture = texture_2d(
+            &self.device,
+            "offscreen",
+            width,
+            height,
+            TARGET_FORMAT,
+            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+        );
         let view = texture.create_view(&Default::default());
         self.render(scene, &view, width, height)?;
         self.read_texture(&texture, width, height, 4)
@@ -608,16 +590,14 @@ impl Renderer {
                 wgpu::BindGroupEntry { binding: 1, resource: self.sh_buffer.as_entire_binding() },
             ],
         });
-        let texture = self.device.create_texture(&wgpu::TextureDescriptor {
-            label: Some("irradiance map"),
-            size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format: FLOAT_FORMAT,
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-            view_formats: &[],
-        });
+        let texture = texture_2d(
+            &self.device,
+            "irradiance map",
+            width,
+            height,
+            FLOAT_FORMAT,
+            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+        );
         let view = texture.create_view(&Default::default());
         let mut encoder = self.device.create_command_encoder(&Default::default());
         {
@@ -691,6 +671,27 @@ impl Renderer {
         buffer.unmap();
         Ok(out)
     }
+}
+
+/// A plain 2D texture: one mip, one sample.
+pub fn texture_2d(
+    device: &wgpu::Device,
+    label: &str,
+    width: u32,
+    height: u32,
+    format: wgpu::TextureFormat,
+    usage: wgpu::TextureUsages,
+) -> wgpu::Texture {
+    device.create_texture(&wgpu::TextureDescriptor {
+        label: Some(label),
+        size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format,
+        usage,
+        view_formats: &[],
+    })
 }
 
 /// The probe as the GPU sees it: equirect, at most [`MAX_ENVIRONMENT_WIDTH`] wide.
