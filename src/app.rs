@@ -48,10 +48,10 @@ impl WindowChoice {
     }
 }
 
-#[cfg_attr(target_arch = "wasm32", allow(dead_code))]
 enum JobResult {
     Probe(Result<ProbeState, String>),
     /// The file dialog was closed without a choice.
+    #[cfg_attr(target_arch = "wasm32", allow(dead_code))]
     Cancelled,
     /// The brute-force map, its time, texel count, and the probe generation it belongs to.
     Exact(IrradianceMap, f64, usize, usize),
@@ -95,7 +95,6 @@ fn spawn(
 }
 
 /// Decodes bytes into a probe and projects it: the loading job.
-#[cfg_attr(target_arch = "wasm32", allow(dead_code))]
 fn load_job(name: String, bytes: Vec<u8>) -> impl FnOnce(&(dyn Fn(f64) + Sync)) -> JobResult + Send + 'static {
     move |progress| {
         let probe = Probe::decode(&name, &bytes, LayoutChoice::Auto).map_err(|e| e.to_string());
@@ -132,6 +131,8 @@ struct Numbers {
 }
 
 pub struct ShLabApp {
+    /// For waking the UI from outside a frame (the page's file input).
+    ctx: egui::Context,
     scene: Scene,
     window_choice: WindowChoice,
     state: ProbeState,
@@ -182,6 +183,7 @@ impl ShLabApp {
             ..Default::default()
         };
         ShLabApp {
+            ctx: cc.egui_ctx.clone(),
             scene,
             window_choice: WindowChoice::None,
             state,
@@ -206,9 +208,26 @@ impl ShLabApp {
         &self.adapter
     }
 
-    #[cfg_attr(target_arch = "wasm32", allow(dead_code))]
     fn load_bytes(&mut self, ctx: &egui::Context, name: String, bytes: Vec<u8>) {
         self.jobs.push(spawn(ctx, format!("loading {name}"), load_job(name, bytes)));
+    }
+
+    /// Loads a probe from bytes the page hands over (file input, drop,
+    /// fetch): the browser's way in.
+    pub fn open_probe_bytes(&mut self, name: String, bytes: Vec<u8>) {
+        let ctx = self.ctx.clone();
+        self.load_bytes(&ctx, name, bytes);
+        ctx.request_repaint();
+    }
+
+    /// Name of the probe shown now.
+    pub fn probe_name(&self) -> &str {
+        &self.state.probe.name
+    }
+
+    /// Messages shown to the user (errors and warnings), oldest first.
+    pub fn messages(&self) -> &[String] {
+        &self.messages
     }
 
     #[cfg(not(target_arch = "wasm32"))]

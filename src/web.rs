@@ -45,6 +45,27 @@ impl WebHandle {
         self.runner.app_mut::<ShLabApp>().map(|app| app.adapter_name().to_string()).unwrap_or_default()
     }
 
+    /// Loads a probe from file bytes (file input, drop or fetch). A bad file
+    /// shows a message and the previous probe stays.
+    #[wasm_bindgen]
+    pub fn load_probe(&self, name: String, bytes: Vec<u8>) {
+        if let Some(mut app) = self.runner.app_mut::<ShLabApp>() {
+            app.open_probe_bytes(name, bytes);
+        }
+    }
+
+    /// The probe shown now.
+    #[wasm_bindgen]
+    pub fn probe_name(&self) -> String {
+        self.runner.app_mut::<ShLabApp>().map(|app| app.probe_name().to_string()).unwrap_or_default()
+    }
+
+    /// The messages the app shows, newest last, one per line.
+    #[wasm_bindgen]
+    pub fn messages(&self) -> String {
+        self.runner.app_mut::<ShLabApp>().map(|app| app.messages().join("\n")).unwrap_or_default()
+    }
+
     #[wasm_bindgen]
     pub fn has_panicked(&self) -> bool {
         self.runner.has_panicked()

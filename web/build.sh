@@ -19,4 +19,7 @@ if command -v wasm-opt >/dev/null; then
   wasm-opt -Oz --enable-bulk-memory --enable-nontrapping-float-to-int -o "$out/shlab_bg.wasm" "$out/shlab_bg.wasm" || echo "wasm-opt failed; keeping the unoptimised wasm"
 fi
 cp web/index.html "$out/"
+# Bundled probes are fetched on demand; only the default is in the wasm.
+mkdir -p "$out/probes"
+cp assets/probes/*.exr "$out/probes/"
 echo "built $out: $(du -h "$out/shlab_bg.wasm" | cut -f1) wasm, $(gzip -9c "$out/shlab_bg.wasm" | wc -c | awk '{printf "%.1f MB", $1/1e6}') gzipped"

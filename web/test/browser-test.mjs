@@ -83,7 +83,11 @@ function meanDifference(a, b) {
 }
 
 const failures = [];
-async function run(name, flags, query, expectBackend) {
+const repo = path.resolve(path.dirname(new URL(import.meta.url).pathname), "../..");
+const corrupt = path.join(out, "broken.exr");
+fs.writeFileSync(corrupt, Buffer.from("this is not an OpenEXR file"));
+
+async function run(name, flags, query, expectBackend, probes) {
   const browser = await chromium.launch({ executablePath: "/usr/bin/chromium", args: [...BASE_FLAGS, ...flags] });
   const page = await browser.newPage({ viewport: { width: 1100, height: 700 } });
   const errors = [];
@@ -101,6 +105,26 @@ async function run(name, flags, query, expectBackend) {
     shots[label] = decodePng(png);
     console.log(`${name}: screenshot ${file}`);
   }
+  if (probes && shots.order0) {
+    // A probe through the file input replaces the background…
+    await page.setInputFiles("#probe_file", path.join(repo, "assets/probes/night.exr"));
+    await page.waitForFunction(() => window.shlab.probe_name() === "night.exr", null, { timeout: 60_000 }).catch(() => {});
+    await page.waitForTimeout(SETTLE_MS);
+    const file = path.join(out, `${name}-night.png`);
+    shots.night = decodePng(await page.screenshot({ path: file }));
+    console.log(`${name}: screenshot ${file}`);
+    const loaded = await page.evaluate(() => window.shlab.probe_name());
+    if (loaded !== "night.exr") errors.push(`the file input did not load night.exr (shows ${loaded})`);
+    // …and a corrupt one says so while the page keeps running.
+    await page.setInputFiles("#probe_file", corrupt);
+    await page.waitForTimeout(SETTLE_MS);
+    const after = await page.evaluate(() => ({ probe: window.shlab.probe_name(), messages: window.shlab.messages(), panicked: window.shlab.has_panicked() }));
+    const file2 = path.join(out, `${name}-corrupt.png`);
+    shots.corrupt = decodePng(await page.screenshot({ path: file2 }));
+    console.log(`${name}: screenshot ${file2}; messages: ${after.messages.split("\n").pop()}`);
+    if (!after.messages.includes("broken.exr")) errors.push(`no message names the corrupt file (messages: ${after.messages})`);
+    if (after.probe !== "night.exr" || after.panicked) errors.push(`after the corrupt file: probe ${after.probe}, panicked ${after.panicked}`);
+  }
   const backend = await page.evaluate(() => (window.shlab ? window.shlab.backend() : "") + " / chose " + window.shlabBackend).catch(() => "?");
   console.log(`${name}: backend ${backend}`);
   await browser.close();
@@ -116,15 +140,21 @@ async function run(name, flags, query, expectBackend) {
     const changed = meanDifference(shots.order2, shots.order0);
     check(changed > 2, `changing the SH order did not change the image (mean difference ${changed.toFixed(2)})`);
     console.log(`${name}: sphere mean ${sphere.mean.toFixed(1)}, viewport sd ${whole.sd.toFixed(1)}, order 2 vs 0 differ by ${changed.toFixed(2)}`);
+    if (probes) {
+      const background = shots.night ? meanDifference(shots.order0, shots.night) : 0;
+      check(background > 5, `loading night.exr did not change the picture (mean difference ${background.toFixed(2)})`);
+      check(shots.corrupt && stats(shots.corrupt, 0.3, 0.0, 1.0, 0.85).sd > 10, "the page went blank after a corrupt file");
+      console.log(`${name}: night.exr changed the picture by ${background.toFixed(2)}`);
+    }
   } else {
     failures.push(`${name}: no screenshots`);
   }
 }
 
 try {
-  await run("webgpu", WEBGPU_FLAGS, "", "WebGpu");
-  await run("webgl", [], "?backend=webgl", "Gl");
-  await run("no-webgpu", [], "", "Gl");
+  await run("webgpu", WEBGPU_FLAGS, "", "WebGpu", true);
+  await run("webgl", [], "?backend=webgl", "Gl", true);
+  await run("no-webgpu", [], "", "Gl", false);
 } finally {
   server.close();
 }
