@@ -36,6 +36,18 @@ impl WindowChoice {
         (WindowChoice::Auto, "auto (non-negative)"),
     ];
 
+    /// From a deep link's `window=` (none, hann, lanczos, sinc4, auto).
+    pub fn from_name(name: &str) -> Option<WindowChoice> {
+        match name {
+            "none" => Some(WindowChoice::None),
+            "hann" => Some(WindowChoice::Hann),
+            "lanczos" => Some(WindowChoice::Lanczos),
+            "sinc4" => Some(WindowChoice::Sinc4),
+            "auto" => Some(WindowChoice::Auto),
+            _ => None,
+        }
+    }
+
     pub fn resolve(self, radiance: &[[f64; 3]], order: usize) -> Window {
         let cutoff = Window::default_cutoff(order);
         match self {
@@ -174,7 +186,14 @@ impl ShLabApp {
         };
         let state = start.probe.unwrap_or_else(|| ProbeState::new(crate::assets::default_probe()));
         let default_effects = Effects::DIFFUSE | Effects::SPECULAR | Effects::SH_IRRADIANCE | Effects::BACKGROUND;
+        let mut camera = Camera::default();
+        if let Some((yaw, pitch, distance)) = start.camera {
+            camera.yaw = yaw.to_radians();
+            camera.orbit(0.0, pitch.to_radians());
+            camera.zoom(distance / camera.distance);
+        }
         let scene = Scene {
+            camera,
             exposure: lab::auto_exposure(&state.radiance),
             effects: start.effects.unwrap_or(default_effects),
             mesh: start.mesh.unwrap_or(MeshKind::Sphere),
@@ -185,7 +204,7 @@ impl ShLabApp {
         ShLabApp {
             ctx: cc.egui_ctx.clone(),
             scene,
-            window_choice: WindowChoice::None,
+            window_choice: start.window.unwrap_or(WindowChoice::None),
             state,
             probe_generation: 0,
             renderer,
@@ -764,10 +783,14 @@ pub struct AppStart {
     pub effects: Option<Effects>,
     pub mesh: Option<MeshKind>,
     pub order: Option<usize>,
+    pub window: Option<WindowChoice>,
+    /// Camera yaw and pitch in degrees, and distance.
+    pub camera: Option<(f32, f32, f32)>,
 }
 
 impl AppStart {
-    /// Reads a deep link's `#order=2&effects=sh,background&mesh=teapot`.
+    /// Reads a deep link's `#order=2&effects=sh,background&mesh=teapot&window=hann&camera=30,10,3.2`
+    /// (camera: yaw and pitch in degrees, distance; `probe=` is the page's, see web/index.html).
     /// Unknown keys and bad values are skipped with a warning in the log:
     /// a bad link opens the default scene, never a crash.
     pub fn from_hash(hash: &str) -> AppStart {
@@ -778,6 +801,17 @@ impl AppStart {
                 "order" => value.parse::<usize>().map(|o| start.order = Some(o.min(MAX_ORDER))).is_ok(),
                 "effects" => Effects::parse(value).map(|e| start.effects = Some(e)).is_ok(),
                 "mesh" => MeshKind::from_name(value).map(|m| start.mesh = Some(m)).is_some(),
+                "window" => WindowChoice::from_name(value).map(|w| start.window = Some(w)).is_some(),
+                "camera" => {
+                    let v: Vec<f32> = value.split(',').filter_map(|x| x.trim().parse().ok()).collect();
+                    let ok = v.len() == 3 && v.iter().all(|x| x.is_finite());
+                    if ok {
+                        start.camera = Some((v[0], v[1], v[2]));
+                    }
+                    ok
+                }
+                // Read by the page before the app starts.
+                "probe" => true,
                 _ => false,
             };
             if !ok {
@@ -828,8 +862,13 @@ mod tests {
         let s = AppStart::from_hash("#order=4&effects=sh,background&mesh=teapot");
         assert_eq!((s.order, s.mesh), (Some(4), Some(MeshKind::Teapot)));
         assert_eq!(s.effects, Some(Effects::SH_IRRADIANCE | Effects::BACKGROUND));
-        let bad = AppStart::from_hash("#order=lots&effects=glow&zoom=3&mesh=cube&order=99");
-        assert_eq!((bad.order, bad.effects, bad.mesh), (Some(MAX_ORDER), None, None));
+        let bad = AppStart::from_hash("#order=lots&effects=glow&zoom=3&mesh=cube&order=99&camera=1,nan,2&window=box");
+        assert_eq!(
+            (bad.order, bad.effects, bad.mesh, bad.camera, bad.window),
+            (Some(MAX_ORDER), None, None, None, None)
+        );
+        let s = AppStart::from_hash("#window=auto&camera=30,-10.5,4&probe=forest.exr");
+        assert_eq!((s.window, s.camera), (Some(WindowChoice::Auto), Some((30.0, -10.5, 4.0))));
         assert!(AppStart::from_hash("").order.is_none());
     }
 

@@ -229,7 +229,7 @@ fn open_app(
                 .ok_or_else(|| format!("unknown mesh '{m}' (sphere, torus, plane, teapot)"))
         })
         .transpose()?;
-    shlab::app::run_native(shlab::app::AppStart { probe, effects, mesh, order })
+    shlab::app::run_native(shlab::app::AppStart { probe, effects, mesh, order, ..Default::default() })
 }
 
 fn load(args: &ProbeArgs) -> Result<Probe, String> {
