@@ -66,6 +66,7 @@ enum JobResult {
     #[cfg_attr(target_arch = "wasm32", allow(dead_code))]
     Cancelled,
     /// The brute-force map, its time, texel count, and the probe generation it belongs to.
+    #[cfg_attr(target_arch = "wasm32", allow(dead_code))]
     Exact(IrradianceMap, f64, usize, usize),
 }
 
@@ -160,6 +161,10 @@ pub struct ShLabApp {
     render_ms: f32,
     adapter: String,
     uploaded: Uploaded,
+    /// The brute force on the UI thread, a few rows per frame (the browser
+    /// has no threads here), with its probe generation.
+    #[cfg(target_arch = "wasm32")]
+    stepping_exact: Option<(crate::reference::ExactIrradianceJob, usize, Timer)>,
     dark: bool,
 }
 
@@ -218,6 +223,8 @@ impl ShLabApp {
             render_ms: 0.0,
             adapter,
             uploaded: Uploaded::default(),
+            #[cfg(target_arch = "wasm32")]
+            stepping_exact: None,
             dark: true,
         }
     }
@@ -296,20 +303,61 @@ impl ShLabApp {
         }
     }
 
-    /// Starts the brute force when a view needs it and it is not there.
+    /// Starts the brute force when a view needs it and it is not there:
+    /// on a worker thread natively, a few rows per frame in the browser.
     fn ensure_exact(&mut self, ctx: &egui::Context) {
         let needed = self.scene.effects.intersects(Effects::EXACT_MAP) && !self.state.coefficients_only;
-        let running = self.jobs.iter().any(|j| j.what.starts_with("exact"));
-        if needed && self.state.exact.is_none() && !running {
+        if !needed || self.state.exact.is_some() {
+            return;
+        }
+        let generation = self.probe_generation;
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            if self.jobs.iter().any(|j| j.what.starts_with("exact")) {
+                return;
+            }
             let probe = self.state.probe.clone();
-            let generation = self.probe_generation;
             self.jobs.push(spawn(ctx, "exact irradiance (brute force)".into(), move |progress| {
-                let factor = probe.downsample_factor_for(lab::EXACT_MAX_TEXELS);
-                let small = probe.downsample(factor);
+                let small = probe.downsample(probe.downsample_factor_for(lab::EXACT_MAX_TEXELS));
                 let timer = Timer::start();
                 let map = crate::reference::exact_irradiance(&small, lab::EXACT_GRID.0, lab::EXACT_GRID.1, progress);
                 JobResult::Exact(map, timer.seconds(), small.width() * small.height(), generation)
             }));
+        }
+        #[cfg(target_arch = "wasm32")]
+        {
+            if self.stepping_exact.as_ref().is_some_and(|(_, g, _)| *g == generation) {
+                return;
+            }
+            let small = self.state.probe.downsample(self.state.probe.downsample_factor_for(lab::EXACT_MAX_TEXELS));
+            let job = crate::reference::ExactIrradianceJob::new(&small, lab::EXACT_GRID.0, lab::EXACT_GRID.1);
+            self.stepping_exact = Some((job, generation, Timer::start()));
+            ctx.request_repaint();
+        }
+    }
+
+    /// Advances the in-frame brute force by about 8 ms of rows.
+    #[cfg(target_arch = "wasm32")]
+    fn step_exact(&mut self, ctx: &egui::Context) {
+        let Some((job, generation, started)) = self.stepping_exact.as_mut() else { return };
+        if *generation != self.probe_generation {
+            self.stepping_exact = None;
+            return;
+        }
+        let budget = Timer::start();
+        while !job.done() && budget.seconds() < 0.008 {
+            job.step(1);
+        }
+        if job.done() {
+            let seconds = started.seconds();
+            if let Some((job, _, _)) = self.stepping_exact.take() {
+                self.state.exact_texels = job.texel_count();
+                self.state.exact = Some(job.finish());
+                self.state.exact_seconds = seconds;
+                self.numbers = Numbers::default();
+            }
+        } else {
+            ctx.request_repaint();
         }
     }
 
@@ -744,6 +792,8 @@ impl eframe::App for ShLabApp {
             }
         }
         self.ensure_exact(&ctx);
+        #[cfg(target_arch = "wasm32")]
+        self.step_exact(&ctx);
         self.update_numbers();
 
         egui::Panel::left("controls").resizable(true).show(ui, |ui| {
@@ -755,6 +805,11 @@ impl eframe::App for ShLabApp {
             self.shader_ui(ui);
             for job in &self.jobs {
                 ui.add(egui::ProgressBar::new(job.fraction()).text(job.what.clone()).show_percentage());
+            }
+            #[cfg(target_arch = "wasm32")]
+            if let Some((job, _, _)) = &self.stepping_exact {
+                let bar = egui::ProgressBar::new(job.progress() as f32).text("exact irradiance (brute force)");
+                ui.add(bar.show_percentage());
             }
             let mut clear = false;
             for m in self.messages.iter().rev().take(3) {

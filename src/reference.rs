@@ -46,29 +46,55 @@ fn grid_normal(width: usize, height: usize, row: usize, col: usize) -> [f64; 3] 
 /// `progress` is called with the finished fraction (0..=1) from worker
 /// threads as rows complete.
 pub fn exact_irradiance(probe: &Probe, width: usize, height: usize, progress: &(dyn Fn(f64) + Sync)) -> IrradianceMap {
-    // The probe as a flat list of (direction, L·Δω), black texels dropped.
-    let g = probe.geometry;
-    let mut texels: Vec<([f32; 3], [f32; 3])> = Vec::with_capacity(g.width * g.height);
-    for row in 0..g.height {
-        for col in 0..g.width {
-            let p = probe.texel(row, col);
-            if p == [0.0; 3] {
-                continue;
-            }
-            let Some(d) = g.texel_direction(row, col) else {
-                continue;
-            };
-            let w = g.texel_solid_angle(row, col);
-            texels.push((d.map(|v| v as f32), p.map(|v| (v as f64 * w) as f32)));
-        }
-    }
+    let job = ExactIrradianceJob::new(probe, width, height);
     let done = AtomicUsize::new(0);
     let rows = parallel::map(height, |row| {
-        let out: Vec<[f64; 3]> = (0..width)
+        let out = job.row(row);
+        let finished = done.fetch_add(1, Ordering::Relaxed) + 1;
+        progress(finished as f64 / height as f64);
+        out
+    });
+    IrradianceMap { width, height, values: rows.concat() }
+}
+
+/// The brute force a few rows at a time, for a UI thread that must keep
+/// drawing (the browser build): `step` until `done`, then `finish`.
+/// [`exact_irradiance`] runs the same rows in parallel.
+#[derive(Debug)]
+pub struct ExactIrradianceJob {
+    /// The probe as (direction, L·Δω), black texels dropped.
+    texels: Vec<([f32; 3], [f32; 3])>,
+    width: usize,
+    height: usize,
+    values: Vec<[f64; 3]>,
+    next_row: usize,
+}
+
+impl ExactIrradianceJob {
+    pub fn new(probe: &Probe, width: usize, height: usize) -> Self {
+        let g = probe.geometry;
+        let mut texels = Vec::with_capacity(g.width * g.height);
+        for row in 0..g.height {
+            for col in 0..g.width {
+                let p = probe.texel(row, col);
+                if p == [0.0; 3] {
+                    continue;
+                }
+                let Some(d) = g.texel_direction(row, col) else { continue };
+                let w = g.texel_solid_angle(row, col);
+                texels.push((d.map(|v| v as f32), p.map(|v| (v as f64 * w) as f32)));
+            }
+        }
+        ExactIrradianceJob { texels, width, height, values: Vec::with_capacity(width * height), next_row: 0 }
+    }
+
+    /// E for every normal of one grid row.
+    fn row(&self, row: usize) -> Vec<[f64; 3]> {
+        (0..self.width)
             .map(|col| {
-                let n = grid_normal(width, height, row, col).map(|v| v as f32);
+                let n = grid_normal(self.width, self.height, row, col).map(|v| v as f32);
                 let mut sum = [0.0f64; 3];
-                for (d, wl) in &texels {
+                for (d, wl) in &self.texels {
                     let c = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
                     if c > 0.0 {
                         sum[0] += (c * wl[0]) as f64;
@@ -78,12 +104,38 @@ pub fn exact_irradiance(probe: &Probe, width: usize, height: usize, progress: &(
                 }
                 sum
             })
-            .collect();
-        let finished = done.fetch_add(1, Ordering::Relaxed) + 1;
-        progress(finished as f64 / height as f64);
-        out
-    });
-    IrradianceMap { width, height, values: rows.concat() }
+            .collect()
+    }
+
+    /// Computes up to `rows` more rows; true when all are done.
+    pub fn step(&mut self, rows: usize) -> bool {
+        for _ in 0..rows {
+            if self.next_row >= self.height {
+                break;
+            }
+            let r = self.row(self.next_row);
+            self.values.extend(r);
+            self.next_row += 1;
+        }
+        self.done()
+    }
+
+    pub fn done(&self) -> bool {
+        self.next_row >= self.height
+    }
+
+    pub fn progress(&self) -> f64 {
+        self.next_row as f64 / self.height.max(1) as f64
+    }
+
+    /// Texels summed per normal (after dropping black ones).
+    pub fn texel_count(&self) -> usize {
+        self.texels.len()
+    }
+
+    pub fn finish(self) -> IrradianceMap {
+        IrradianceMap { width: self.width, height: self.height, values: self.values }
+    }
 }
 
 /// Irradiance from SH irradiance coefficients E_lm on the same grid.

@@ -274,3 +274,17 @@ fn f32_accumulation_over_8192x4096_stays_within_1e6_of_f64() {
         }
     }
 }
+
+#[test]
+fn the_stepwise_brute_force_equals_the_parallel_one() {
+    let p = probe_from_fn(128, 64, smooth);
+    let all = reference::exact_irradiance(&p, 16, 8, &|_| {});
+    let mut job = reference::ExactIrradianceJob::new(&p, 16, 8);
+    let mut steps = 0;
+    while !job.step(3) {
+        steps += 1;
+        assert!(job.progress() < 1.0);
+    }
+    assert_eq!(steps, 2, "8 rows in steps of 3");
+    assert_eq!(job.finish().values, all.values, "same sums in the same order");
+}
