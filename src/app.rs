@@ -36,16 +36,18 @@ impl WindowChoice {
         (WindowChoice::Auto, "auto (non-negative)"),
     ];
 
+    /// Names in deep links.
+    const ALL_NAMES: [(WindowChoice, &'static str); 5] = [
+        (WindowChoice::None, "none"),
+        (WindowChoice::Hann, "hann"),
+        (WindowChoice::Lanczos, "lanczos"),
+        (WindowChoice::Sinc4, "sinc4"),
+        (WindowChoice::Auto, "auto"),
+    ];
+
     /// From a deep link's `window=` (none, hann, lanczos, sinc4, auto).
     pub fn from_name(name: &str) -> Option<WindowChoice> {
-        match name {
-            "none" => Some(WindowChoice::None),
-            "hann" => Some(WindowChoice::Hann),
-            "lanczos" => Some(WindowChoice::Lanczos),
-            "sinc4" => Some(WindowChoice::Sinc4),
-            "auto" => Some(WindowChoice::Auto),
-            _ => None,
-        }
+        WindowChoice::ALL_NAMES.iter().find(|(_, n)| *n == name).map(|(w, _)| *w)
     }
 
     pub fn resolve(self, radiance: &[[f64; 3]], order: usize) -> Window {
@@ -165,6 +167,9 @@ pub struct ShLabApp {
     /// has no threads here), with its probe generation.
     #[cfg(target_arch = "wasm32")]
     stepping_exact: Option<(crate::reference::ExactIrradianceJob, usize, Timer)>,
+    /// The deep link last written to the browser's address bar.
+    #[cfg(target_arch = "wasm32")]
+    last_link: String,
     dark: bool,
 }
 
@@ -225,8 +230,16 @@ impl ShLabApp {
             uploaded: Uploaded::default(),
             #[cfg(target_arch = "wasm32")]
             stepping_exact: None,
+            #[cfg(target_arch = "wasm32")]
+            last_link: String::new(),
             dark: true,
         }
+    }
+
+    /// The deep link of what is shown now (see [`link_hash`]).
+    pub fn link_hash(&self) -> String {
+        let probe = (!self.state.coefficients_only).then_some(self.state.probe.name.as_str());
+        link_hash(&self.scene, self.window_choice, probe)
     }
 
     /// The backend and adapter in use, as shown in the status line.
@@ -799,7 +812,22 @@ impl eframe::App for ShLabApp {
         egui::Panel::left("controls").resizable(true).show(ui, |ui| {
             egui::ScrollArea::vertical().show(ui, |ui| self.controls_ui(ui, &ctx));
         });
+        let link = self.link_hash();
+        #[cfg(target_arch = "wasm32")]
+        if link != self.last_link {
+            // replaceState: no hashchange event (which would restart the app).
+            if let Some(history) = web_sys::window().and_then(|w| w.history().ok()) {
+                let _ = history.replace_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(&format!("#{link}")));
+            }
+            self.last_link = link.clone();
+        }
         egui::Panel::bottom("status").show(ui, |ui| {
+            ui.horizontal(|ui| {
+                ui.label(egui::RichText::new(format!("link: #{link}")).small().monospace());
+                if ui.small_button("copy").clicked() {
+                    ui.ctx().copy_text(format!("#{link}"));
+                }
+            });
             self.equation_ui(ui);
             self.numbers_ui(ui);
             self.shader_ui(ui);
@@ -841,6 +869,27 @@ pub struct AppStart {
     pub window: Option<WindowChoice>,
     /// Camera yaw and pitch in degrees, and distance.
     pub camera: Option<(f32, f32, f32)>,
+}
+
+/// The deep link of a scene, the inverse of [`AppStart::from_hash`]: order,
+/// window, effects, mesh, camera, and the probe when it is a bundled one.
+pub fn link_hash(scene: &Scene, window: WindowChoice, probe: Option<&str>) -> String {
+    let window = WindowChoice::ALL_NAMES.iter().find(|(w, _)| *w == window).map_or("none", |(_, n)| n);
+    let c = &scene.camera;
+    let mut hash = format!(
+        "order={}&window={window}&effects={}&mesh={}&camera={:.0},{:.0},{:.2}",
+        scene.order,
+        scene.effects.names().join(","),
+        scene.mesh.name(),
+        c.yaw.to_degrees(),
+        c.pitch.to_degrees(),
+        c.distance
+    );
+    let name = probe.and_then(|p| p.rsplit('/').next()).unwrap_or("");
+    if crate::assets::BUNDLED_PROBE_NAMES.contains(&name) {
+        hash.push_str(&format!("&probe={name}"));
+    }
+    hash
 }
 
 impl AppStart {
@@ -925,6 +974,31 @@ mod tests {
         let s = AppStart::from_hash("#window=auto&camera=30,-10.5,4&probe=forest.exr");
         assert_eq!((s.window, s.camera), (Some(WindowChoice::Auto), Some((30.0, -10.5, 4.0))));
         assert!(AppStart::from_hash("").order.is_none());
+    }
+
+    #[test]
+    fn a_link_reads_back_as_the_scene_it_came_from() {
+        let mut scene = Scene {
+            order: 5,
+            mesh: MeshKind::Torus,
+            effects: Effects::ERROR_VIEW | Effects::BUMP,
+            ..Default::default()
+        };
+        scene.camera.yaw = 30f32.to_radians();
+        scene.camera.pitch = -12f32.to_radians();
+        scene.camera.distance = 4.5;
+        let hash = link_hash(&scene, WindowChoice::Sinc4, Some("some/dir/forest.exr"));
+        assert!(hash.ends_with("&probe=forest.exr"), "{hash}");
+        let back = AppStart::from_hash(&hash);
+        assert_eq!(
+            (back.order, back.mesh, back.effects, back.window),
+            (Some(5), Some(MeshKind::Torus), Some(scene.effects), Some(WindowChoice::Sinc4))
+        );
+        assert_eq!(back.camera, Some((30.0, -12.0, 4.5)));
+        assert!(
+            !link_hash(&scene, WindowChoice::None, Some("my-own.exr")).contains("probe="),
+            "only bundled probes can be linked"
+        );
     }
 
     #[test]

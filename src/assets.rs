@@ -12,6 +12,10 @@ pub fn default_probe() -> crate::probe::Probe {
         .expect("the embedded default probe decodes (tested)")
 }
 
+/// File names of the probes in assets/probes/ (served as `probes/` on the web).
+pub const BUNDLED_PROBE_NAMES: [&str; 6] =
+    ["city.exr", "forest.exr", "interior.exr", "night.exr", "studio.exr", "sunrise.exr"];
+
 /// Every probe shipped in assets/probes/. Natively all are embedded (1.4 MB);
 /// on the web only the default is, and the others are fetched.
 #[cfg(not(target_arch = "wasm32"))]
