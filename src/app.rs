@@ -937,7 +937,9 @@ pub fn run_native(start: AppStart) -> Result<(), String> {
         ..Default::default()
     };
     eframe::run_native("SH Lab", options, Box::new(move |cc| Ok(Box::new(ShLabApp::new(cc, start)))))
-        .map_err(|e| format!("cannot open the window: {e}"))
+        .map_err(|e| {
+            format!("cannot open the window: {e}\n(no display? `shlab render --out x.png` draws headless, or run under xvfb-run)")
+        })
 }
 
 #[cfg(test)]
