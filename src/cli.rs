@@ -179,6 +179,12 @@ enum Command {
         #[arg(long)]
         out: String,
     },
+    /// List the lessons (id and title), or validate a folder of lesson files.
+    Lessons {
+        /// Validate the lesson files in this folder instead of listing the built-in ones.
+        #[arg(long)]
+        check: Option<String>,
+    },
     /// Resample a probe into another layout.
     Convert {
         #[command(flatten)]
@@ -379,6 +385,24 @@ fn execute(command: Command) -> Result<(), String> {
                 .map_err(|e| format!("{out}: cannot write: {e}"))?;
             eprintln!("wrote {out} ({w}×{h}, effects {}, {:.2} s)", scene.effects, start.elapsed().as_secs_f64());
             Ok(())
+        }
+        Command::Lessons { check } => {
+            let lessons = match &check {
+                Some(dir) => shlab::lesson::load_dir(std::path::Path::new(dir)),
+                None => shlab::lesson::embedded(),
+            };
+            match lessons {
+                Ok(lessons) => {
+                    for (i, l) in lessons.iter().enumerate() {
+                        println!("{:>2}  {:<24} {}", i + 1, l.id, l.title);
+                    }
+                    if let Some(dir) = check {
+                        eprintln!("{dir}: {} lesson(s), all valid", lessons.len());
+                    }
+                    Ok(())
+                }
+                Err(errors) => Err(errors.iter().map(|e| e.to_string()).collect::<Vec<_>>().join("\n")),
+            }
         }
         Command::Convert { probe, to, size, out } => {
             if size == 0 || size > 8192 {

@@ -11,6 +11,7 @@
 pub mod app;
 pub mod assets;
 pub mod lab;
+pub mod lesson;
 pub mod parallel;
 pub mod probe;
 pub mod project;

@@ -1,0 +1,248 @@
+//! Lessons are data: one file per lecture slide in lessons/, Markdown with
+//! TOML front matter between `+++` lines. A lecturer edits text, not Rust.
+//!
+//! ```text
+//! +++
+//! id = "real-time-lighting"
+//! title = "Real-time lighting"
+//! slide = "Real-time lighting"
+//! [scene]
+//! mesh = "sphere"                       # sphere, torus, plane, teapot
+//! effects = ["diffuse", "specular"]     # names as in `shlab render --effects`
+//! probe = "sunrise.exr"                 # a bundled probe or a paper preset
+//! order = 2                             # 0..=16
+//! window = "none"                       # none, hann, lanczos, sinc4, auto
+//! camera = [0.0, 0.0, 3.2]              # yaw°, pitch°, distance
+//! controls = ["effects", "material"]    # panels this lesson shows
+//! try = ["Turn off diffuse and watch …"]
+//! +++
+//! Markdown text of the panel.
+//! ```
+//!
+//! Every field but id, title and slide has a default. Errors name the file,
+//! the line and the field.
+
+use crate::scene::{Effects, MAX_ORDER, MeshKind};
+use serde::Deserialize;
+use std::fmt;
+
+/// What a lesson sets up, as written in its file.
+#[derive(Clone, Debug, Default, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct LessonScene {
+    pub mesh: Option<String>,
+    #[serde(default)]
+    pub effects: Vec<String>,
+    pub probe: Option<String>,
+    pub order: Option<usize>,
+    pub window: Option<String>,
+    /// Yaw and pitch in degrees, distance.
+    pub camera: Option<[f32; 3]>,
+}
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FrontMatter {
+    id: String,
+    title: String,
+    slide: String,
+    #[serde(default)]
+    scene: LessonScene,
+    #[serde(default)]
+    controls: Vec<String>,
+    #[serde(default, rename = "try")]
+    try_this: Vec<String>,
+}
+
+/// One lesson panel, parsed and validated.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Lesson {
+    /// File it came from (for messages).
+    pub file: String,
+    pub id: String,
+    pub title: String,
+    /// Title of the slide it teaches.
+    pub slide: String,
+    /// Markdown body.
+    pub text: String,
+    pub scene: LessonScene,
+    pub effects: Effects,
+    pub mesh: Option<MeshKind>,
+    pub controls: Vec<String>,
+    pub try_this: Vec<String>,
+}
+
+/// Control panels a lesson may ask for.
+pub const CONTROLS: [&str; 7] = ["effects", "material", "lights", "sh", "probe", "mesh", "numbers"];
+/// Windows a lesson may name.
+pub const WINDOWS: [&str; 5] = ["none", "hann", "lanczos", "sinc4", "auto"];
+
+/// A problem in a lesson file, with where it is.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct LessonError {
+    pub file: String,
+    pub line: usize,
+    pub message: String,
+}
+
+impl fmt::Display for LessonError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}:{}: {}", self.file, self.line, self.message)
+    }
+}
+
+impl std::error::Error for LessonError {}
+
+/// Line (1-based) of byte `offset` in `text`.
+fn line_of(text: &str, offset: usize) -> usize {
+    text[..offset.min(text.len())].matches('\n').count() + 1
+}
+
+/// Line of `key = ` in the front matter, for field errors (1 if absent).
+fn line_of_key(text: &str, key: &str) -> usize {
+    text.lines()
+        .position(|l| l.trim_start().strip_prefix(key).is_some_and(|rest| rest.trim_start().starts_with('=')))
+        .map_or(1, |i| i + 1)
+}
+
+/// Parses and validates one lesson file. `probes` are the names a lesson
+/// may use for `scene.probe`.
+pub fn parse(file: &str, text: &str, probes: &[&str]) -> Result<Lesson, LessonError> {
+    let err = |line: usize, message: String| LessonError { file: file.to_string(), line, message };
+    let rest =
+        text.strip_prefix("+++").ok_or_else(|| err(1, "a lesson starts with a +++ line (TOML front matter)".into()))?;
+    let end = rest.find("\n+++").ok_or_else(|| err(1, "the front matter has no closing +++ line".into()))?;
+    let front = &rest[..end];
+    let body = rest[end + 4..].trim_start_matches(['\r', '\n']).to_string();
+    let matter: FrontMatter = toml::from_str(front).map_err(|e| {
+        // `front` starts with the rest of the opening +++ line, so its lines are the file's.
+        let line = e.span().map_or(1, |s| line_of(front, s.start));
+        err(line, e.message().to_string())
+    })?;
+    let effects = Effects::parse(&matter.scene.effects.join(","))
+        .map_err(|m| err(line_of_key(text, "effects"), format!("scene.effects: {m}")))?;
+    let mesh = match &matter.scene.mesh {
+        None => None,
+        Some(m) => Some(MeshKind::from_name(m).ok_or_else(|| {
+            err(line_of_key(text, "mesh"), format!("scene.mesh: unknown mesh '{m}' (sphere, torus, plane, teapot)"))
+        })?),
+    };
+    if let Some(order) = matter.scene.order
+        && order > MAX_ORDER
+    {
+        return Err(err(line_of_key(text, "order"), format!("scene.order: {order} is above {MAX_ORDER}")));
+    }
+    if let Some(w) = &matter.scene.window
+        && !WINDOWS.contains(&w.as_str())
+    {
+        return Err(err(
+            line_of_key(text, "window"),
+            format!("scene.window: unknown window '{w}' ({})", WINDOWS.join(", ")),
+        ));
+    }
+    if let Some(p) = &matter.scene.probe
+        && !probes.contains(&p.as_str())
+    {
+        return Err(err(
+            line_of_key(text, "probe"),
+            format!("scene.probe: unknown probe '{p}' ({})", probes.join(", ")),
+        ));
+    }
+    if let Some(c) = matter.controls.iter().find(|c| !CONTROLS.contains(&c.as_str())) {
+        return Err(err(
+            line_of_key(text, "controls"),
+            format!("controls: unknown panel '{c}' ({})", CONTROLS.join(", ")),
+        ));
+    }
+    if matter.id.is_empty() || !matter.id.chars().all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-') {
+        return Err(err(
+            line_of_key(text, "id"),
+            format!("id: '{}' must be lowercase letters, digits and '-'", matter.id),
+        ));
+    }
+    if body.trim().is_empty() {
+        return Err(err(line_of(text, text.len()), "the lesson has no text below the front matter".into()));
+    }
+    Ok(Lesson {
+        file: file.to_string(),
+        id: matter.id,
+        title: matter.title,
+        slide: matter.slide,
+        text: body,
+        scene: matter.scene,
+        effects,
+        mesh,
+        controls: matter.controls,
+        try_this: matter.try_this,
+    })
+}
+
+/// Parses a set of lesson files (name, text) in name order; ids must be
+/// unique. Every error is collected.
+pub fn parse_all(files: &[(String, String)], probes: &[&str]) -> Result<Vec<Lesson>, Vec<LessonError>> {
+    let mut sorted: Vec<&(String, String)> = files.iter().collect();
+    sorted.sort_by(|a, b| a.0.cmp(&b.0));
+    let mut lessons = Vec::new();
+    let mut errors = Vec::new();
+    for (name, text) in sorted {
+        match parse(name, text, probes) {
+            Ok(l) => {
+                if let Some(other) = lessons.iter().find(|o: &&Lesson| o.id == l.id) {
+                    errors.push(LessonError {
+                        file: name.clone(),
+                        line: line_of_key(text, "id"),
+                        message: format!("id '{}' is used by {} too", l.id, other.file),
+                    });
+                } else {
+                    lessons.push(l);
+                }
+            }
+            Err(e) => errors.push(e),
+        }
+    }
+    if errors.is_empty() { Ok(lessons) } else { Err(errors) }
+}
+
+/// The lesson files built into the binary (native and wasm).
+pub const EMBEDDED: &[(&str, &str)] = &[
+    ("00-overview.md", include_str!("../lessons/00-overview.md")),
+    ("01-real-time-lighting.md", include_str!("../lessons/01-real-time-lighting.md")),
+    ("02-real-time-illumination.md", include_str!("../lessons/02-real-time-illumination.md")),
+    ("03-reflection-mapping.md", include_str!("../lessons/03-reflection-mapping.md")),
+    ("04-environment-mapping.md", include_str!("../lessons/04-environment-mapping.md")),
+    ("05-bump-mapping.md", include_str!("../lessons/05-bump-mapping.md")),
+    ("06-irradiance-maps.md", include_str!("../lessons/06-irradiance-maps.md")),
+    ("07-nine-parameters.md", include_str!("../lessons/07-nine-parameters.md")),
+    ("08-hard-cases.md", include_str!("../lessons/08-hard-cases.md")),
+];
+
+/// Probe names lessons may use: bundled probes and paper presets.
+pub fn probe_names() -> Vec<&'static str> {
+    let mut names: Vec<&str> = crate::assets::BUNDLED_PROBE_NAMES.to_vec();
+    names.extend(crate::assets::PAPER_PRESETS.iter().map(|(n, _)| *n));
+    names
+}
+
+/// The embedded lessons, parsed (a test holds them valid).
+pub fn embedded() -> Result<Vec<Lesson>, Vec<LessonError>> {
+    let files: Vec<(String, String)> = EMBEDDED.iter().map(|(n, t)| (n.to_string(), t.to_string())).collect();
+    parse_all(&files, &probe_names())
+}
+
+/// Reads every `*.md` in a folder (natively: `shlab --lessons DIR`).
+#[cfg(not(target_arch = "wasm32"))]
+pub fn load_dir(dir: &std::path::Path) -> Result<Vec<Lesson>, Vec<LessonError>> {
+    let read_err =
+        |file: String, e: std::io::Error| vec![LessonError { file, line: 1, message: format!("cannot read: {e}") }];
+    let entries = std::fs::read_dir(dir).map_err(|e| read_err(dir.display().to_string(), e))?;
+    let mut files = Vec::new();
+    for entry in entries.flatten() {
+        let path = entry.path();
+        if path.extension().is_some_and(|x| x == "md") && path.file_name().is_some_and(|n| n != "README.md") {
+            let name = path.display().to_string();
+            let text = std::fs::read_to_string(&path).map_err(|e| read_err(name.clone(), e))?;
+            files.push((name, text));
+        }
+    }
+    parse_all(&files, &probe_names())
+}
