@@ -167,6 +167,17 @@ pub struct ShLabApp {
     /// has no threads here), with its probe generation.
     #[cfg(target_arch = "wasm32")]
     stepping_exact: Option<(crate::reference::ExactIrradianceJob, usize, Timer)>,
+    lessons: Vec<crate::lesson::Lesson>,
+    /// The lesson shown, if any (None: free exploration).
+    lesson: Option<usize>,
+    /// What each visited lesson was left at, restored on return.
+    lesson_states: std::collections::HashMap<usize, (Scene, WindowChoice)>,
+    markdown: egui_commonmark::CommonMarkCache,
+    /// Presenter mode: large type, controls hidden (F toggles).
+    presenter: bool,
+    /// `shlab --lessons DIR`: the folder and the newest file time seen.
+    #[cfg(not(target_arch = "wasm32"))]
+    lessons_dir: Option<(std::path::PathBuf, Option<std::time::SystemTime>, Timer)>,
     /// The deep link last written to the browser's address bar.
     #[cfg(target_arch = "wasm32")]
     last_link: String,
@@ -211,7 +222,7 @@ impl ShLabApp {
             material: crate::scene::Material { ka: 0.0, ..Default::default() },
             ..Default::default()
         };
-        ShLabApp {
+        let mut app = ShLabApp {
             ctx: cc.egui_ctx.clone(),
             scene,
             window_choice: start.window.unwrap_or(WindowChoice::None),
@@ -232,14 +243,212 @@ impl ShLabApp {
             stepping_exact: None,
             #[cfg(target_arch = "wasm32")]
             last_link: String::new(),
+            lessons: Vec::new(),
+            lesson: None,
+            lesson_states: Default::default(),
+            markdown: Default::default(),
+            presenter: false,
+            #[cfg(not(target_arch = "wasm32"))]
+            lessons_dir: None,
             dark: true,
-        }
+        };
+        app.init_lessons(start.lessons_dir, start.lesson.as_deref());
+        app
     }
 
     /// The deep link of what is shown now (see [`link_hash`]).
     pub fn link_hash(&self) -> String {
         let probe = (!self.state.coefficients_only).then_some(self.state.probe.name.as_str());
-        link_hash(&self.scene, self.window_choice, probe)
+        let mut hash = link_hash(&self.scene, self.window_choice, probe);
+        if let Some(l) = self.lesson.and_then(|i| self.lessons.get(i)) {
+            hash = format!("lesson={}&{hash}", l.id);
+        }
+        hash
+    }
+
+    fn init_lessons(&mut self, dir: Option<std::path::PathBuf>, open: Option<&str>) {
+        #[cfg(not(target_arch = "wasm32"))]
+        if let Some(dir) = dir {
+            self.lessons_dir = Some((dir, None, Timer::start()));
+            self.reload_lessons();
+        }
+        #[cfg(target_arch = "wasm32")]
+        let _ = dir;
+        if self.lessons.is_empty() {
+            match crate::lesson::embedded() {
+                Ok(l) => self.lessons = l,
+                Err(errors) => self.messages.extend(errors.iter().map(|e| e.to_string())),
+            }
+        }
+        if let Some(id) = open {
+            match self.lessons.iter().position(|l| l.id == id) {
+                Some(i) => self.go_to_lesson(i),
+                None => self.messages.push(format!("no lesson '{id}' (ignored)")),
+            }
+        }
+    }
+
+    /// `--lessons DIR`: reads the folder when a file in it changed; a broken
+    /// file leaves the previous lessons and says where it is broken.
+    #[cfg(not(target_arch = "wasm32"))]
+    fn reload_lessons(&mut self) {
+        let Some((dir, seen, timer)) = self.lessons_dir.as_mut() else { return };
+        *timer = Timer::start();
+        let newest = std::fs::read_dir(&*dir)
+            .ok()
+            .into_iter()
+            .flatten()
+            .flatten()
+            .filter_map(|e| e.metadata().ok()?.modified().ok())
+            .max();
+        if newest == *seen {
+            return;
+        }
+        *seen = newest;
+        match crate::lesson::load_dir(dir) {
+            Ok(lessons) => {
+                let current = self.lesson.and_then(|i| self.lessons.get(i)).map(|l| l.id.clone());
+                self.lessons = lessons;
+                self.lesson = current.and_then(|id| self.lessons.iter().position(|l| l.id == id));
+                self.lesson_states.clear();
+            }
+            Err(errors) => {
+                self.messages.extend(errors.iter().map(|e| format!("{e} (kept the previous lessons)")));
+            }
+        }
+    }
+
+    /// Shows lesson `i`: restores where it was left, or sets up its scene.
+    fn go_to_lesson(&mut self, i: usize) {
+        let Some(lesson) = self.lessons.get(i).cloned() else { return };
+        if let Some(current) = self.lesson {
+            self.lesson_states.insert(current, (self.scene.clone(), self.window_choice));
+        }
+        self.lesson = Some(i);
+        if let Some((scene, window)) = self.lesson_states.get(&i) {
+            self.scene = scene.clone();
+            self.window_choice = *window;
+        } else {
+            let s = &lesson.scene;
+            self.scene.effects = lesson.effects;
+            if let Some(m) = lesson.mesh {
+                self.scene.mesh = m;
+            }
+            if let Some(o) = s.order {
+                self.scene.order = o;
+            }
+            self.window_choice = s.window.as_deref().and_then(WindowChoice::from_name).unwrap_or(WindowChoice::None);
+            let mut camera = Camera::default();
+            if let Some([yaw, pitch, distance]) = s.camera {
+                camera.yaw = yaw.to_radians();
+                camera.orbit(0.0, pitch.to_radians());
+                camera.zoom(distance / camera.distance);
+            }
+            self.scene.camera = camera;
+        }
+        if let Some(probe) = &lesson.scene.probe {
+            self.open_named_probe(probe);
+        }
+    }
+
+    /// Opens a bundled probe or paper preset by name, unless it is shown.
+    fn open_named_probe(&mut self, name: &str) {
+        if self.state.probe.name == name || self.jobs.iter().any(|j| j.what.ends_with(name)) {
+            return;
+        }
+        if let Some((n, c)) = crate::assets::PAPER_PRESETS.iter().find(|(n, _)| *n == name) {
+            self.set_state(ProbeState::from_coefficients(n, c));
+            return;
+        }
+        #[cfg(not(target_arch = "wasm32"))]
+        if let Some((n, bytes)) = crate::assets::BUNDLED_PROBES.iter().find(|(n, _)| *n == name) {
+            let ctx = self.ctx.clone();
+            self.load_bytes(&ctx, n.to_string(), bytes.to_vec());
+            return;
+        }
+        if name == crate::assets::DEFAULT_PROBE_NAME {
+            self.set_state(ProbeState::new(crate::assets::default_probe()));
+        } else {
+            self.messages.push(format!("this lesson uses {name}: open it from the bundled probes"));
+        }
+    }
+
+    fn lesson_keys(&mut self, ctx: &egui::Context) {
+        if ctx.egui_wants_keyboard_input() || self.lessons.is_empty() {
+            return;
+        }
+        let (next, previous, presenter, escape) = ctx.input(|i| {
+            (
+                i.key_pressed(egui::Key::ArrowRight) || i.key_pressed(egui::Key::PageDown),
+                i.key_pressed(egui::Key::ArrowLeft) || i.key_pressed(egui::Key::PageUp),
+                i.key_pressed(egui::Key::F),
+                i.key_pressed(egui::Key::Escape),
+            )
+        });
+        let n = self.lessons.len();
+        if next {
+            self.go_to_lesson(self.lesson.map_or(0, |i| (i + 1).min(n - 1)));
+        }
+        if previous {
+            self.go_to_lesson(self.lesson.map_or(0, |i| i.saturating_sub(1)));
+        }
+        if presenter || (escape && self.presenter) {
+            self.presenter = !self.presenter && !escape;
+            ctx.set_zoom_factor(if self.presenter { 1.6 } else { 1.0 });
+        }
+    }
+
+    fn lesson_ui(&mut self, ui: &mut egui::Ui) {
+        let n = self.lessons.len();
+        ui.horizontal(|ui| {
+            let at = self.lesson;
+            if ui.add_enabled(at.is_some_and(|i| i > 0), egui::Button::new("< prev")).clicked() {
+                self.go_to_lesson(at.map_or(0, |i| i - 1));
+            }
+            ui.label(match at {
+                Some(i) => format!("lesson {} of {n}", i + 1),
+                None => format!("{n} lessons"),
+            });
+            if ui.add_enabled(at.is_none_or(|i| i + 1 < n), egui::Button::new("next >")).clicked() {
+                self.go_to_lesson(at.map_or(0, |i| i + 1));
+            }
+            if ui.selectable_label(self.presenter, "presenter (F)").clicked() {
+                self.presenter = !self.presenter;
+                ui.ctx().set_zoom_factor(if self.presenter { 1.6 } else { 1.0 });
+            }
+        });
+        egui::ComboBox::from_id_salt("lesson list")
+            .selected_text(
+                self.lesson.and_then(|i| self.lessons.get(i)).map_or("choose a lesson", |l| l.title.as_str()),
+            )
+            .show_ui(ui, |ui| {
+                let mut pick = None;
+                for (i, l) in self.lessons.iter().enumerate() {
+                    if ui.selectable_label(self.lesson == Some(i), format!("{}. {}", i + 1, l.title)).clicked() {
+                        pick = Some(i);
+                    }
+                }
+                if let Some(i) = pick {
+                    self.go_to_lesson(i);
+                }
+            });
+        ui.separator();
+        let Some(lesson) = self.lesson.and_then(|i| self.lessons.get(i)).cloned() else {
+            ui.label("Step through the lecture with ← and → (or PgUp/PgDn); F for presenter mode.");
+            return;
+        };
+        ui.heading(&lesson.title);
+        ui.label(egui::RichText::new(format!("slide: {}", lesson.slide)).italics().small());
+        egui::ScrollArea::vertical().show(ui, |ui| {
+            egui_commonmark::CommonMarkViewer::new().show(ui, &mut self.markdown, &lesson.text);
+            if !lesson.try_this.is_empty() {
+                ui.add_space(8.0);
+                ui.strong("Try this");
+                for t in &lesson.try_this {
+                    ui.label(format!("• {t}"));
+                }
+            }
+        });
     }
 
     /// The backend and adapter in use, as shown in the status line.
@@ -257,6 +466,17 @@ impl ShLabApp {
         let ctx = self.ctx.clone();
         self.load_bytes(&ctx, name, bytes);
         ctx.request_repaint();
+    }
+
+    fn lessons_dir_polling(&self) -> bool {
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            self.lessons_dir.is_some()
+        }
+        #[cfg(target_arch = "wasm32")]
+        {
+            false
+        }
     }
 
     /// Name of the probe shown now.
@@ -809,9 +1029,20 @@ impl eframe::App for ShLabApp {
         self.step_exact(&ctx);
         self.update_numbers();
 
-        egui::Panel::left("controls").resizable(true).show(ui, |ui| {
-            egui::ScrollArea::vertical().show(ui, |ui| self.controls_ui(ui, &ctx));
-        });
+        self.lesson_keys(&ctx);
+        #[cfg(not(target_arch = "wasm32"))]
+        if self.lessons_dir.as_ref().is_some_and(|(_, _, t)| t.seconds() > 1.0) {
+            self.reload_lessons();
+        }
+        if self.lessons_dir_polling() {
+            ctx.request_repaint_after(std::time::Duration::from_secs(1));
+        }
+        if !self.presenter {
+            egui::Panel::left("controls").resizable(true).show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| self.controls_ui(ui, &ctx));
+            });
+        }
+        egui::Panel::right("lesson").resizable(true).default_size(320.0).show(ui, |ui| self.lesson_ui(ui));
         let link = self.link_hash();
         #[cfg(target_arch = "wasm32")]
         if link != self.last_link {
@@ -869,6 +1100,10 @@ pub struct AppStart {
     pub window: Option<WindowChoice>,
     /// Camera yaw and pitch in degrees, and distance.
     pub camera: Option<(f32, f32, f32)>,
+    /// Lesson id to open (deep link `lesson=`).
+    pub lesson: Option<String>,
+    /// Natively: read lessons from this folder and reload on change.
+    pub lessons_dir: Option<std::path::PathBuf>,
 }
 
 /// The deep link of a scene, the inverse of [`AppStart::from_hash`]: order,
@@ -913,6 +1148,11 @@ impl AppStart {
                         start.camera = Some((v[0], v[1], v[2]));
                     }
                     ok
+                }
+                // Checked against the lessons when the app starts.
+                "lesson" => {
+                    start.lesson = Some(value.to_string());
+                    !value.is_empty()
                 }
                 // Read by the page before the app starts.
                 "probe" => true,

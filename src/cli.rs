@@ -20,9 +20,15 @@ struct Cli {
     /// …this mesh (sphere, torus, plane, teapot)…
     #[arg(long)]
     mesh: Option<String>,
-    /// …and this SH order.
+    /// …this SH order…
     #[arg(long)]
     order: Option<usize>,
+    /// …lessons from this folder, reloaded when a file changes (default: the built-in ones)…
+    #[arg(long)]
+    lessons: Option<String>,
+    /// …opening this lesson (an id from `shlab lessons`).
+    #[arg(long)]
+    lesson: Option<String>,
     #[command(subcommand)]
     command: Option<Command>,
 }
@@ -207,7 +213,7 @@ pub fn run() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Some(command) => execute(command),
-        None => open_app(cli.probe, cli.effects, cli.mesh, cli.order),
+        None => open_app(cli.probe, cli.effects, cli.mesh, cli.order, cli.lessons, cli.lesson),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -223,7 +229,14 @@ fn open_app(
     effects: Option<String>,
     mesh: Option<String>,
     order: Option<usize>,
+    lessons: Option<String>,
+    lesson: Option<String>,
 ) -> Result<(), String> {
+    if let Some(dir) = &lessons {
+        // Say what is wrong before opening a window on broken lessons.
+        shlab::lesson::load_dir(std::path::Path::new(dir))
+            .map_err(|errors| errors.iter().map(|e| e.to_string()).collect::<Vec<_>>().join("\n"))?;
+    }
     let probe = match probe {
         Some(path) => Some(shlab::lab::ProbeState::new(load(&ProbeArgs { probe: path, layout: LayoutArg::Auto })?)),
         None => None,
@@ -235,7 +248,15 @@ fn open_app(
                 .ok_or_else(|| format!("unknown mesh '{m}' (sphere, torus, plane, teapot)"))
         })
         .transpose()?;
-    shlab::app::run_native(shlab::app::AppStart { probe, effects, mesh, order, ..Default::default() })
+    shlab::app::run_native(shlab::app::AppStart {
+        probe,
+        effects,
+        mesh,
+        order,
+        lesson,
+        lessons_dir: lessons.map(std::path::PathBuf::from),
+        ..Default::default()
+    })
 }
 
 fn load(args: &ProbeArgs) -> Result<Probe, String> {
