@@ -1042,7 +1042,7 @@ impl eframe::App for ShLabApp {
                 egui::ScrollArea::vertical().show(ui, |ui| self.controls_ui(ui, &ctx));
             });
         }
-        egui::Panel::right("lesson").resizable(true).default_size(320.0).show(ui, |ui| self.lesson_ui(ui));
+        egui::Panel::right("lesson").resizable(true).default_size(260.0).show(ui, |ui| self.lesson_ui(ui));
         let link = self.link_hash();
         #[cfg(target_arch = "wasm32")]
         if link != self.last_link {
