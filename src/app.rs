@@ -841,6 +841,49 @@ impl ShLabApp {
         });
     }
 
+    /// The order-2 irradiance matrices of the probe (E = n^T M n), live, with
+    /// copy buttons for WGSL, GLSL and JSON.
+    fn matrices_ui(&self, ui: &mut egui::Ui) {
+        let windowed = sh::windowed(&self.state.radiance, 2, &self.scene.window);
+        let Some(m) = sh::irradiance_matrices(&windowed) else { return };
+        egui::CollapsingHeader::new("irradiance matrices M (E(n) = n^T M n, n = (x, y, z, 1))").show(ui, |ui| {
+            ui.horizontal(|ui| {
+                for (name, mat) in ["R", "G", "B"].iter().zip(&m) {
+                    ui.vertical(|ui| {
+                        ui.label(format!("M_{name}"));
+                        for row in mat {
+                            let text = row.iter().map(|v| format!("{v:>8.4}")).collect::<Vec<_>>().join(" ");
+                            ui.label(egui::RichText::new(text).monospace().small());
+                        }
+                    });
+                }
+            });
+            ui.horizontal(|ui| {
+                let header = format!(
+                    "SH Lab: radiance of {}, order 2, window {}",
+                    self.state.probe.name,
+                    self.scene.window.name()
+                );
+                for (label, language) in
+                    [("copy WGSL", crate::export::Language::Wgsl), ("copy GLSL", crate::export::Language::Glsl)]
+                {
+                    if ui.small_button(label).clicked() {
+                        ui.ctx().copy_text(crate::export::shader_constants(
+                            language,
+                            &header,
+                            "radiance",
+                            &windowed,
+                            Some(&m),
+                        ));
+                    }
+                }
+                if ui.small_button("copy JSON").clicked() {
+                    ui.ctx().copy_text(crate::export::matrices_json(&m));
+                }
+            });
+        });
+    }
+
     fn shader_ui(&mut self, ui: &mut egui::Ui) {
         let key = self.scene.effects;
         let Some(renderer) = self.renderer.as_mut() else { return };
@@ -1061,6 +1104,7 @@ impl eframe::App for ShLabApp {
             });
             self.equation_ui(ui);
             self.numbers_ui(ui);
+            self.matrices_ui(ui);
             self.shader_ui(ui);
             for job in &self.jobs {
                 ui.add(egui::ProgressBar::new(job.fraction()).text(job.what.clone()).show_percentage());

@@ -514,7 +514,7 @@ fn print_sh(
                 println!("  L[{l:>3},{m:>4}]  {:>14.7e} {:>14.7e} {:>14.7e}", c[0], c[1], c[2]);
             }
             if let Some(m) = matrices {
-                println!("irradiance matrices M (E(n) = nᵀ M n, n = (x, y, z, 1)):");
+                println!("irradiance matrices M (E(n) = n^T M n, n = (x, y, z, 1)):");
                 for (name, mat) in ["R", "G", "B"].iter().zip(m) {
                     println!("  M_{name}:");
                     for row in mat {
@@ -525,50 +525,10 @@ fn print_sh(
             println!("projection: {:.3} ms", seconds * 1e3);
         }
         Format::Wgsl | Format::Glsl => {
-            let wgsl = format == Format::Wgsl;
-            println!("// SH Lab: {kind} coefficients of {path}, order {order}, window {}", window.name());
-            println!("// Real SH, no Condon-Shortley phase, z up, k = l(l+1)+m.");
-            let n = coefficients.len();
-            let items: Vec<String> = coefficients
-                .iter()
-                .map(|c| {
-                    if wgsl {
-                        format!("vec3<f32>({:e}, {:e}, {:e})", c[0], c[1], c[2])
-                    } else {
-                        format!("vec3({:e}, {:e}, {:e})", c[0], c[1], c[2])
-                    }
-                })
-                .collect();
-            if wgsl {
-                println!(
-                    "const SH_{}: array<vec3<f32>, {n}> = array<vec3<f32>, {n}>(\n    {}\n);",
-                    kind.to_uppercase(),
-                    items.join(",\n    ")
-                );
-            } else {
-                println!("const vec3 SH_{}[{n}] = vec3[{n}](\n    {}\n);", kind.to_uppercase(), items.join(",\n    "));
-            }
-            if let Some(m) = matrices {
-                for (name, mat) in ["R", "G", "B"].iter().zip(m) {
-                    // Column-major, as both languages build matrices; M is symmetric anyway.
-                    let cols: Vec<String> = (0..4)
-                        .map(|c| {
-                            let v: Vec<String> = (0..4).map(|r| format!("{:e}", mat[r][c])).collect();
-                            if wgsl {
-                                format!("vec4<f32>({})", v.join(", "))
-                            } else {
-                                format!("vec4({})", v.join(", "))
-                            }
-                        })
-                        .collect();
-                    if wgsl {
-                        println!("const SH_M_{name}: mat4x4<f32> = mat4x4<f32>({});", cols.join(", "));
-                    } else {
-                        println!("const mat4 SH_M_{name} = mat4({});", cols.join(", "));
-                    }
-                }
-                println!("// E(n) = dot(n4, M * n4) with n4 = (n, 1), per channel.");
-            }
+            let language =
+                if format == Format::Wgsl { shlab::export::Language::Wgsl } else { shlab::export::Language::Glsl };
+            let header = format!("SH Lab: {kind} coefficients of {path}, order {order}, window {}", window.name());
+            print!("{}", shlab::export::shader_constants(language, &header, kind, coefficients, matrices));
         }
     }
 }

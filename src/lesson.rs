@@ -214,6 +214,8 @@ pub const EMBEDDED: &[(&str, &str)] = &[
     ("06-irradiance-maps.md", include_str!("../lessons/06-irradiance-maps.md")),
     ("07-nine-parameters.md", include_str!("../lessons/07-nine-parameters.md")),
     ("08-hard-cases.md", include_str!("../lessons/08-hard-cases.md")),
+    ("09-during-rendering.md", include_str!("../lessons/09-during-rendering.md")),
+    ("10-results.md", include_str!("../lessons/10-results.md")),
 ];
 
 /// Probe names lessons may use: bundled probes and paper presets.

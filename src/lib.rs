@@ -10,6 +10,7 @@
 
 pub mod app;
 pub mod assets;
+pub mod export;
 pub mod lab;
 pub mod lesson;
 pub mod parallel;

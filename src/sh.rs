@@ -387,7 +387,7 @@ pub fn irradiance_polynomial(l: &[f64], n: [f64; 3]) -> f64 {
         + 2.0 * c2 * (l[3] * x + l[1] * y + l[2] * z)
 }
 
-/// The symmetric 4×4 matrix M of one channel, E(n) = nᵀ M n with
+/// The symmetric 4×4 matrix M of one channel, E(n) = n^T M n with
 /// n = (x, y, z, 1) (ERRATA.md item 4). Row-major.
 pub fn irradiance_matrix(l: &[f64]) -> [[f64; 4]; 4] {
     let [c1, c2, c3, c4, c5] = polynomial_constants();
@@ -410,7 +410,7 @@ pub fn irradiance_matrices(radiance: &[[f64; 3]]) -> Option<[[[f64; 4]; 4]; 3]> 
     Some([irradiance_matrix(&channel(0)), irradiance_matrix(&channel(1)), irradiance_matrix(&channel(2))])
 }
 
-/// nᵀ M n with n = (x, y, z, 1).
+/// n^T M n with n = (x, y, z, 1).
 pub fn apply_matrix(m: &[[f64; 4]; 4], n: [f64; 3]) -> f64 {
     let v = [n[0], n[1], n[2], 1.0];
     let mut sum = 0.0;

@@ -265,3 +265,28 @@ fn windows_start_at_one_fall_and_end_at_the_cutoff() {
     assert!((Window::Sinc4(2.0).weight(1) - (2.0 / PI).powi(4)).abs() < CLOSED_FORM_TOLERANCE);
     assert_eq!(Window::None.weight(1000), 1.0);
 }
+
+#[test]
+fn grace_cathedral_gives_the_papers_red_matrix() {
+    // Ramamoorthi & Hanrahan 2001, eq. 13: M for the red channel of the
+    // Grace Cathedral coefficients, printed to two decimals.
+    const PRINTED_DECIMALS: f64 = 0.0051;
+    let (_, table) = shlab::assets::PAPER_PRESETS[0];
+    let m = sh::irradiance_matrices(&table).expect("9 coefficients");
+    let paper = [
+        [0.09, -0.05, 0.24, -0.15],
+        [-0.05, -0.09, -0.11, 0.20],
+        [0.24, -0.11, -0.12, -0.17],
+        [-0.15, 0.20, -0.17, 0.74],
+    ];
+    for r in 0..4 {
+        for c in 0..4 {
+            assert!(
+                (m[0][r][c] - paper[r][c]).abs() < PRINTED_DECIMALS,
+                "M_red[{r}][{c}] = {:.4}, paper {}",
+                m[0][r][c],
+                paper[r][c]
+            );
+        }
+    }
+}

@@ -88,3 +88,14 @@ fn effect_names_round_trip() {
     }
     assert!(Effects::parse("ambient,glow").is_err_and(|e| e.contains("glow")));
 }
+
+#[test]
+fn exported_wgsl_constants_are_valid_wgsl() {
+    let radiance: Vec<[f64; 3]> = (0..9).map(|k| [0.1 * k as f64, -0.2, 1.0]).collect();
+    let m = shlab::sh::irradiance_matrices(&radiance).expect("order 2");
+    let code = shlab::export::shader_constants(shlab::export::Language::Wgsl, "test", "radiance", &radiance, Some(&m));
+    let (module, _) = shader::validate(&code).unwrap_or_else(|e| panic!("{e}\n{code}"));
+    assert_eq!(module.constants.len(), 4, "SH_RADIANCE and three matrices");
+    let json: serde_json::Value = serde_json::from_str(&shlab::export::matrices_json(&m)).expect("JSON");
+    assert_eq!(json["G"][3][3].as_f64(), Some(m[1][3][3]));
+}
