@@ -140,6 +140,9 @@ struct Uploaded {
 /// Cached numbers that change only with probe, order, window or exact map.
 #[derive(Default)]
 struct Numbers {
+    /// (order, window choice, probe generation) the window was resolved for:
+    /// the auto window bisects, so it is not redone per frame.
+    window_key: Option<(usize, WindowChoice, usize)>,
     key: Option<(usize, Window, bool, usize)>,
     error: Option<ErrorMetrics>,
     min_irradiance: [f64; 3],
@@ -595,8 +598,12 @@ impl ShLabApp {
     }
 
     fn update_numbers(&mut self) {
-        let window = self.window_choice.resolve(&self.state.radiance, self.scene.order);
-        self.scene.window = window;
+        let window_key = (self.scene.order, self.window_choice, self.probe_generation);
+        if self.numbers.window_key != Some(window_key) {
+            self.scene.window = self.window_choice.resolve(&self.state.radiance, self.scene.order);
+            self.numbers.window_key = Some(window_key);
+        }
+        let window = self.scene.window;
         let key = (self.scene.order, window, self.state.exact.is_some(), self.probe_generation);
         if self.numbers.key == Some(key) {
             return;
