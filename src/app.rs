@@ -8,7 +8,7 @@
 
 use crate::lab::{self, ProbeState, Timer};
 use crate::probe::{LayoutChoice, Probe};
-use crate::reference::{ErrorMetrics, IrradianceMap};
+use crate::reference::ErrorMetrics;
 use crate::render::{Renderer, TARGET_FORMAT};
 use crate::scene::{Camera, Effects, LightKind, MAX_LIGHTS, MAX_ORDER, MAX_SHININESS, MeshKind, Scene};
 use crate::sh::{self, Window};
@@ -17,50 +17,8 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicU32, Ordering};
 use std::sync::mpsc::{Receiver, channel};
 
-/// Window shape chosen in the UI; the cutoff follows the order.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum WindowChoice {
-    None,
-    Hann,
-    Lanczos,
-    Sinc4,
-    Auto,
-}
-
-impl WindowChoice {
-    const ALL: [(WindowChoice, &'static str); 5] = [
-        (WindowChoice::None, "none"),
-        (WindowChoice::Hann, "Hann"),
-        (WindowChoice::Lanczos, "Lanczos σ"),
-        (WindowChoice::Sinc4, "sinc⁴"),
-        (WindowChoice::Auto, "auto (non-negative)"),
-    ];
-
-    /// Names in deep links.
-    const ALL_NAMES: [(WindowChoice, &'static str); 5] = [
-        (WindowChoice::None, "none"),
-        (WindowChoice::Hann, "hann"),
-        (WindowChoice::Lanczos, "lanczos"),
-        (WindowChoice::Sinc4, "sinc4"),
-        (WindowChoice::Auto, "auto"),
-    ];
-
-    /// From a deep link's `window=` (none, hann, lanczos, sinc4, auto).
-    pub fn from_name(name: &str) -> Option<WindowChoice> {
-        WindowChoice::ALL_NAMES.iter().find(|(_, n)| *n == name).map(|(w, _)| *w)
-    }
-
-    pub fn resolve(self, radiance: &[[f64; 3]], order: usize) -> Window {
-        let cutoff = Window::default_cutoff(order);
-        match self {
-            WindowChoice::None => Window::None,
-            WindowChoice::Hann => Window::Hann(cutoff),
-            WindowChoice::Lanczos => Window::Lanczos(cutoff),
-            WindowChoice::Sinc4 => Window::Sinc4(cutoff),
-            WindowChoice::Auto => sh::auto_window(radiance, order),
-        }
-    }
-}
+/// The window shape chosen in the UI (the cutoff follows the order).
+pub use crate::sh::WindowKind as WindowChoice;
 
 enum JobResult {
     Probe(Result<ProbeState, String>),
@@ -69,7 +27,7 @@ enum JobResult {
     Cancelled,
     /// The brute-force map, its time, texel count, and the probe generation it belongs to.
     #[cfg_attr(target_arch = "wasm32", allow(dead_code))]
-    Exact(IrradianceMap, f64, usize, usize),
+    Exact(lab::ExactResult, usize),
 }
 
 struct Job {
@@ -169,7 +127,8 @@ pub struct ShLabApp {
     /// The brute force on the UI thread, a few rows per frame (the browser
     /// has no threads here), with its probe generation.
     #[cfg(target_arch = "wasm32")]
-    stepping_exact: Option<(crate::reference::ExactIrradianceJob, usize, Timer)>,
+    /// (job, probe generation, texels summed over, started).
+    stepping_exact: Option<(crate::reference::ExactIrradianceJob, usize, usize, Timer)>,
     lessons: Vec<crate::lesson::Lesson>,
     /// The lesson shown, if any (None: free exploration).
     lesson: Option<usize>,
@@ -528,10 +487,8 @@ impl ShLabApp {
                 JobResult::Probe(Err(message)) => self.messages.push(format!("{message} (kept the previous probe)")),
                 JobResult::Cancelled => {}
                 // A map for a probe replaced meanwhile is dropped.
-                JobResult::Exact(map, seconds, texels, generation) if generation == self.probe_generation => {
-                    self.state.exact = Some(map);
-                    self.state.exact_seconds = seconds;
-                    self.state.exact_texels = texels;
+                JobResult::Exact(result, generation) if generation == self.probe_generation => {
+                    self.state.set_exact(result);
                     self.numbers = Numbers::default();
                 }
                 JobResult::Exact(..) => {}
@@ -554,20 +511,17 @@ impl ShLabApp {
             }
             let probe = self.state.probe.clone();
             self.jobs.push(spawn(ctx, "exact irradiance (brute force)".into(), move |progress| {
-                let small = probe.downsample(probe.downsample_factor_for(lab::EXACT_MAX_TEXELS));
-                let timer = Timer::start();
-                let map = crate::reference::exact_irradiance(&small, lab::EXACT_GRID.0, lab::EXACT_GRID.1, progress);
-                JobResult::Exact(map, timer.seconds(), small.width() * small.height(), generation)
+                JobResult::Exact(lab::compute_exact(&probe, progress), generation)
             }));
         }
         #[cfg(target_arch = "wasm32")]
         {
-            if self.stepping_exact.as_ref().is_some_and(|(_, g, _)| *g == generation) {
+            if self.stepping_exact.as_ref().is_some_and(|(_, g, _, _)| *g == generation) {
                 return;
             }
-            let small = self.state.probe.downsample(self.state.probe.downsample_factor_for(lab::EXACT_MAX_TEXELS));
+            let small = lab::exact_input(&self.state.probe);
             let job = crate::reference::ExactIrradianceJob::new(&small, lab::EXACT_GRID.0, lab::EXACT_GRID.1);
-            self.stepping_exact = Some((job, generation, Timer::start()));
+            self.stepping_exact = Some((job, generation, small.width() * small.height(), Timer::start()));
             ctx.request_repaint();
         }
     }
@@ -575,7 +529,7 @@ impl ShLabApp {
     /// Advances the in-frame brute force by about 8 ms of rows.
     #[cfg(target_arch = "wasm32")]
     fn step_exact(&mut self, ctx: &egui::Context) {
-        let Some((job, generation, started)) = self.stepping_exact.as_mut() else { return };
+        let Some((job, generation, _, started)) = self.stepping_exact.as_mut() else { return };
         if *generation != self.probe_generation {
             self.stepping_exact = None;
             return;
@@ -586,10 +540,8 @@ impl ShLabApp {
         }
         if job.done() {
             let seconds = started.seconds();
-            if let Some((job, _, _)) = self.stepping_exact.take() {
-                self.state.exact_texels = job.texel_count();
-                self.state.exact = Some(job.finish());
-                self.state.exact_seconds = seconds;
+            if let Some((job, _, texels, _)) = self.stepping_exact.take() {
+                self.state.set_exact(lab::ExactResult { map: job.finish(), seconds, texels });
                 self.numbers = Numbers::default();
             }
         } else {
@@ -600,7 +552,7 @@ impl ShLabApp {
     fn update_numbers(&mut self) {
         let window_key = (self.scene.order, self.window_choice, self.probe_generation);
         if self.numbers.window_key != Some(window_key) {
-            self.scene.window = self.window_choice.resolve(&self.state.radiance, self.scene.order);
+            self.scene.window = self.window_choice.resolve(&self.state.radiance, self.scene.order, None);
             self.numbers.window_key = Some(window_key);
         }
         let window = self.scene.window;
@@ -704,13 +656,11 @@ impl ShLabApp {
 
         ui.strong("Spherical harmonics");
         ui.add(egui::Slider::new(&mut self.scene.order, 0..=MAX_ORDER).text("order L"));
-        egui::ComboBox::from_label("window")
-            .selected_text(WindowChoice::ALL.iter().find(|(w, _)| *w == self.window_choice).map_or("", |(_, n)| n))
-            .show_ui(ui, |ui| {
-                for (w, name) in WindowChoice::ALL {
-                    ui.selectable_value(&mut self.window_choice, w, name);
-                }
-            });
+        egui::ComboBox::from_label("window").selected_text(self.window_choice.label()).show_ui(ui, |ui| {
+            for (w, _, label) in WindowChoice::ALL {
+                ui.selectable_value(&mut self.window_choice, w, label);
+            }
+        });
         ui.add(egui::Slider::new(&mut self.scene.exposure, 0.001..=100.0).logarithmic(true).text("exposure"));
         ui.add(
             egui::Slider::new(&mut self.scene.environment_rotation, -std::f32::consts::PI..=std::f32::consts::PI)
@@ -1117,7 +1067,7 @@ impl eframe::App for ShLabApp {
                 ui.add(egui::ProgressBar::new(job.fraction()).text(job.what.clone()).show_percentage());
             }
             #[cfg(target_arch = "wasm32")]
-            if let Some((job, _, _)) = &self.stepping_exact {
+            if let Some((job, _, _, _)) = &self.stepping_exact {
                 let bar = egui::ProgressBar::new(job.progress() as f32).text("exact irradiance (brute force)");
                 ui.add(bar.show_percentage());
             }
@@ -1160,7 +1110,7 @@ pub struct AppStart {
 /// The deep link of a scene, the inverse of [`AppStart::from_hash`]: order,
 /// window, effects, mesh, camera, and the probe when it is a bundled one.
 pub fn link_hash(scene: &Scene, window: WindowChoice, probe: Option<&str>) -> String {
-    let window = WindowChoice::ALL_NAMES.iter().find(|(w, _)| *w == window).map_or("none", |(_, n)| n);
+    let window = window.name();
     let c = &scene.camera;
     let mut hash = format!(
         "order={}&window={window}&effects={}&mesh={}&camera={:.0},{:.0},{:.2}",
@@ -1297,7 +1247,7 @@ mod tests {
     #[test]
     fn windows_follow_the_order() {
         let radiance = vec![[1.0; 3]; 9];
-        assert_eq!(WindowChoice::Hann.resolve(&radiance, 4), Window::Hann(5.0));
-        assert_eq!(WindowChoice::None.resolve(&radiance, 4), Window::None);
+        assert_eq!(WindowChoice::Hann.resolve(&radiance, 4, None), Window::Hann(5.0));
+        assert_eq!(WindowChoice::None.resolve(&radiance, 4, None), Window::None);
     }
 }

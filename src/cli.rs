@@ -33,36 +33,16 @@ struct Cli {
     command: Option<Command>,
 }
 
-#[derive(Clone, Copy, Debug, ValueEnum)]
-enum LayoutArg {
-    Auto,
-    Equirect,
-    Angular,
-    Mirrorball,
-    Hcross,
-    Vcross,
+/// `--layout`: auto, or a layout by its name (probe::Layout owns the names).
+fn parse_layout_choice(name: &str) -> Result<LayoutChoice, String> {
+    if name == "auto" { Ok(LayoutChoice::Auto) } else { parse_layout(name).map(LayoutChoice::Forced) }
 }
 
-impl LayoutArg {
-    fn choice(self) -> LayoutChoice {
-        match self {
-            LayoutArg::Auto => LayoutChoice::Auto,
-            LayoutArg::Equirect => LayoutChoice::Forced(Layout::Equirect),
-            LayoutArg::Angular => LayoutChoice::Forced(Layout::Angular),
-            LayoutArg::Mirrorball => LayoutChoice::Forced(Layout::MirrorBall),
-            LayoutArg::Hcross => LayoutChoice::Forced(Layout::HCross),
-            LayoutArg::Vcross => LayoutChoice::Forced(Layout::VCross),
-        }
-    }
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, ValueEnum)]
-enum WindowArg {
-    None,
-    Hann,
-    Lanczos,
-    Sinc4,
-    Auto,
+fn parse_layout(name: &str) -> Result<Layout, String> {
+    Layout::from_name(name).ok_or_else(|| {
+        let names: Vec<&str> = Layout::ALL.iter().map(|l| l.name()).collect();
+        format!("unknown layout '{name}' ({})", names.join(", "))
+    })
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, ValueEnum)]
@@ -73,31 +53,23 @@ enum Format {
     Glsl,
 }
 
-#[derive(Clone, Copy, Debug, ValueEnum)]
-enum ToLayout {
-    Equirect,
-    Angular,
-    Mirrorball,
-    Hcross,
-    Vcross,
-}
-
 #[derive(clap::Args, Debug)]
 struct ProbeArgs {
     /// Probe file (.exr, .hdr, .png, .jpg); a path with `{face}` reads six
     /// face files (px nx py ny pz nz).
     probe: String,
-    /// Image layout; auto guesses from the aspect ratio.
-    #[arg(long, value_enum, default_value = "auto")]
-    layout: LayoutArg,
+    /// Image layout: auto (guessed from the aspect ratio), equirect, angular,
+    /// mirrorball, hcross or vcross.
+    #[arg(long, default_value = "auto", value_parser = parse_layout_choice)]
+    layout: LayoutChoice,
 }
 
 #[derive(clap::Args, Debug)]
 struct WindowArgs {
     /// Window applied to band l: none, hann, lanczos, sinc4, or auto (the
     /// largest sinc4 cutoff that keeps irradiance non-negative).
-    #[arg(long, value_enum, default_value = "none")]
-    window: WindowArg,
+    #[arg(long, default_value = "none", value_parser = parse_window)]
+    window: sh::WindowKind,
     /// Window cutoff in bands (weights reach 0 at l = cutoff); default order+1.
     #[arg(long)]
     cutoff: Option<f64>,
@@ -160,8 +132,8 @@ enum Command {
         /// Probe file; the embedded default probe when left out.
         #[arg(long)]
         probe: Option<String>,
-        #[arg(long, value_enum, default_value = "auto")]
-        layout: LayoutArg,
+        #[arg(long, default_value = "auto", value_parser = parse_layout_choice)]
+        layout: LayoutChoice,
         #[arg(long, default_value = "sphere")]
         mesh: String,
         /// Comma-separated: ambient,diffuse,specular,blinn,sh,exact,error,reflection,bump,background.
@@ -195,8 +167,9 @@ enum Command {
     Convert {
         #[command(flatten)]
         probe: ProbeArgs,
-        #[arg(long, value_enum)]
-        to: ToLayout,
+        /// equirect, angular, mirrorball, hcross or vcross.
+        #[arg(long, value_parser = parse_layout)]
+        to: Layout,
         /// Resolution: equirect 2N×N, angular/mirrorball N×N, crosses with N×N faces.
         #[arg(long)]
         size: usize,
@@ -238,7 +211,7 @@ fn open_app(
             .map_err(|errors| errors.iter().map(|e| e.to_string()).collect::<Vec<_>>().join("\n"))?;
     }
     let probe = match probe {
-        Some(path) => Some(shlab::lab::ProbeState::new(load(&ProbeArgs { probe: path, layout: LayoutArg::Auto })?)),
+        Some(path) => Some(shlab::lab::ProbeState::new(load(&ProbeArgs { probe: path, layout: LayoutChoice::Auto })?)),
         None => None,
     };
     let effects = effects.map(|e| shlab::scene::Effects::parse(&e)).transpose()?;
@@ -260,7 +233,7 @@ fn open_app(
 }
 
 fn load(args: &ProbeArgs) -> Result<Probe, String> {
-    let probe = Probe::load(&args.probe, args.layout.choice()).map_err(|e| e.to_string())?;
+    let probe = Probe::load(&args.probe, args.layout).map_err(|e| e.to_string())?;
     for w in probe.report.warnings(&args.probe) {
         eprintln!("warning: {w}");
     }
@@ -272,17 +245,16 @@ fn check_order(order: usize) -> Result<(), String> {
 }
 
 fn window_for(args: &WindowArgs, radiance: &sh::Coefficients, order: usize) -> Result<sh::Window, String> {
-    let cutoff = args.cutoff.unwrap_or_else(|| sh::Window::default_cutoff(order));
-    if !(cutoff.is_finite() && cutoff > 0.0) {
+    if let Some(cutoff) = args.cutoff
+        && !(cutoff.is_finite() && cutoff > 0.0)
+    {
         return Err(format!("--cutoff must be a positive number, got {cutoff}"));
     }
-    Ok(match args.window {
-        WindowArg::None => sh::Window::None,
-        WindowArg::Hann => sh::Window::Hann(cutoff),
-        WindowArg::Lanczos => sh::Window::Lanczos(cutoff),
-        WindowArg::Sinc4 => sh::Window::Sinc4(cutoff),
-        WindowArg::Auto => sh::auto_window(radiance, order),
-    })
+    Ok(args.window.resolve(radiance, order, args.cutoff))
+}
+
+fn parse_window(name: &str) -> Result<sh::WindowKind, String> {
+    sh::WindowKind::from_name(name).ok_or_else(|| format!("unknown window '{name}' ({})", sh::WindowKind::names()))
 }
 
 fn parse_size(s: &str) -> Result<(usize, usize), String> {
@@ -430,13 +402,7 @@ fn execute(command: Command) -> Result<(), String> {
                 return Err(format!("--size {size} must be between 1 and 8192"));
             }
             let p = load(&probe)?;
-            let layout = match to {
-                ToLayout::Equirect => Layout::Equirect,
-                ToLayout::Angular => Layout::Angular,
-                ToLayout::Mirrorball => Layout::MirrorBall,
-                ToLayout::Hcross => Layout::HCross,
-                ToLayout::Vcross => Layout::VCross,
-            };
+            let layout = to;
             let r = p.resample(layout, size);
             write_image(&out, r.width(), r.height(), &r.pixels, 1.0).map_err(|e| e.to_string())?;
             eprintln!("wrote {out} ({} {}×{})", layout.name(), r.width(), r.height());

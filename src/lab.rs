@@ -16,6 +16,29 @@ pub const EXACT_GRID: (usize, usize) = (64, 32);
 /// texels (stated in the UI): 512×256 keeps it near a second on 2 cores.
 pub const EXACT_MAX_TEXELS: usize = 512 * 256;
 
+/// The probe the brute force sums over: area-downsampled to at most
+/// [`EXACT_MAX_TEXELS`].
+pub fn exact_input(probe: &Probe) -> Probe {
+    probe.downsample(probe.downsample_factor_for(EXACT_MAX_TEXELS))
+}
+
+/// A finished brute force: the map on [`EXACT_GRID`], its time, and the
+/// texel count of the (downsampled) probe it summed over.
+#[derive(Debug)]
+pub struct ExactResult {
+    pub map: IrradianceMap,
+    pub seconds: f64,
+    pub texels: usize,
+}
+
+/// The brute force as every caller runs it (parallel natively).
+pub fn compute_exact(probe: &Probe, progress: &(dyn Fn(f64) + Sync)) -> ExactResult {
+    let small = exact_input(probe);
+    let timer = Timer::start();
+    let map = reference::exact_irradiance(&small, EXACT_GRID.0, EXACT_GRID.1, progress);
+    ExactResult { map, seconds: timer.seconds(), texels: small.width() * small.height() }
+}
+
 /// A probe and what has been computed from it.
 #[derive(Debug)]
 pub struct ProbeState {
@@ -80,15 +103,16 @@ impl ProbeState {
     /// The brute-force irradiance map, computed on first need.
     pub fn ensure_exact(&mut self, progress: &(dyn Fn(f64) + Sync)) -> &IrradianceMap {
         if self.exact.is_none() {
-            let factor = self.probe.downsample_factor_for(EXACT_MAX_TEXELS);
-            let small = self.probe.downsample(factor);
-            let timer = Timer::start();
-            let map = reference::exact_irradiance(&small, EXACT_GRID.0, EXACT_GRID.1, progress);
-            self.exact_seconds = timer.seconds();
-            self.exact_texels = small.width() * small.height();
-            self.exact = Some(map);
+            self.set_exact(compute_exact(&self.probe, progress));
         }
         self.exact.as_ref().expect("just computed")
+    }
+
+    /// Takes a finished brute force (from [`compute_exact`] or a stepped job).
+    pub fn set_exact(&mut self, result: ExactResult) {
+        self.exact = Some(result.map);
+        self.exact_seconds = result.seconds;
+        self.exact_texels = result.texels;
     }
 
     /// Error of the SH irradiance at `order` with `window` against the exact

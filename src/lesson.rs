@@ -74,8 +74,6 @@ pub struct Lesson {
 
 /// Control panels a lesson may ask for.
 pub const CONTROLS: [&str; 7] = ["effects", "material", "lights", "sh", "probe", "mesh", "numbers"];
-/// Windows a lesson may name.
-pub const WINDOWS: [&str; 5] = ["none", "hann", "lanczos", "sinc4", "auto"];
 
 /// A problem in a lesson file, with where it is.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -133,11 +131,11 @@ pub fn parse(file: &str, text: &str, probes: &[&str]) -> Result<Lesson, LessonEr
         return Err(err(line_of_key(text, "order"), format!("scene.order: {order} is above {MAX_ORDER}")));
     }
     if let Some(w) = &matter.scene.window
-        && !WINDOWS.contains(&w.as_str())
+        && crate::sh::WindowKind::from_name(w).is_none()
     {
         return Err(err(
             line_of_key(text, "window"),
-            format!("scene.window: unknown window '{w}' ({})", WINDOWS.join(", ")),
+            format!("scene.window: unknown window '{w}' ({})", crate::sh::WindowKind::names()),
         ));
     }
     if let Some(p) = &matter.scene.probe

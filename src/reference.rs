@@ -128,11 +128,6 @@ impl ExactIrradianceJob {
         self.next_row as f64 / self.height.max(1) as f64
     }
 
-    /// Texels summed per normal (after dropping black ones).
-    pub fn texel_count(&self) -> usize {
-        self.texels.len()
-    }
-
     pub fn finish(self) -> IrradianceMap {
         IrradianceMap { width: self.width, height: self.height, values: self.values }
     }

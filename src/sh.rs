@@ -288,6 +288,59 @@ impl Window {
     }
 }
 
+/// A window's shape, as a user or a file names it; [`WindowKind::resolve`]
+/// turns it into a [`Window`] for an order (the cutoff follows the order
+/// unless given; `Auto` searches for the largest non-negative one).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum WindowKind {
+    None,
+    Hann,
+    Lanczos,
+    Sinc4,
+    Auto,
+}
+
+impl WindowKind {
+    /// Each kind with its name (CLI, lesson files, deep links) and its label (UI).
+    pub const ALL: [(WindowKind, &'static str, &'static str); 5] = [
+        (WindowKind::None, "none", "none"),
+        (WindowKind::Hann, "hann", "Hann"),
+        (WindowKind::Lanczos, "lanczos", "Lanczos σ"),
+        (WindowKind::Sinc4, "sinc4", "sinc⁴"),
+        (WindowKind::Auto, "auto", "auto (non-negative)"),
+    ];
+
+    pub fn name(self) -> &'static str {
+        WindowKind::ALL.iter().find(|(k, _, _)| *k == self).map_or("none", |(_, n, _)| n)
+    }
+
+    pub fn label(self) -> &'static str {
+        WindowKind::ALL.iter().find(|(k, _, _)| *k == self).map_or("none", |(_, _, l)| l)
+    }
+
+    pub fn from_name(name: &str) -> Option<WindowKind> {
+        WindowKind::ALL.iter().find(|(_, n, _)| *n == name).map(|(k, _, _)| *k)
+    }
+
+    /// The names, for messages: "none, hann, lanczos, sinc4, auto".
+    pub fn names() -> String {
+        WindowKind::ALL.map(|(_, n, _)| n).join(", ")
+    }
+
+    /// The window for `order`, with `cutoff` (bands) or the default one
+    /// band past the order; `Auto` ignores the cutoff.
+    pub fn resolve(self, radiance: &[[f64; 3]], order: usize, cutoff: Option<f64>) -> Window {
+        let cutoff = cutoff.unwrap_or_else(|| Window::default_cutoff(order));
+        match self {
+            WindowKind::None => Window::None,
+            WindowKind::Hann => Window::Hann(cutoff),
+            WindowKind::Lanczos => Window::Lanczos(cutoff),
+            WindowKind::Sinc4 => Window::Sinc4(cutoff),
+            WindowKind::Auto => auto_window(radiance, order),
+        }
+    }
+}
+
 /// Normalised sinc: sin(πt)/(πt).
 fn sinc(t: f64) -> f64 {
     if t.abs() < 1e-12 { 1.0 } else { (PI * t).sin() / (PI * t) }

@@ -98,7 +98,7 @@ impl Effects {
         Ok(out)
     }
 
-    /// Shader `#ifdef` names of this key: `AMBIENT`, `SH_IRRADIANCE`, …
+    /// Shader `#ifdef` names of this key: `EFFECT_AMBIENT`, `EFFECT_SH`, … (`EFFECT_` + the upper-cased name).
     pub fn defines(self) -> Vec<String> {
         self.names().iter().map(|n| format!("EFFECT_{}", n.to_ascii_uppercase())).collect()
     }
