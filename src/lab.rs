@@ -40,7 +40,7 @@ pub fn compute_exact(probe: &Probe, progress: &(dyn Fn(f64) + Sync)) -> ExactRes
 }
 
 /// A probe and what has been computed from it.
-#[derive(Debug)]
+#[derive(Clone, Debug)]
 pub struct ProbeState {
     pub probe: Probe,
     /// L_lm up to [`MAX_ORDER`].
@@ -61,6 +61,19 @@ impl ProbeState {
         let timer = Timer::start();
         let radiance = project::project(&probe, MAX_ORDER);
         let project_seconds = timer.seconds();
+        ProbeState {
+            probe,
+            radiance,
+            project_seconds,
+            exact: None,
+            exact_seconds: 0.0,
+            exact_texels: 0,
+            coefficients_only: false,
+        }
+    }
+
+    /// A probe whose projection was done elsewhere (the browser's worker).
+    pub fn from_projection(probe: Probe, radiance: Coefficients, project_seconds: f64) -> ProbeState {
         ProbeState {
             probe,
             radiance,
@@ -120,6 +133,142 @@ impl ProbeState {
     pub fn error(&self, order: usize, window: &sh::Window) -> Option<reference::ErrorMetrics> {
         self.exact.as_ref().map(|exact| reference::sh_error(&self.radiance, order, window, exact).1)
     }
+}
+
+/// Name of the generated hard case (a lesson may name it as its probe).
+pub const SUN_PROBE_NAME: &str = "generated-sun";
+
+/// The generated sun on black: a 3° disc, 10⁴ times brighter than the
+/// faint sky, above the horizon to the front right, on a 256×128 equirect.
+pub fn sun_probe() -> Probe {
+    let toward = crate::probe::world_to_probe([0.5, 0.6, 0.62]);
+    Probe::sun(SUN_PROBE_NAME, 256, toward, 3f64.to_radians(), 1.0e4, 1.0)
+}
+
+/// Seconds per call of `f`, calling it until `min_seconds` have passed
+/// (browsers round their clock to 0.1 ms or coarser).
+pub fn seconds_per_call(min_seconds: f64, mut f: impl FnMut()) -> f64 {
+    let timer = Timer::start();
+    let mut calls = 0u32;
+    loop {
+        f();
+        calls += 1;
+        let t = timer.seconds();
+        if t >= min_seconds || calls >= 1_000_000 {
+            return t / calls as f64;
+        }
+    }
+}
+
+/// Normals of the grid on which per-order evaluation cost is timed.
+pub const EVAL_GRID: (usize, usize) = (64, 32);
+
+/// What one SH order costs on this device and how accurate it is.
+#[derive(Clone, Debug)]
+pub struct OrderCost {
+    pub order: usize,
+    /// Projecting the whole probe to this order (CPU).
+    pub project_seconds: f64,
+    /// Evaluating E_L at one normal (CPU), timed over [`EVAL_GRID`].
+    pub eval_seconds: f64,
+    /// Against the brute force, when it has been computed.
+    pub error: Option<reference::ErrorMetrics>,
+}
+
+/// Measures one order on `state` (the window resolved for that order).
+pub fn measure_order(state: &ProbeState, order: usize, window: sh::WindowKind) -> OrderCost {
+    let w = window.resolve(&state.radiance, order, None);
+    let project_seconds = if state.coefficients_only {
+        0.0
+    } else {
+        seconds_per_call(0.02, || {
+            std::hint::black_box(project::project(&state.probe, order));
+        })
+    };
+    let e = sh::irradiance_coefficients(&state.radiance, order, &w);
+    let grid = seconds_per_call(0.01, || {
+        std::hint::black_box(reference::sh_irradiance(&e, EVAL_GRID.0, EVAL_GRID.1));
+    });
+    OrderCost {
+        order,
+        project_seconds,
+        eval_seconds: grid / (EVAL_GRID.0 * EVAL_GRID.1) as f64,
+        error: state.error(order, &w),
+    }
+}
+
+/// Normals of the O(S·T) measurement: T stays fixed while S grows.
+pub const SCALING_GRID: (usize, usize) = (32, 16);
+/// Largest probe the O(S·T) measurement sums over (a fraction of a second
+/// per point even in a browser).
+pub const SCALING_MAX_TEXELS: usize = 256 * 128;
+
+/// One point of the O(S·T) plot: brute force against SH on the same input.
+#[derive(Clone, Copy, Debug)]
+pub struct BruteForcePoint {
+    /// S: texels of the downsampled probe.
+    pub texels: usize,
+    /// T: normals of the map.
+    pub normals: usize,
+    pub brute_seconds: f64,
+    /// Projection to order 2 plus evaluation of the T normals.
+    pub sh_seconds: f64,
+}
+
+/// Downsampling factors of the O(S·T) plot, largest S last: S from about
+/// 512 texels up to [`SCALING_MAX_TEXELS`].
+pub fn scaling_factors(probe: &Probe) -> Vec<usize> {
+    let mut factors = Vec::new();
+    let mut f = probe.downsample_factor_for(SCALING_MAX_TEXELS);
+    while probe.width() / f * (probe.height() / f) >= 512 && factors.len() < 8 {
+        factors.push(f);
+        if !(probe.width().is_multiple_of(2 * f) && probe.height().is_multiple_of(2 * f)) {
+            break;
+        }
+        f *= 2;
+    }
+    factors.reverse();
+    factors
+}
+
+/// Times the brute force and SH on `probe` downsampled by `factor`.
+pub fn measure_brute_force(probe: &Probe, factor: usize) -> BruteForcePoint {
+    let small = probe.downsample(factor);
+    let (w, h) = SCALING_GRID;
+    let brute_seconds = seconds_per_call(0.05, || {
+        std::hint::black_box(reference::exact_irradiance(&small, w, h, &|_| {}));
+    });
+    let sh_seconds = seconds_per_call(0.01, || {
+        let l = project::project(&small, 2);
+        let e = sh::irradiance_coefficients(&l, 2, &sh::Window::None);
+        std::hint::black_box(reference::sh_irradiance(&e, w, h));
+    });
+    BruteForcePoint { texels: small.width() * small.height(), normals: w * h, brute_seconds, sh_seconds }
+}
+
+/// One row of the hard-cases table: a window at an order and what it does.
+#[derive(Clone, Debug)]
+pub struct WindowRow {
+    pub kind: sh::WindowKind,
+    pub window: sh::Window,
+    /// Lowest E_L over the sphere (all channels), as a fraction of the
+    /// irradiance π·L̄ a uniform environment of the same mean would give.
+    pub relative_min: f64,
+    pub error: Option<reference::ErrorMetrics>,
+}
+
+/// Every window at `order` on `state`.
+pub fn window_table(state: &ProbeState, order: usize) -> Vec<WindowRow> {
+    let mean = state.radiance.first().map_or(0.0, |c| (c[0] + c[1] + c[2]) / 3.0) / (4.0 * std::f64::consts::PI).sqrt();
+    sh::WindowKind::ALL
+        .iter()
+        .map(|&(kind, _, _)| {
+            let window = kind.resolve(&state.radiance, order, None);
+            let min = sh::min_irradiance(&state.radiance, order, &window).into_iter().fold(f64::INFINITY, f64::min);
+            let relative_min = if mean > 0.0 { min / (std::f64::consts::PI * mean) } else { 0.0 };
+            WindowRow { kind, window, relative_min, error: state.error(order, &window) }
+        })
+        .collect()
 }
 
 /// Wall-clock timer (web-time's `Instant` is `performance.now()` on wasm,

@@ -13,7 +13,9 @@
 //! order = 2                             # 0..=16
 //! window = "none"                       # none, hann, lanczos, sinc4, auto
 //! camera = [0.0, 0.0, 3.2]              # yaw°, pitch°, distance
+//! spin = false                         # turn the probe slowly
 //! controls = ["effects", "material"]    # panels this lesson shows
+//! figure = "sh-gallery"                 # a live figure beside the viewport
 //! try = ["Turn off diffuse and watch …"]
 //! +++
 //! Markdown text of the panel.
@@ -38,6 +40,9 @@ pub struct LessonScene {
     pub window: Option<String>,
     /// Yaw and pitch in degrees, distance.
     pub camera: Option<[f32; 3]>,
+    /// Turn the probe about the up axis while the lesson is shown.
+    #[serde(default)]
+    pub spin: bool,
 }
 
 #[derive(Clone, Debug, Deserialize)]
@@ -50,6 +55,7 @@ struct FrontMatter {
     scene: LessonScene,
     #[serde(default)]
     controls: Vec<String>,
+    figure: Option<String>,
     #[serde(default, rename = "try")]
     try_this: Vec<String>,
 }
@@ -69,11 +75,31 @@ pub struct Lesson {
     pub effects: Effects,
     pub mesh: Option<MeshKind>,
     pub controls: Vec<String>,
+    /// One of [`FIGURES`], drawn beside the viewport.
+    pub figure: Option<String>,
     pub try_this: Vec<String>,
 }
 
 /// Control panels a lesson may ask for.
 pub const CONTROLS: [&str; 7] = ["effects", "material", "lights", "sh", "probe", "mesh", "numbers"];
+
+/// Live figures a lesson may show beside the viewport (see `app::figures`).
+pub const FIGURES: [&str; 14] = [
+    "sh-gallery",
+    "sh-lobes",
+    "bands",
+    "lambert-filter",
+    "projection",
+    "layouts",
+    "irradiance-maps",
+    "precomputed-map",
+    "brute-force-cost",
+    "order-cost",
+    "nine-terms",
+    "hard-cases",
+    "results",
+    "matrices",
+];
 
 /// A problem in a lesson file, with where it is.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -152,6 +178,11 @@ pub fn parse(file: &str, text: &str, probes: &[&str]) -> Result<Lesson, LessonEr
             format!("controls: unknown panel '{c}' ({})", CONTROLS.join(", ")),
         ));
     }
+    if let Some(f) = matter.figure.as_deref()
+        && !FIGURES.contains(&f)
+    {
+        return Err(err(line_of_key(text, "figure"), format!("figure: unknown figure '{f}' ({})", FIGURES.join(", "))));
+    }
     if matter.id.is_empty() || !matter.id.chars().all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-') {
         return Err(err(
             line_of_key(text, "id"),
@@ -171,8 +202,32 @@ pub fn parse(file: &str, text: &str, probes: &[&str]) -> Result<Lesson, LessonEr
         effects,
         mesh,
         controls: matter.controls,
+        figure: matter.figure,
         try_this: matter.try_this,
     })
+}
+
+impl Lesson {
+    /// Sets `scene` up as this lesson asks: its effects exactly, and its
+    /// mesh, order and camera where given. Returns the window it names.
+    pub fn apply(&self, scene: &mut crate::scene::Scene) -> crate::sh::WindowKind {
+        let s = &self.scene;
+        scene.effects = self.effects;
+        if let Some(m) = self.mesh {
+            scene.mesh = m;
+        }
+        if let Some(o) = s.order {
+            scene.order = o;
+        }
+        let mut camera = crate::scene::Camera::default();
+        if let Some([yaw, pitch, distance]) = s.camera {
+            camera.yaw = yaw.to_radians();
+            camera.orbit(0.0, pitch.to_radians());
+            camera.zoom(distance / camera.distance);
+        }
+        scene.camera = camera;
+        s.window.as_deref().and_then(crate::sh::WindowKind::from_name).unwrap_or(crate::sh::WindowKind::None)
+    }
 }
 
 /// Parses a set of lesson files (name, text) in name order; ids must be
@@ -208,18 +263,30 @@ pub const EMBEDDED: &[(&str, &str)] = &[
     ("02-real-time-illumination.md", include_str!("../lessons/02-real-time-illumination.md")),
     ("03-reflection-mapping.md", include_str!("../lessons/03-reflection-mapping.md")),
     ("04-environment-mapping.md", include_str!("../lessons/04-environment-mapping.md")),
-    ("05-bump-mapping.md", include_str!("../lessons/05-bump-mapping.md")),
-    ("06-irradiance-maps.md", include_str!("../lessons/06-irradiance-maps.md")),
-    ("07-nine-parameters.md", include_str!("../lessons/07-nine-parameters.md")),
-    ("08-hard-cases.md", include_str!("../lessons/08-hard-cases.md")),
-    ("09-during-rendering.md", include_str!("../lessons/09-during-rendering.md")),
-    ("10-results.md", include_str!("../lessons/10-results.md")),
+    ("05-light-probes.md", include_str!("../lessons/05-light-probes.md")),
+    ("06-bump-mapping.md", include_str!("../lessons/06-bump-mapping.md")),
+    ("07-irradiance-maps.md", include_str!("../lessons/07-irradiance-maps.md")),
+    ("08-precomputed-map.md", include_str!("../lessons/08-precomputed-map.md")),
+    ("09-brute-force-cost.md", include_str!("../lessons/09-brute-force-cost.md")),
+    ("10-sh-introduction.md", include_str!("../lessons/10-sh-introduction.md")),
+    ("11-sh-lobes.md", include_str!("../lessons/11-sh-lobes.md")),
+    ("12-radiance-and-irradiance.md", include_str!("../lessons/12-radiance-and-irradiance.md")),
+    ("13-lambertian-low-pass.md", include_str!("../lessons/13-lambertian-low-pass.md")),
+    ("14-nine-parameters.md", include_str!("../lessons/14-nine-parameters.md")),
+    ("15-cost-of-accuracy.md", include_str!("../lessons/15-cost-of-accuracy.md")),
+    ("16-hard-cases.md", include_str!("../lessons/16-hard-cases.md")),
+    ("17-projecting-illumination.md", include_str!("../lessons/17-projecting-illumination.md")),
+    ("18-weighted-sums.md", include_str!("../lessons/18-weighted-sums.md")),
+    ("19-during-rendering.md", include_str!("../lessons/19-during-rendering.md")),
+    ("20-results.md", include_str!("../lessons/20-results.md")),
+    ("21-sh-in-games.md", include_str!("../lessons/21-sh-in-games.md")),
 ];
 
 /// Probe names lessons may use: bundled probes and paper presets.
 pub fn probe_names() -> Vec<&'static str> {
     let mut names: Vec<&str> = crate::assets::BUNDLED_PROBE_NAMES.to_vec();
     names.extend(crate::assets::PAPER_PRESETS.iter().map(|(n, _)| *n));
+    names.push(crate::lab::SUN_PROBE_NAME);
     names
 }
 

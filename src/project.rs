@@ -212,3 +212,42 @@ pub fn project_separable(probe: &Probe, order: usize) -> Coefficients {
     )
     .0
 }
+
+/// The projection's weights for one basis function, Y_lm(texel)·Δω per
+/// texel (0 outside a disc or cross), row-major like the probe: the
+/// "basisfunc_lm[pixel]" of the lecture's weighted sum.
+pub fn weight_image(probe: &Probe, l: usize, m: i32) -> Vec<f64> {
+    let g = probe.geometry;
+    let basis = ShBasis::<f64>::new(l);
+    let mut y = vec![0.0; basis.len()];
+    let k = index(l, m);
+    let mut out = vec![0.0; g.width * g.height];
+    for row in 0..g.height {
+        for col in 0..g.width {
+            if let Some(d) = g.texel_direction(row, col) {
+                basis.eval(d, &mut y);
+                out[row * g.width + col] = y[k] * g.texel_solid_angle(row, col);
+            }
+        }
+    }
+    out
+}
+
+/// The weighted sum L_lm = Σ L(texel)·Y_lm·Δω built up row by row: entry r
+/// is the sum over rows 0..=r, so the last entry is the coefficient.
+pub fn row_partial_sums(probe: &Probe, weights: &[f64]) -> Vec<[f64; 3]> {
+    let g = probe.geometry;
+    let mut sum = [0.0f64; 3];
+    (0..g.height)
+        .map(|row| {
+            for col in 0..g.width {
+                let w = weights[row * g.width + col];
+                let t = probe.texel(row, col);
+                for ch in 0..3 {
+                    sum[ch] += w * t[ch] as f64;
+                }
+            }
+            sum
+        })
+        .collect()
+}

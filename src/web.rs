@@ -3,8 +3,15 @@
 //! index.html asks `navigator.gpu` for an adapter first and passes the
 //! result as `backend`: "webgpu" when one is there, "webgl" otherwise or
 //! when the URL says `?backend=webgl`. The same `ShLabApp` runs as natively.
+//!
+//! A dropped or opened probe is decoded and projected off the page's
+//! thread: web/worker.js loads this same module in a Web Worker and calls
+//! [`decode_probe`] and [`DecodedProbe::project`]; the page hands the result
+//! to [`WebHandle::load_decoded`], which only copies it in.
 
 use crate::app::{AppStart, ShLabApp};
+use crate::lab::{ProbeState, Timer};
+use crate::probe::{Layout, LayoutChoice, LoadReport, Probe};
 use wasm_bindgen::prelude::*;
 
 #[wasm_bindgen]
@@ -60,6 +67,25 @@ impl WebHandle {
         self.runner.app_mut::<ShLabApp>().map(|app| app.probe_name().to_string()).unwrap_or_default()
     }
 
+    /// A bundled probe the app asks for (a lesson names it), or "": the
+    /// page fetches it from probes/ and loads it like any other file.
+    #[wasm_bindgen]
+    pub fn take_probe_request(&self) -> String {
+        self.runner.app_mut::<ShLabApp>().and_then(|mut app| app.take_probe_request()).unwrap_or_default()
+    }
+
+    /// Id of the lesson shown ("" outside the lessons).
+    #[wasm_bindgen]
+    pub fn lesson(&self) -> String {
+        self.runner.app_mut::<ShLabApp>().and_then(|app| app.lesson_id().map(str::to_string)).unwrap_or_default()
+    }
+
+    /// Ids of every lesson, in order, one per line.
+    #[wasm_bindgen]
+    pub fn lessons(&self) -> String {
+        self.runner.app_mut::<ShLabApp>().map(|app| app.lesson_ids().join("\n")).unwrap_or_default()
+    }
+
     /// The messages the app shows, newest last, one per line.
     #[wasm_bindgen]
     pub fn messages(&self) -> String {
@@ -74,5 +100,113 @@ impl WebHandle {
     #[wasm_bindgen]
     pub fn panic_message(&self) -> Option<String> {
         self.runner.panic_summary().map(|s| s.message())
+    }
+}
+
+/// A probe decoded in the worker, ready to cross to the page as plain
+/// arrays (pixels as RGB f32, coefficients as RGB f64 up to order 16).
+#[wasm_bindgen]
+pub struct DecodedProbe {
+    probe: Probe,
+    radiance: Vec<[f64; 3]>,
+    project_seconds: f64,
+}
+
+impl std::fmt::Debug for DecodedProbe {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("DecodedProbe").field("name", &self.probe.name).finish_non_exhaustive()
+    }
+}
+
+/// Decodes file bytes into a probe (area-downsampled to the app's budget,
+/// as natively): the first half of the worker's job. The error names the file.
+#[wasm_bindgen]
+pub fn decode_probe(name: String, bytes: Vec<u8>) -> Result<DecodedProbe, String> {
+    let probe = Probe::decode(&name, &bytes, LayoutChoice::Auto).map_err(|e| e.to_string())?;
+    let probe = probe.downsample(probe.downsample_factor_for(crate::app::MAX_PROBE_TEXELS));
+    Ok(DecodedProbe { probe, radiance: Vec::new(), project_seconds: 0.0 })
+}
+
+#[wasm_bindgen]
+impl DecodedProbe {
+    /// Projects onto SH up to the app's maximum order: the second half.
+    pub fn project(&mut self) {
+        let timer = Timer::start();
+        self.radiance = crate::project::project(&self.probe, crate::scene::MAX_ORDER);
+        self.project_seconds = timer.seconds();
+    }
+
+    pub fn name(&self) -> String {
+        self.probe.name.clone()
+    }
+
+    pub fn layout(&self) -> String {
+        self.probe.layout().name().to_string()
+    }
+
+    pub fn width(&self) -> usize {
+        self.probe.width()
+    }
+
+    pub fn height(&self) -> usize {
+        self.probe.height()
+    }
+
+    pub fn pixels(&self) -> Vec<f32> {
+        self.probe.pixels.iter().flatten().copied().collect()
+    }
+
+    pub fn radiance(&self) -> Vec<f64> {
+        self.radiance.iter().flatten().copied().collect()
+    }
+
+    pub fn project_seconds(&self) -> f64 {
+        self.project_seconds
+    }
+
+    /// What decoding changed (bad pixels, downsampling), as JSON.
+    pub fn report(&self) -> String {
+        serde_json::to_string(&self.probe.report).unwrap_or_default()
+    }
+}
+
+#[wasm_bindgen]
+impl WebHandle {
+    /// Takes a probe the worker decoded and projected ([`DecodedProbe`]'s
+    /// arrays). Checks the sizes again; a mismatch is a message, not a panic.
+    #[allow(clippy::too_many_arguments)]
+    pub fn load_decoded(
+        &self,
+        name: String,
+        layout: String,
+        width: usize,
+        height: usize,
+        pixels: Vec<f32>,
+        radiance: Vec<f64>,
+        project_seconds: f64,
+        report: String,
+    ) {
+        let Some(mut app) = self.runner.app_mut::<ShLabApp>() else { return };
+        let state = (|| {
+            let layout = Layout::from_name(&layout).ok_or_else(|| format!("{name}: unknown layout '{layout}'"))?;
+            if pixels.len() != 3 * width * height
+                || radiance.len() != 3 * crate::sh::coefficient_count(crate::scene::MAX_ORDER)
+            {
+                return Err(format!("{name}: the decoded arrays do not match {width}×{height}"));
+            }
+            let texels = pixels.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect();
+            let mut probe = Probe::from_pixels(&name, layout, width, height, texels).map_err(|e| e.to_string())?;
+            probe.report = serde_json::from_str::<LoadReport>(&report).unwrap_or_default();
+            let radiance = radiance.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect();
+            Ok(ProbeState::from_projection(probe, radiance, project_seconds))
+        })();
+        app.open_state(state);
+    }
+
+    /// The worker could not decode a file: show why; the probe stays.
+    pub fn probe_failed(&self, message: String) {
+        if let Some(mut app) = self.runner.app_mut::<ShLabApp>() {
+            app.open_state(Err(message));
+        }
     }
 }

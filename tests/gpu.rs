@@ -253,3 +253,88 @@ fn render_exposed(r: &mut Renderer, state: &mut ProbeState, s: &Scene) -> Vec<u8
     lab::prepare(r, s, state, &|_| {});
     r.render_to_rgba8(s, SIZE, SIZE).expect("render")
 }
+
+/// The probe a lesson names, as the app opens it (the default when none).
+fn lesson_probe(name: Option<&str>) -> ProbeState {
+    match name {
+        None => ProbeState::new(shipped(shlab::assets::DEFAULT_PROBE_NAME)),
+        Some(n) if n == lab::SUN_PROBE_NAME => ProbeState::new(lab::sun_probe()),
+        Some(n) => match shlab::assets::PAPER_PRESETS.iter().find(|(p, _)| *p == n) {
+            Some((p, c)) => ProbeState::from_coefficients(p, c),
+            None => ProbeState::new(shipped(n)),
+        },
+    }
+}
+
+/// One test over the lesson registry (like egui's demo snapshot test):
+/// every lesson's scene renders headless to its committed reference, and
+/// the renderer builds pipelines for exactly the keys the lessons name.
+#[test]
+fn every_lesson_renders_its_scene() {
+    let lessons = shlab::lesson::embedded().expect("lessons parse");
+    let mut r = renderer();
+    let mut states: std::collections::HashMap<Option<String>, ProbeState> = Default::default();
+    let mut failures = Vec::new();
+    for l in &lessons {
+        let mut s = Scene { material: shlab::scene::Material { ka: 0.0, ..Default::default() }, ..Default::default() };
+        let window = l.apply(&mut s);
+        assert_eq!(s.effects, l.effects, "{}: the scene's key is the lesson's", l.file);
+        let state = states.entry(l.scene.probe.clone()).or_insert_with(|| lesson_probe(l.scene.probe.as_deref()));
+        s.window = window.resolve(&state.radiance, s.order, None);
+        let rgba = render(&mut r, state, s);
+        let first = &rgba[..4];
+        assert!(rgba.chunks_exact(4).any(|p| p != first), "{}: a uniform image", l.file);
+        if let Err(e) = compare_with_reference(&format!("lesson-{}", l.id), &rgba) {
+            failures.push(e);
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+    let mut named: Vec<Effects> = lessons.iter().map(|l| l.effects).collect();
+    named.sort_by_key(|e| e.bits());
+    named.dedup();
+    let mut compiled = r.compiled_keys();
+    compiled.sort_by_key(|e| e.bits());
+    assert_eq!(compiled, named, "pipelines exist only for the effects lessons turn on");
+}
+
+/// 8-bit steps between the GPU's pixel and the CPU's terms at that pixel:
+/// f32 rounding in both and the final sRGB quantisation.
+const TERMS_VS_PIXEL_STEPS: i32 = 3;
+
+/// The equation's values under the cursor (scene::terms_at) are what the
+/// shader drew there: summed and sRGB-encoded, they give the pixel.
+#[test]
+fn the_terms_under_the_cursor_add_up_to_the_pixel() {
+    let mut r = renderer();
+    let mut state = ProbeState::new(shipped("sunrise.exr"));
+    let mut lights = vec![shlab::scene::Light::point([2.0, 2.0, 3.0], 0.7)];
+    lights.push(shlab::scene::Light {
+        kind: shlab::scene::LightKind::Directional,
+        ..shlab::scene::Light::point([-1.0, 0.5, 1.0], 0.4)
+    });
+    lights[0].attenuation = [1.0, 0.1, 0.02];
+    for (mesh, effects) in
+        [(MeshKind::Sphere, "ambient,diffuse,specular"), (MeshKind::Teapot, "diffuse,specular,blinn")]
+    {
+        let s = Scene { lights: lights.clone(), ..scene(mesh, effects, 2) };
+        let rgba = render(&mut r, &mut state, s.clone());
+        let geometry = shlab::scene::Mesh::build(mesh);
+        let mut checked = 0;
+        for (px, py) in [(48u32, 48u32), (40, 30), (60, 55), (30, 60)] {
+            let ndc = [2.0 * (px as f32 + 0.5) / SIZE as f32 - 1.0, 1.0 - 2.0 * (py as f32 + 0.5) / SIZE as f32];
+            let Some(hit) = shlab::scene::pick(&s, &geometry, 1.0, ndc) else { continue };
+            let total = shlab::scene::terms_at(&s, &hit).total();
+            let k = 4 * (py * SIZE + px) as usize;
+            for ch in 0..3 {
+                let expected = (shlab::probe::linear_to_srgb(total[ch] * s.exposure) * 255.0).round() as i32;
+                let got = rgba[k + ch] as i32;
+                assert!(
+                    (expected - got).abs() <= TERMS_VS_PIXEL_STEPS,
+                    "{mesh:?} pixel ({px}, {py}) channel {ch}: shader {got}, terms {expected} ({total:?})"
+                );
+            }
+            checked += 1;
+        }
+        assert!(checked >= 3, "{mesh:?}: the cursor found the surface at only {checked} pixels");
+    }
+}

@@ -82,3 +82,52 @@ fn a_broken_lesson_names_file_line_and_field() {
     let errors = lesson::parse_all(&two, &lesson::probe_names()).expect_err("duplicate ids");
     assert!(errors[0].to_string().starts_with("b.md:2:") && errors[0].message.contains("a.md"), "{}", errors[0]);
 }
+
+#[test]
+fn a_lesson_names_a_known_figure_and_sets_exactly_its_scene() {
+    let good = "+++\nid = \"x\"\ntitle = \"X\"\nslide = \"S\"\nfigure = \"bands\"\n[scene]\neffects = [\"sh\"]\norder = 3\nspin = true\n+++\nText.\n";
+    let l = lesson::parse("good.md", good, &lesson::probe_names()).expect("parses");
+    assert_eq!((l.figure.as_deref(), l.scene.spin), (Some("bands"), true));
+    let e = error_of(&good.replace("\"bands\"", "\"pie-chart\""));
+    assert_eq!(e.line, 5, "{e}");
+    assert!(e.message.contains("pie-chart") && e.message.contains("sh-gallery"), "{e}");
+    // apply() replaces the effects (never merges them with what was on).
+    let mut scene = shlab::scene::Scene { effects: Effects::REFLECTION | Effects::BUMP, ..Default::default() };
+    let window = l.apply(&mut scene);
+    assert_eq!((scene.effects, scene.order, window), (Effects::SH_IRRADIANCE, 3, shlab::sh::WindowKind::None));
+}
+
+#[test]
+fn every_slide_of_the_lecture_has_a_lesson() {
+    // The slide titles of the lecture; the
+    // "Video" slide has no content to teach.
+    let slides = [
+        "Real-time lighting",
+        "Real-time illumination",
+        "Reflection mapping",
+        "Environment mapping",
+        "Environment maps from light probes",
+        "Bump-mapping",
+        "Irradiance maps",
+        "Precomputed Irradiance Map",
+        "Problem with traditional irradiance maps",
+        "Introduction to spherical harmonics",
+        "Spherical Harmonics",
+        "Representing incident radiance and irradiance",
+        "For Lambertian surfaces",
+        "9 parameter approximation",
+        "Projecting illumination into spherical harmonic basis",
+        "Weighted sums of pixels",
+        "During rendering",
+        "Results",
+        "SH lighting in games",
+    ];
+    let lessons = lesson::embedded().expect("lessons parse");
+    for s in slides {
+        assert!(lessons.iter().any(|l| l.slide == s), "no lesson teaches the slide '{s}'");
+    }
+    let figures: std::collections::HashSet<_> = lessons.iter().filter_map(|l| l.figure.as_deref()).collect();
+    for f in lesson::FIGURES {
+        assert!(figures.contains(f), "no lesson shows the figure '{f}'");
+    }
+}

@@ -15,10 +15,17 @@ cargo rustc --release --locked --lib --target wasm32-unknown-unknown --crate-typ
 mkdir -p "$out"
 wasm-bindgen --target web --no-typescript --out-dir "$out" --out-name shlab \
   target/wasm32-unknown-unknown/release/shlab.wasm
-if command -v wasm-opt >/dev/null; then
-  wasm-opt -Oz --enable-bulk-memory --enable-nontrapping-float-to-int -o "$out/shlab_bg.wasm" "$out/shlab_bg.wasm" || echo "wasm-opt failed; keeping the unoptimised wasm"
+# Binaryen before 116 breaks wasm-bindgen's externref table (the page then
+# fails with "WebAssembly.Table.set(): Argument 1 is invalid"): skip those.
+opt_version=$(wasm-opt --version 2>/dev/null | grep -o 'version [0-9]*' | awk '{print $2}' || true)
+if [ -n "$opt_version" ] && [ "$opt_version" -ge 116 ]; then
+  wasm-opt -Oz --enable-reference-types --enable-bulk-memory --enable-nontrapping-float-to-int \
+    --enable-sign-ext --enable-mutable-globals --enable-multivalue \
+    -o "$out/shlab_bg.wasm" "$out/shlab_bg.wasm" || echo "wasm-opt failed; keeping the unoptimised wasm"
+elif [ -n "$opt_version" ]; then
+  echo "wasm-opt $opt_version is too old for wasm-bindgen's output (needs 116 or later); skipped"
 fi
-cp web/index.html "$out/"
+cp web/index.html web/worker.js "$out/"
 # Bundled probes are fetched on demand; only the default is in the wasm.
 mkdir -p "$out/probes"
 cp assets/probes/*.exr "$out/probes/"

@@ -67,7 +67,7 @@ pub enum LayoutChoice {
 }
 
 /// What decoding changed, for the user to see.
-#[derive(Clone, Debug, Default, PartialEq, Eq, serde::Serialize)]
+#[derive(Clone, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct LoadReport {
     /// Pixels with a NaN or infinite channel, set to 0.
     pub non_finite: usize,
@@ -497,5 +497,29 @@ pub fn write_image(
                 .map_err(|e| werr(&e))
         }
         _ => Err(werr(&format!("unknown extension '.{ext}' (use .exr, .hdr or .png)"))),
+    }
+}
+
+impl Probe {
+    /// A generated hard case: a small sun on black (equirect, `width`×`width/2`).
+    /// Texels whose centre lies within `radius` radians of `direction` (probe
+    /// frame) get `radiance`; every other texel is `sky`. With the sun 10⁵
+    /// times the sky, low orders ring below zero.
+    pub fn sun(name: &str, width: usize, direction: [f64; 3], radius: f64, radiance: f32, sky: f32) -> Probe {
+        let height = (width / 2).max(1);
+        let width = 2 * height;
+        let geometry = Geometry::new(Layout::Equirect, width, height);
+        let n = (direction[0] * direction[0] + direction[1] * direction[1] + direction[2] * direction[2]).sqrt();
+        let s = direction.map(|v| v / n.max(1e-300));
+        let cos_radius = radius.cos();
+        let pixels = (0..height)
+            .flat_map(|row| (0..width).map(move |col| (row, col)))
+            .map(|(row, col)| {
+                let d = geometry.texel_direction(row, col).unwrap_or([0.0, 0.0, 1.0]);
+                let inside = d[0] * s[0] + d[1] * s[1] + d[2] * s[2] >= cos_radius;
+                [if inside { radiance } else { sky }; 3]
+            })
+            .collect();
+        Probe { name: name.into(), geometry, pixels, report: LoadReport::default() }
     }
 }

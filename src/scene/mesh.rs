@@ -1,4 +1,5 @@
-//! Meshes: UV sphere, torus, a plane for bump mapping, the Utah teapot.
+//! Meshes: UV sphere, torus, a plane for bump mapping, the Utah teapot, and
+//! a few of them together on a floor (one SH probe lighting several objects).
 //! Each vertex carries a tangent along +u and a uv for the bump height map.
 
 use super::teapot;
@@ -10,10 +11,12 @@ pub enum MeshKind {
     Torus,
     Plane,
     Teapot,
+    Objects,
 }
 
 impl MeshKind {
-    pub const ALL: [MeshKind; 4] = [MeshKind::Sphere, MeshKind::Torus, MeshKind::Plane, MeshKind::Teapot];
+    pub const ALL: [MeshKind; 5] =
+        [MeshKind::Sphere, MeshKind::Torus, MeshKind::Plane, MeshKind::Teapot, MeshKind::Objects];
 
     pub fn name(self) -> &'static str {
         match self {
@@ -21,6 +24,7 @@ impl MeshKind {
             MeshKind::Torus => "torus",
             MeshKind::Plane => "plane",
             MeshKind::Teapot => "teapot",
+            MeshKind::Objects => "objects",
         }
     }
 
@@ -77,6 +81,7 @@ impl Mesh {
             MeshKind::Torus => Mesh::torus(0.7, 0.3, 64, 32),
             MeshKind::Plane => Mesh::plane(1.6, 32),
             MeshKind::Teapot => Mesh::teapot(10),
+            MeshKind::Objects => Mesh::objects(),
         }
     }
 
@@ -174,5 +179,37 @@ impl Mesh {
             grid_indices(base, n, n, &mut indices);
         }
         Mesh { vertices, indices }
+    }
+
+    /// A teapot, a sphere and a lying torus on a floor (y = −0.6), about the
+    /// origin the camera orbits: what a game lights with one SH probe.
+    pub fn objects() -> Mesh {
+        let mut floor = Mesh::plane(3.2, 16);
+        // Rotate the plane about X by −90° (a proper rotation keeps the
+        // winding): it faces +Y.
+        for v in &mut floor.vertices {
+            let [x, y, _] = v.position;
+            v.position = [x, -0.6, -y];
+            v.normal = [0.0, 1.0, 0.0];
+        }
+        let mut all = floor;
+        all.append(Mesh::teapot(8).placed(0.6, [-0.55, -0.29, -0.1]));
+        all.append(Mesh::sphere(48, 24).placed(0.38, [0.75, -0.22, -0.25]));
+        all.append(Mesh::torus(0.7, 0.3, 48, 24).placed(0.5, [0.2, -0.45, 0.85]));
+        all
+    }
+
+    /// Scaled uniformly (normals and tangents unchanged) and moved.
+    fn placed(mut self, scale: f32, offset: [f32; 3]) -> Mesh {
+        for v in &mut self.vertices {
+            v.position = [0, 1, 2].map(|k| v.position[k] * scale + offset[k]);
+        }
+        self
+    }
+
+    fn append(&mut self, other: Mesh) {
+        let base = self.vertices.len() as u32;
+        self.vertices.extend(other.vertices);
+        self.indices.extend(other.indices.into_iter().map(|i| i + base));
     }
 }

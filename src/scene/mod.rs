@@ -7,10 +7,12 @@
 
 mod effects;
 mod mesh;
+mod pick;
 mod teapot;
 
 pub use effects::Effects;
 pub use mesh::{Mesh, MeshKind, Vertex};
+pub use pick::{Hit, LightTerm, Terms, pick, terms_at};
 
 use crate::sh::Window;
 

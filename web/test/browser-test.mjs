@@ -23,6 +23,8 @@ const WEBGPU_FLAGS = ["--enable-unsafe-webgpu", "--enable-features=Vulkan", "--u
 const START_TIMEOUT_MS = 180_000;
 /// Frames to settle after start (probe projection, first renders).
 const SETTLE_MS = 4_000;
+/// Frames after each lesson step (its probe loads, its figure draws).
+const LESSON_SETTLE_MS = 2_500;
 
 const MIME = { ".html": "text/html", ".js": "text/javascript", ".wasm": "application/wasm", ".exr": "application/octet-stream" };
 const server = http.createServer((req, res) => {
@@ -87,7 +89,7 @@ const repo = path.resolve(path.dirname(new URL(import.meta.url).pathname), "../.
 const corrupt = path.join(out, "broken.exr");
 fs.writeFileSync(corrupt, Buffer.from("this is not an OpenEXR file"));
 
-async function run(name, flags, query, expectBackend, probes) {
+async function run(name, flags, query, expectBackend, probes, lessons) {
   const browser = await chromium.launch({ executablePath: "/usr/bin/chromium", args: [...BASE_FLAGS, ...flags] });
   const page = await browser.newPage({ viewport: { width: 1100, height: 700 } });
   const errors = [];
@@ -124,6 +126,30 @@ async function run(name, flags, query, expectBackend, probes) {
     console.log(`${name}: screenshot ${file2}; messages: ${after.messages.split("\n").pop()}`);
     if (!after.messages.includes("broken.exr")) errors.push(`no message names the corrupt file (messages: ${after.messages})`);
     if (after.probe !== "night.exr" || after.panicked) errors.push(`after the corrupt file: probe ${after.probe}, panicked ${after.panicked}`);
+
+    // Both went through the Web Worker, not the page's thread.
+    const loads = await page.evaluate(() => window.shlabProbeLoads);
+    console.log(`${name}: probe loads ${JSON.stringify(loads)}`);
+    const via = (n, ok) => loads.some((l) => l.name === n && l.via === "worker" && l.ok === ok);
+    if (!via("night.exr", true) || !via("broken.exr", false)) errors.push(`probes did not load through the worker: ${JSON.stringify(loads)}`);
+  }
+  if (lessons && shots.order0) {
+    // Step through every lesson with the arrow key, as a clicker would.
+    await page.goto(`${origin}/${query}#lesson=overview`);
+    await page.waitForFunction(() => window.shlab && window.shlab.lesson() === "overview", null, { timeout: START_TIMEOUT_MS });
+    const ids = (await page.evaluate(() => window.shlab.lessons())).split("\n");
+    await page.mouse.click(700, 200);
+    for (let i = 0; i < ids.length; i++) {
+      if (i > 0) await page.keyboard.press("ArrowRight");
+      await page.waitForFunction((id) => window.shlab.lesson() === id, ids[i], { timeout: 30_000 }).catch(() => {});
+      await page.waitForTimeout(LESSON_SETTLE_MS);
+      const shown = await page.evaluate(() => window.shlab.lesson());
+      const file = path.join(out, `${name}-lesson-${String(i).padStart(2, "0")}-${ids[i]}.png`);
+      const img = decodePng(await page.screenshot({ path: file }));
+      if (shown !== ids[i]) errors.push(`ArrowRight to lesson ${i + 1} shows '${shown}', not '${ids[i]}'`);
+      if (stats(img, 0.3, 0.0, 1.0, 0.5).sd < 5) errors.push(`lesson ${ids[i]}: the viewport is uniform`);
+    }
+    console.log(`${name}: stepped through ${ids.length} lessons; screenshots ${name}-lesson-*.png`);
   }
   const backend = await page.evaluate(() => (window.shlab ? window.shlab.backend() : "") + " / chose " + window.shlabBackend).catch(() => "?");
   console.log(`${name}: backend ${backend}`);
@@ -152,7 +178,7 @@ async function run(name, flags, query, expectBackend, probes) {
 }
 
 try {
-  await run("webgpu", WEBGPU_FLAGS, "", "WebGpu", true);
+  await run("webgpu", WEBGPU_FLAGS, "", "WebGpu", true, true);
   await run("webgl", [], "?backend=webgl", "Gl", true);
   await run("no-webgpu", [], "", "Gl", false);
 } finally {

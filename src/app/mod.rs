@@ -6,6 +6,8 @@
 //! shows progress. A file that fails to load leaves the previous probe in
 //! place and says why.
 
+mod figures;
+
 use crate::lab::{self, ProbeState, Timer};
 use crate::probe::{LayoutChoice, Probe};
 use crate::reference::ErrorMetrics;
@@ -67,6 +69,9 @@ fn spawn(
     Job { what, progress, result }
 }
 
+/// Probes above this many texels are area-averaged down when they load.
+pub const MAX_PROBE_TEXELS: usize = 4096 * 2048;
+
 /// Decodes bytes into a probe and projects it: the loading job.
 fn load_job(name: String, bytes: Vec<u8>) -> impl FnOnce(&(dyn Fn(f64) + Sync)) -> JobResult + Send + 'static {
     move |progress| {
@@ -74,7 +79,7 @@ fn load_job(name: String, bytes: Vec<u8>) -> impl FnOnce(&(dyn Fn(f64) + Sync)) 
         progress(0.5);
         JobResult::Probe(probe.map(|p| {
             // Big probes are area-averaged to the budget first, and say so.
-            let factor = p.downsample_factor_for(4096 * 2048);
+            let factor = p.downsample_factor_for(MAX_PROBE_TEXELS);
             ProbeState::new(p.downsample(factor))
         }))
     }
@@ -144,6 +149,15 @@ pub struct ShLabApp {
     #[cfg(target_arch = "wasm32")]
     last_link: String,
     dark: bool,
+    figures: figures::Figures,
+    /// Turn the probe about the up axis (a lesson can ask for it).
+    spin: bool,
+    /// Show every control even when the lesson lists only some.
+    all_controls: bool,
+    /// The mesh the cursor is picked against, and the point under it.
+    pick_mesh: Option<(MeshKind, crate::scene::Mesh)>,
+    hover: Option<crate::scene::Hit>,
+    probe_request: Option<String>,
 }
 
 impl std::fmt::Debug for ShLabApp {
@@ -167,6 +181,13 @@ impl ShLabApp {
             }
             None => (None, "no wgpu device".to_string()),
         };
+        // The UI font lacks ∈, ←, → and a few more that lessons use: fall
+        // back to the monospace font's glyphs for them.
+        let mut fonts = egui::FontDefinitions::default();
+        if let Some(family) = fonts.families.get_mut(&egui::FontFamily::Proportional) {
+            family.push("Hack".to_string());
+        }
+        cc.egui_ctx.set_fonts(fonts);
         let state = start.probe.unwrap_or_else(|| ProbeState::new(crate::assets::default_probe()));
         let default_effects = Effects::DIFFUSE | Effects::SPECULAR | Effects::SH_IRRADIANCE | Effects::BACKGROUND;
         let mut camera = Camera::default();
@@ -213,6 +234,12 @@ impl ShLabApp {
             #[cfg(not(target_arch = "wasm32"))]
             lessons_dir: None,
             dark: true,
+            figures: Default::default(),
+            spin: false,
+            all_controls: false,
+            pick_mesh: None,
+            hover: None,
+            probe_request: None,
         };
         app.init_lessons(start.lessons_dir, start.lesson.as_deref());
         app
@@ -291,23 +318,9 @@ impl ShLabApp {
             self.scene = scene.clone();
             self.window_choice = *window;
         } else {
-            let s = &lesson.scene;
-            self.scene.effects = lesson.effects;
-            if let Some(m) = lesson.mesh {
-                self.scene.mesh = m;
-            }
-            if let Some(o) = s.order {
-                self.scene.order = o;
-            }
-            self.window_choice = s.window.as_deref().and_then(WindowChoice::from_name).unwrap_or(WindowChoice::None);
-            let mut camera = Camera::default();
-            if let Some([yaw, pitch, distance]) = s.camera {
-                camera.yaw = yaw.to_radians();
-                camera.orbit(0.0, pitch.to_radians());
-                camera.zoom(distance / camera.distance);
-            }
-            self.scene.camera = camera;
+            self.window_choice = lesson.apply(&mut self.scene);
         }
+        self.spin = lesson.scene.spin;
         if let Some(probe) = &lesson.scene.probe {
             self.open_named_probe(probe);
         }
@@ -328,11 +341,22 @@ impl ShLabApp {
             self.load_bytes(&ctx, n.to_string(), bytes.to_vec());
             return;
         }
-        if name == crate::assets::DEFAULT_PROBE_NAME {
+        if name == lab::SUN_PROBE_NAME {
+            self.set_state(ProbeState::new(lab::sun_probe()));
+        } else if name == crate::assets::DEFAULT_PROBE_NAME {
             self.set_state(ProbeState::new(crate::assets::default_probe()));
+        } else if cfg!(target_arch = "wasm32") && crate::assets::BUNDLED_PROBE_NAMES.contains(&name) {
+            // The page fetches it from probes/ (see `take_probe_request`).
+            self.probe_request = Some(name.to_string());
         } else {
-            self.messages.push(format!("this lesson uses {name}: open it from the bundled probes"));
+            self.messages.push(format!("{name} is not a bundled probe: open the file again"));
         }
+    }
+
+    /// A bundled probe the app wants and the page should fetch (the browser
+    /// embeds only the default one), taken once.
+    pub fn take_probe_request(&mut self) -> Option<String> {
+        self.probe_request.take()
     }
 
     fn lesson_keys(&mut self, ctx: &egui::Context) {
@@ -396,7 +420,9 @@ impl ShLabApp {
             });
         ui.separator();
         let Some(lesson) = self.lesson.and_then(|i| self.lessons.get(i)).cloned() else {
-            ui.label("Step through the lecture with ← and → (or PgUp/PgDn); F for presenter mode.");
+            ui.label(
+                "Step through the lecture with the Left and Right arrow keys (or PgUp/PgDn); F for presenter mode.",
+            );
             return;
         };
         ui.heading(&lesson.title);
@@ -441,6 +467,26 @@ impl ShLabApp {
         }
     }
 
+    /// A probe decoded and projected elsewhere (the browser's worker), or
+    /// why it failed: the previous probe stays then.
+    pub fn open_state(&mut self, state: Result<ProbeState, String>) {
+        match state {
+            Ok(s) => self.set_state(s),
+            Err(message) => self.messages.push(format!("{message} (kept the previous probe)")),
+        }
+        self.ctx.request_repaint();
+    }
+
+    /// Id of the lesson shown, if any.
+    pub fn lesson_id(&self) -> Option<&str> {
+        self.lesson.and_then(|i| self.lessons.get(i)).map(|l| l.id.as_str())
+    }
+
+    /// Ids of the lessons, in order.
+    pub fn lesson_ids(&self) -> Vec<String> {
+        self.lessons.iter().map(|l| l.id.clone()).collect()
+    }
+
     /// Name of the probe shown now.
     pub fn probe_name(&self) -> &str {
         &self.state.probe.name
@@ -483,8 +529,7 @@ impl ShLabApp {
         for (i, result) in finished.into_iter().rev() {
             self.jobs.remove(i);
             match result {
-                JobResult::Probe(Ok(state)) => self.set_state(state),
-                JobResult::Probe(Err(message)) => self.messages.push(format!("{message} (kept the previous probe)")),
+                JobResult::Probe(state) => self.open_state(state),
                 JobResult::Cancelled => {}
                 // A map for a probe replaced meanwhile is dropped.
                 JobResult::Exact(result, generation) if generation == self.probe_generation => {
@@ -499,7 +544,8 @@ impl ShLabApp {
     /// Starts the brute force when a view needs it and it is not there:
     /// on a worker thread natively, a few rows per frame in the browser.
     fn ensure_exact(&mut self, ctx: &egui::Context) {
-        let needed = self.scene.effects.intersects(Effects::EXACT_MAP) && !self.state.coefficients_only;
+        let figure = self.figure().is_some_and(figures::needs_exact);
+        let needed = (self.scene.effects.intersects(Effects::EXACT_MAP) || figure) && !self.state.coefficients_only;
         if !needed || self.state.exact.is_some() {
             return;
         }
@@ -582,102 +628,123 @@ impl ShLabApp {
             }
         });
         ui.separator();
-        ui.strong("Probe");
-        ui.label(format!(
-            "{} — {} {}×{}{}",
-            self.state.probe.name,
-            self.state.probe.layout().name(),
-            self.state.probe.width(),
-            self.state.probe.height(),
-            if self.state.coefficients_only { " (9 coefficients, no image: no exact view)" } else { "" }
-        ));
-        #[cfg(not(target_arch = "wasm32"))]
-        ui.horizontal_wrapped(|ui| {
-            for (name, bytes) in crate::assets::BUNDLED_PROBES {
-                if ui.small_button(name.trim_end_matches(".exr")).clicked() {
-                    self.load_bytes(ctx, name.to_string(), bytes.to_vec());
-                }
-            }
-        });
-        ui.horizontal_wrapped(|ui| {
-            for (name, coefficients) in crate::assets::PAPER_PRESETS {
-                if ui.small_button(name).clicked() {
-                    self.set_state(ProbeState::from_coefficients(name, &coefficients));
-                }
-            }
-        });
-        #[cfg(not(target_arch = "wasm32"))]
-        {
-            if ui.button("Open probe…").clicked() {
-                // The dialog blocks, so it runs on the worker with the decoding.
-                self.jobs.push(spawn(ctx, "choosing a probe".into(), |progress| {
-                    let picked = rfd::FileDialog::new()
-                        .add_filter("light probes", &["exr", "hdr", "png", "jpg", "jpeg"])
-                        .pick_file();
-                    match picked {
-                        None => JobResult::Cancelled,
-                        Some(path) => match std::fs::read(&path) {
-                            Ok(bytes) => load_job(path.display().to_string(), bytes)(progress),
-                            Err(e) => JobResult::Probe(Err(format!("{}: cannot read: {e}", path.display()))),
-                        },
+        if !self.all_controls && self.lesson_limits_controls() {
+            ui.checkbox(&mut self.all_controls, "show every control (this lesson shows a few)");
+        }
+        if self.shows("probe") {
+            ui.strong("Probe");
+            ui.label(format!(
+                "{} — {} {}×{}{}",
+                self.state.probe.name,
+                self.state.probe.layout().name(),
+                self.state.probe.width(),
+                self.state.probe.height(),
+                if self.state.coefficients_only { " (9 coefficients, no image: no exact view)" } else { "" }
+            ));
+            #[cfg(not(target_arch = "wasm32"))]
+            ui.horizontal_wrapped(|ui| {
+                for (name, bytes) in crate::assets::BUNDLED_PROBES {
+                    if ui.small_button(name.trim_end_matches(".exr")).clicked() {
+                        self.load_bytes(ctx, name.to_string(), bytes.to_vec());
                     }
-                }));
+                }
+            });
+            ui.horizontal_wrapped(|ui| {
+                for (name, coefficients) in crate::assets::PAPER_PRESETS {
+                    if ui.small_button(name).clicked() {
+                        self.set_state(ProbeState::from_coefficients(name, &coefficients));
+                    }
+                }
+            });
+            #[cfg(not(target_arch = "wasm32"))]
+            {
+                if ui.button("Open probe…").clicked() {
+                    // The dialog blocks, so it runs on the worker with the decoding.
+                    self.jobs.push(spawn(ctx, "choosing a probe".into(), |progress| {
+                        let picked = rfd::FileDialog::new()
+                            .add_filter("light probes", &["exr", "hdr", "png", "jpg", "jpeg"])
+                            .pick_file();
+                        match picked {
+                            None => JobResult::Cancelled,
+                            Some(path) => match std::fs::read(&path) {
+                                Ok(bytes) => load_job(path.display().to_string(), bytes)(progress),
+                                Err(e) => JobResult::Probe(Err(format!("{}: cannot read: {e}", path.display()))),
+                            },
+                        }
+                    }));
+                }
+                ui.horizontal(|ui| {
+                    ui.add(
+                        egui::TextEdit::singleline(&mut self.open_path)
+                            .hint_text("or type a path")
+                            .desired_width(150.0),
+                    );
+                    if ui.button("Load").clicked() && !self.open_path.trim().is_empty() {
+                        let path = std::path::PathBuf::from(self.open_path.trim());
+                        self.load_path(ctx, &path);
+                    }
+                });
             }
-            ui.horizontal(|ui| {
-                ui.add(
-                    egui::TextEdit::singleline(&mut self.open_path).hint_text("or type a path").desired_width(150.0),
-                );
-                if ui.button("Load").clicked() && !self.open_path.trim().is_empty() {
-                    let path = std::path::PathBuf::from(self.open_path.trim());
-                    self.load_path(ctx, &path);
+            ui.label(egui::RichText::new("or drop a .exr/.hdr/.png/.jpg onto the window").small());
+            ui.separator();
+        }
+
+        if self.shows("mesh") {
+            ui.strong("Scene");
+            egui::ComboBox::from_label("mesh").selected_text(self.scene.mesh.name()).show_ui(ui, |ui| {
+                for m in MeshKind::ALL {
+                    ui.selectable_value(&mut self.scene.mesh, m, m.name());
                 }
             });
         }
-        ui.label(egui::RichText::new("or drop a .exr/.hdr/.png/.jpg onto the window").small());
-        ui.separator();
-
-        ui.strong("Scene");
-        egui::ComboBox::from_label("mesh").selected_text(self.scene.mesh.name()).show_ui(ui, |ui| {
-            for m in MeshKind::ALL {
-                ui.selectable_value(&mut self.scene.mesh, m, m.name());
+        if self.shows("effects") {
+            ui.strong("Effects");
+            let mut effects = self.scene.effects;
+            for (e, name) in Effects::ALL {
+                let mut on = effects.contains(*e);
+                let enabled = !(self.state.coefficients_only && Effects::EXACT_MAP.contains(*e));
+                if ui.add_enabled(enabled, egui::Checkbox::new(&mut on, *name)).changed() {
+                    effects.set(*e, on);
+                }
             }
-        });
-        ui.strong("Effects");
-        let mut effects = self.scene.effects;
-        for (e, name) in Effects::ALL {
-            let mut on = effects.contains(*e);
-            let enabled = !(self.state.coefficients_only && Effects::EXACT_MAP.contains(*e));
-            if ui.add_enabled(enabled, egui::Checkbox::new(&mut on, *name)).changed() {
-                effects.set(*e, on);
-            }
+            self.scene.effects = effects;
+            ui.separator();
         }
-        self.scene.effects = effects;
-        ui.separator();
 
-        ui.strong("Spherical harmonics");
-        ui.add(egui::Slider::new(&mut self.scene.order, 0..=MAX_ORDER).text("order L"));
-        egui::ComboBox::from_label("window").selected_text(self.window_choice.label()).show_ui(ui, |ui| {
-            for (w, _, label) in WindowChoice::ALL {
-                ui.selectable_value(&mut self.window_choice, w, label);
-            }
-        });
-        ui.add(egui::Slider::new(&mut self.scene.exposure, 0.001..=100.0).logarithmic(true).text("exposure"));
-        ui.add(
-            egui::Slider::new(&mut self.scene.environment_rotation, -std::f32::consts::PI..=std::f32::consts::PI)
-                .text("probe rotation"),
-        );
-        ui.add(egui::Slider::new(&mut self.scene.error_range, 0.01..=2.0).logarithmic(true).text("error scale top"));
-        ui.separator();
+        if self.shows("sh") {
+            ui.strong("Spherical harmonics");
+            ui.add(egui::Slider::new(&mut self.scene.order, 0..=MAX_ORDER).text("order L"));
+            egui::ComboBox::from_label("window").selected_text(self.window_choice.label()).show_ui(ui, |ui| {
+                for (w, _, label) in WindowChoice::ALL {
+                    ui.selectable_value(&mut self.window_choice, w, label);
+                }
+            });
+            ui.add(egui::Slider::new(&mut self.scene.exposure, 0.001..=100.0).logarithmic(true).text("exposure"));
+            ui.add(
+                egui::Slider::new(&mut self.scene.environment_rotation, -std::f32::consts::PI..=std::f32::consts::PI)
+                    .text("probe rotation"),
+            );
+            ui.checkbox(&mut self.spin, "turn the probe");
+            ui.add(
+                egui::Slider::new(&mut self.scene.error_range, 0.01..=2.0).logarithmic(true).text("error scale top"),
+            );
+            ui.separator();
+        }
 
-        ui.strong("Material");
-        let m = &mut self.scene.material;
-        ui.add(egui::Slider::new(&mut m.ka, 0.0..=1.0).text("k_a"));
-        ui.add(egui::Slider::new(&mut m.kd, 0.0..=1.0).text("k_d"));
-        ui.add(egui::Slider::new(&mut m.ks, 0.0..=1.0).text("k_s"));
-        ui.add(egui::Slider::new(&mut m.shininess, 1.0..=MAX_SHININESS).logarithmic(true).text("m"));
-        ui.add(egui::Slider::new(&mut self.scene.bump_strength, 0.0..=2.0).text("bump strength"));
-        ui.separator();
+        if self.shows("material") {
+            ui.strong("Material");
+            let m = &mut self.scene.material;
+            ui.add(egui::Slider::new(&mut m.ka, 0.0..=1.0).text("k_a"));
+            ui.add(egui::Slider::new(&mut m.kd, 0.0..=1.0).text("k_d"));
+            ui.add(egui::Slider::new(&mut m.ks, 0.0..=1.0).text("k_s"));
+            ui.add(egui::Slider::new(&mut m.shininess, 1.0..=MAX_SHININESS).logarithmic(true).text("m"));
+            ui.add(egui::Slider::new(&mut self.scene.bump_strength, 0.0..=2.0).text("bump strength"));
+            ui.separator();
+        }
 
+        if !self.shows("lights") {
+            return;
+        }
         ui.strong("Lights");
         let mut remove = None;
         for (i, light) in self.scene.lights.iter_mut().enumerate() {
@@ -686,7 +753,7 @@ impl ShLabApp {
                     ui.checkbox(&mut light.enabled, format!("light {}", i + 1));
                     ui.selectable_value(&mut light.kind, LightKind::Point, "point");
                     ui.selectable_value(&mut light.kind, LightKind::Directional, "directional");
-                    if ui.small_button("✕").clicked() {
+                    if ui.small_button("remove").clicked() {
                         remove = Some(i);
                     }
                 });
@@ -755,6 +822,30 @@ impl ShLabApp {
             format!("I = {}", terms.join(" + "))
         };
         ui.label(egui::RichText::new(text).monospace());
+        let Some(hit) = self.hover.filter(|_| !e.contains(Effects::ERROR_VIEW)) else { return };
+        // The value of every term at the pixel under the cursor.
+        let terms = crate::scene::terms_at(&self.scene, &hit);
+        let rgb = |c: [f32; 3]| format!("({:.3}, {:.3}, {:.3})", c[0], c[1], c[2]);
+        let mut parts =
+            vec![format!("at the cursor: N = ({:.2}, {:.2}, {:.2})", hit.normal[0], hit.normal[1], hit.normal[2])];
+        if e.contains(Effects::AMBIENT) {
+            parts.push(format!("I_a k_a = {}", rgb(terms.ambient)));
+        }
+        for (i, l) in terms.lights.iter().enumerate() {
+            parts.push(format!(
+                "light {}: f_att {:.3}, N·L {:.3}, {spec} {:.3} → diffuse {}, specular {}",
+                i + 1,
+                l.f_att,
+                l.n_dot_l,
+                l.cosine,
+                rgb(l.diffuse),
+                rgb(l.specular)
+            ));
+        }
+        parts.push(format!("sum of these terms = {}", rgb(terms.total())));
+        for p in parts {
+            ui.label(egui::RichText::new(p).monospace().small());
+        }
     }
 
     fn numbers_ui(&self, ui: &mut egui::Ui) {
@@ -798,47 +889,56 @@ impl ShLabApp {
         });
     }
 
-    /// The order-2 irradiance matrices of the probe (E = n^T M n), live, with
-    /// copy buttons for WGSL, GLSL and JSON.
+    /// The live irradiance matrices, folded away below the viewport.
     fn matrices_ui(&self, ui: &mut egui::Ui) {
-        let windowed = sh::windowed(&self.state.radiance, 2, &self.scene.window);
-        let Some(m) = sh::irradiance_matrices(&windowed) else { return };
-        egui::CollapsingHeader::new("irradiance matrices M (E(n) = n^T M n, n = (x, y, z, 1))").show(ui, |ui| {
-            ui.horizontal(|ui| {
-                for (name, mat) in ["R", "G", "B"].iter().zip(&m) {
-                    ui.vertical(|ui| {
-                        ui.label(format!("M_{name}"));
-                        for row in mat {
-                            let text = row.iter().map(|v| format!("{v:>8.4}")).collect::<Vec<_>>().join(" ");
-                            ui.label(egui::RichText::new(text).monospace().small());
-                        }
-                    });
-                }
-            });
-            ui.horizontal(|ui| {
-                let header = format!(
-                    "SH Lab: radiance of {}, order 2, window {}",
-                    self.state.probe.name,
-                    self.scene.window.name()
-                );
-                for (label, language) in
-                    [("copy WGSL", crate::export::Language::Wgsl), ("copy GLSL", crate::export::Language::Glsl)]
-                {
-                    if ui.small_button(label).clicked() {
-                        ui.ctx().copy_text(crate::export::shader_constants(
-                            language,
-                            &header,
-                            "radiance",
-                            &windowed,
-                            Some(&m),
-                        ));
-                    }
-                }
-                if ui.small_button("copy JSON").clicked() {
-                    ui.ctx().copy_text(crate::export::matrices_json(&m));
-                }
-            });
-        });
+        egui::CollapsingHeader::new("irradiance matrices M (E(n) = n^T M n, n = (x, y, z, 1))")
+            .show(ui, |ui| figures::matrices(ui, &self.state, &self.scene.window));
+    }
+
+    /// The figure of the lesson shown, if it has one.
+    fn figure(&self) -> Option<&str> {
+        self.lesson.and_then(|i| self.lessons.get(i)).and_then(|l| l.figure.as_deref())
+    }
+
+    /// Whether a control section shows: every one outside a lesson, the
+    /// lesson's own list (or all, when it lists none) inside one.
+    fn shows(&self, section: &str) -> bool {
+        self.all_controls
+            || self
+                .lesson
+                .and_then(|i| self.lessons.get(i))
+                .is_none_or(|l| l.controls.is_empty() || l.controls.iter().any(|c| c == section))
+    }
+
+    fn stepping_exact_active(&self) -> bool {
+        #[cfg(target_arch = "wasm32")]
+        {
+            self.stepping_exact.is_some()
+        }
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            false
+        }
+    }
+
+    fn lesson_limits_controls(&self) -> bool {
+        self.lesson.and_then(|i| self.lessons.get(i)).is_some_and(|l| !l.controls.is_empty())
+    }
+
+    fn figure_ui(&mut self, ui: &mut egui::Ui) {
+        let Some(name) = self.figure().map(str::to_string) else { return };
+        let view = figures::View {
+            state: &self.state,
+            generation: self.probe_generation,
+            scene: &self.scene,
+            window_choice: self.window_choice,
+            busy: !self.jobs.is_empty() || self.stepping_exact_active(),
+        };
+        match self.figures.show(ui, &name, &view) {
+            Some(figures::Action::SetOrder(order)) => self.scene.order = order.min(MAX_ORDER),
+            Some(figures::Action::OpenProbe(probe)) => self.open_named_probe(&probe),
+            None => {}
+        }
     }
 
     fn shader_ui(&mut self, ui: &mut egui::Ui) {
@@ -880,6 +980,23 @@ impl ShLabApp {
         }
         if response.double_clicked() {
             self.scene.camera = Camera::default();
+        }
+        // The surface point under the cursor, for the equation's values.
+        self.hover = None;
+        if self.scene.effects.intersects(Effects::AMBIENT | Effects::DIFFUSE | Effects::SPECULAR)
+            && let Some(pos) = response.hover_pos()
+        {
+            let kind = self.scene.mesh;
+            if self.pick_mesh.as_ref().is_none_or(|(k, _)| *k != kind) {
+                self.pick_mesh = Some((kind, crate::scene::Mesh::build(kind)));
+            }
+            if let Some((_, mesh)) = &self.pick_mesh {
+                let ndc = [
+                    2.0 * (pos.x - rect.left()) / rect.width() - 1.0,
+                    1.0 - 2.0 * (pos.y - rect.top()) / rect.height(),
+                ];
+                self.hover = crate::scene::pick(&self.scene, mesh, rect.width() / rect.height().max(1.0), ndc);
+            }
         }
         if response.hovered() {
             let scroll = ui.input(|i| i.smooth_scroll_delta.y);
@@ -1082,6 +1199,16 @@ impl eframe::App for ShLabApp {
                 self.messages.clear();
             }
         });
+        if self.figure().is_some() {
+            egui::Panel::bottom("figure").resizable(true).default_size(340.0).show(ui, |ui| self.figure_ui(ui));
+        }
+        if self.spin {
+            let dt = ctx.input(|i| i.stable_dt).min(0.1);
+            let turned = self.scene.environment_rotation + 0.35 * dt;
+            self.scene.environment_rotation =
+                (turned + std::f32::consts::PI).rem_euclid(std::f32::consts::TAU) - std::f32::consts::PI;
+            ctx.request_repaint();
+        }
         egui::CentralPanel::default().show(ui, |ui| self.viewport_ui(ui, frame));
         if !self.jobs.is_empty() {
             ctx.request_repaint_after(std::time::Duration::from_millis(50));
