@@ -61,15 +61,7 @@ impl ProbeState {
         let timer = Timer::start();
         let radiance = project::project(&probe, MAX_ORDER);
         let project_seconds = timer.seconds();
-        ProbeState {
-            probe,
-            radiance,
-            project_seconds,
-            exact: None,
-            exact_seconds: 0.0,
-            exact_texels: 0,
-            coefficients_only: false,
-        }
+        ProbeState::from_projection(probe, radiance, project_seconds)
     }
 
     /// A probe whose projection was done elsewhere (the browser's worker).

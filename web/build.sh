@@ -11,10 +11,10 @@ if ! command -v wasm-bindgen >/dev/null || [ "$(wasm-bindgen --version | awk '{p
   cargo install wasm-bindgen-cli --version "$version"
 fi
 rustup target add wasm32-unknown-unknown >/dev/null 2>&1 || true
-cargo rustc --release --locked --lib --target wasm32-unknown-unknown --crate-type cdylib
+cargo rustc --profile web --locked --lib --target wasm32-unknown-unknown --crate-type cdylib
 mkdir -p "$out"
 wasm-bindgen --target web --no-typescript --out-dir "$out" --out-name shlab \
-  target/wasm32-unknown-unknown/release/shlab.wasm
+  target/wasm32-unknown-unknown/web/shlab.wasm
 # Binaryen before 116 breaks wasm-bindgen's externref table (the page then
 # fails with "WebAssembly.Table.set(): Argument 1 is invalid"): skip those.
 opt_version=$(wasm-opt --version 2>/dev/null | grep -o 'version [0-9]*' | awk '{print $2}' || true)

@@ -151,6 +151,8 @@ pub(super) struct Figures {
     order_cost: Option<((usize, WindowKind, bool), Stepped<OrderCost>)>,
     brute: Option<(usize, Stepped<BruteForcePoint>)>,
     results: Vec<ResultRow>,
+    /// Probe generation whose row is in `results`.
+    remembered: Option<usize>,
     result_images: Option<(usize, [(&'static str, egui::TextureHandle); 2])>,
     bundled: Option<Stepped<Result<ResultRow, String>>>,
 }
@@ -165,7 +167,10 @@ impl Figures {
     /// Draws figure `name`; returns what it asks the app to do.
     pub(super) fn show(&mut self, ui: &mut egui::Ui, name: &str, view: &View) -> Option<Action> {
         let ctx = ui.ctx().clone();
-        self.remember_result(view.state);
+        if view.state.exact.is_some() && self.remembered != Some(view.generation) {
+            self.remember_result(view.state);
+            self.remembered = Some(view.generation);
+        }
         egui::ScrollArea::vertical()
             .auto_shrink([false, false])
             .show(ui, |ui| match name {
@@ -472,14 +477,19 @@ impl Figures {
                     let painter = ui.painter();
                     for (d, label) in &marks {
                         let p = at(*d);
-                        painter.circle_filled(p, 3.0, egui::Color32::WHITE);
-                        painter.text(
-                            p + egui::vec2(4.0, 0.0),
-                            egui::Align2::LEFT_CENTER,
-                            *label,
-                            egui::FontId::proportional(11.0),
-                            egui::Color32::WHITE,
-                        );
+                        painter.circle(p, 3.0, egui::Color32::WHITE, egui::Stroke::new(1.0, egui::Color32::BLACK));
+                        // A dark shadow keeps the label readable on a bright sky.
+                        for (offset, colour) in
+                            [(egui::vec2(5.0, 1.0), egui::Color32::BLACK), (egui::vec2(4.0, 0.0), egui::Color32::WHITE)]
+                        {
+                            painter.text(
+                                p + offset,
+                                egui::Align2::LEFT_CENTER,
+                                *label,
+                                egui::FontId::proportional(11.0),
+                                colour,
+                            );
+                        }
                     }
                     painter.circle_stroke(at(brightest), 6.0, egui::Stroke::new(2.0, egui::Color32::YELLOW));
                     ui.label(name.as_str());
@@ -598,7 +608,7 @@ impl Figures {
         job.poll(ctx);
         let points = job.results();
         let mut again = false;
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.label(format!(
                 "T = {}×{} normals fixed; S grows. Brute force: every texel for every normal. SH: project to 9 \
                  coefficients, then evaluate T normals. Measured here, now.",
@@ -677,7 +687,7 @@ impl Figures {
         job.poll(ctx);
         let rows = job.results();
         let mut again = false;
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.label(format!(
                 "{} with window {}: error against the brute force, and time on this device (CPU; the \
                  brute force took {} over {} texels for {} normals).",
@@ -785,7 +795,7 @@ impl Figures {
         } else {
             ui.label("Computing the brute force…");
         }
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.label("Irradiance error (nrms of the channel mean) of every probe measured so far:");
             #[cfg(not(target_arch = "wasm32"))]
             if self.bundled.is_none() && ui.button("measure every bundled probe").clicked() {

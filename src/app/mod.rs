@@ -1200,7 +1200,9 @@ impl eframe::App for ShLabApp {
             }
         });
         if self.figure().is_some() {
-            egui::Panel::bottom("figure").resizable(true).default_size(340.0).show(ui, |ui| self.figure_ui(ui));
+            // At most about half the height, so the viewport stays in sight.
+            let size = (ui.available_height() * 0.45).clamp(160.0, 420.0);
+            egui::Panel::bottom("figure").resizable(true).default_size(size).show(ui, |ui| self.figure_ui(ui));
         }
         if self.spin {
             let dt = ctx.input(|i| i.stable_dt).min(0.1);
