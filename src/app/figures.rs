@@ -622,12 +622,16 @@ impl Figures {
         if !job.done() {
             ui.add(egui::ProgressBar::new(job.fraction()).text("timing the brute force").show_percentage());
         }
-        if let (Some(a), Some(b)) = (points.first(), points.last())
-            && points.len() > 1
-        {
-            let slope = (b.brute_seconds / a.brute_seconds).ln() / (b.texels as f64 / a.texels as f64).ln();
+        // The two largest S, where fixed per-call costs matter least.
+        if let [.., a, b] = points.as_slice() {
             ui.label(format!(
-                "Brute-force time grows as S^{slope:.2} (O(S·T) predicts 1); at S = {}, SH is {:.0}× faster.",
+                "From S = {} to {} (×{:.0}) the brute force took ×{:.1} the time (O(S·T) predicts ×{:.0}); at \
+                 S = {}, SH is {:.0}× faster.",
+                a.texels,
+                b.texels,
+                b.texels as f64 / a.texels as f64,
+                b.brute_seconds / a.brute_seconds.max(1e-12),
+                b.texels as f64 / a.texels as f64,
                 b.texels,
                 b.brute_seconds / b.sh_seconds.max(1e-12)
             ));
