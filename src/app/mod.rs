@@ -1373,6 +1373,51 @@ mod tests {
         );
     }
 
+    /// The lesson keys as a presentation clicker sends them, on the real app
+    /// (no GPU: the viewport says so), frame by frame.
+    #[test]
+    fn clicker_keys_step_through_the_lessons_and_f_toggles_presenter_mode() {
+        let ctx = egui::Context::default();
+        let cc = eframe::CreationContext::_new_kittest(ctx.clone());
+        let mut app = ShLabApp::new(&cc, AppStart { lesson: Some("overview".into()), ..Default::default() });
+        let mut frame = eframe::Frame::_new_kittest();
+        let mut press = |app: &mut ShLabApp, key: Option<egui::Key>| {
+            let events = key
+                .map(|key| egui::Event::Key {
+                    key,
+                    physical_key: None,
+                    pressed: true,
+                    repeat: false,
+                    modifiers: Default::default(),
+                })
+                .into_iter()
+                .collect();
+            let input = egui::RawInput {
+                screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(1280.0, 800.0))),
+                events,
+                ..Default::default()
+            };
+            let _ = ctx.run_ui(input, |ui| eframe::App::ui(app, ui, &mut frame));
+            app.lesson_id().map(str::to_string)
+        };
+        let ids = app.lesson_ids();
+        assert!(ids.len() >= 20, "{ids:?}");
+        assert_eq!(press(&mut app, None).as_deref(), Some("overview"));
+        for (i, id) in ids.iter().enumerate().skip(1) {
+            let key = if i % 2 == 0 { egui::Key::ArrowRight } else { egui::Key::PageDown };
+            assert_eq!(press(&mut app, Some(key)).as_ref(), Some(id), "step {i}");
+        }
+        // Past the end stays at the end; back steps one at a time.
+        assert_eq!(press(&mut app, Some(egui::Key::ArrowRight)).as_ref(), ids.last());
+        assert_eq!(press(&mut app, Some(egui::Key::PageUp)).as_ref(), ids.get(ids.len() - 2));
+        assert_eq!(press(&mut app, Some(egui::Key::ArrowLeft)).as_ref(), ids.get(ids.len() - 3));
+        assert!(!app.presenter);
+        press(&mut app, Some(egui::Key::F));
+        assert!(app.presenter, "F turns presenter mode on");
+        press(&mut app, Some(egui::Key::Escape));
+        assert!(!app.presenter, "Escape leaves it");
+    }
+
     #[test]
     fn windows_follow_the_order() {
         let radiance = vec![[1.0; 3]; 9];
