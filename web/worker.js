@@ -1,15 +1,26 @@
 // Decodes and projects a light probe off the page's thread: the same wasm
 // module as the page, loaded a second time in this worker. The page posts
 // {id, name, bytes}; the worker answers {id, stage} while it works and then
-// {id, probe...} or {id, error}.
+// {id, probe...} or {id, error}. The page's first message hands over the
+// wasm module it compiled, so the worker does not fetch and compile again.
 import init, { decode_probe } from "./shlab.js";
 
-const ready = init();
+let ready = null;
 
 self.onmessage = async (event) => {
+  if ("module" in event.data) {
+    ready = init(event.data.module ? { module_or_path: event.data.module } : undefined);
+    return;
+  }
   const { id, name, bytes } = event.data;
   try {
-    await ready;
+    await (ready ??= init());
+  } catch (e) {
+    // The module did not start here: the page decodes this one itself.
+    self.postMessage({ id, fatal: String(e && e.message || e) });
+    return;
+  }
+  try {
     self.postMessage({ id, stage: "decoding", fraction: 0.1 });
     const decoded = decode_probe(name, new Uint8Array(bytes));
     self.postMessage({ id, stage: "projecting", fraction: 0.5 });
