@@ -161,7 +161,7 @@ pub struct OrderCost {
     pub order: usize,
     /// Projecting the whole probe to this order (CPU).
     pub project_seconds: f64,
-    /// Evaluating E_L at one normal (CPU), timed over [`EVAL_GRID`].
+    /// Evaluating E_L at one normal (CPU, one thread), timed over [`EVAL_GRID`].
     pub eval_seconds: f64,
     /// Against the brute force, when it has been computed.
     pub error: Option<reference::ErrorMetrics>,
@@ -177,9 +177,22 @@ pub fn measure_order(state: &ProbeState, order: usize, window: sh::WindowKind) -
             std::hint::black_box(project::project(&state.probe, order));
         })
     };
+    // One thread, one normal after another: the per-pixel work of a shader.
     let e = sh::irradiance_coefficients(&state.radiance, order, &w);
+    let basis = sh::ShBasis::<f64>::new(order);
+    let mut scratch = vec![0.0; basis.len()];
+    let (gw, gh) = EVAL_GRID;
+    let normals: Vec<[f64; 3]> = (0..gw * gh)
+        .map(|k| {
+            let theta = std::f64::consts::PI * ((k / gw) as f64 + 0.5) / gh as f64;
+            let phi = std::f64::consts::TAU * ((k % gw) as f64 + 0.5) / gw as f64;
+            sh::direction(theta, phi)
+        })
+        .collect();
     let grid = seconds_per_call(0.01, || {
-        std::hint::black_box(reference::sh_irradiance(&e, EVAL_GRID.0, EVAL_GRID.1));
+        for n in &normals {
+            std::hint::black_box(sh::evaluate_with(&basis, &e, *n, &mut scratch));
+        }
     });
     OrderCost {
         order,

@@ -656,9 +656,9 @@ impl Figures {
             .y_axis_label("log10 ms")
             .show(ui, |p| {
                 p.line(Line::new("brute force", line(|p| p.brute_seconds)).color(ORANGE));
-                p.points(Points::new("brute force ", line(|p| p.brute_seconds)).color(ORANGE).radius(3.0));
+                p.points(Points::new("brute force", line(|p| p.brute_seconds)).color(ORANGE).radius(3.0));
                 p.line(Line::new("SH", line(|p| p.sh_seconds)).color(BLUE));
-                p.points(Points::new("SH ", line(|p| p.sh_seconds)).color(BLUE).radius(3.0));
+                p.points(Points::new("SH", line(|p| p.sh_seconds)).color(BLUE).radius(3.0));
             });
         if again {
             self.brute = None;
@@ -732,6 +732,7 @@ impl Figures {
             Plot::new("time per order")
                 .width(half)
                 .height(height)
+                .include_y(if state.exact.is_some() { brute + 0.3 } else { 0.0 })
                 .legend(Legend::default())
                 .x_axis_label("order L")
                 .y_axis_label("log10 ms")
