@@ -14,6 +14,7 @@
 //! window = "none"                       # none, hann, lanczos, sinc4, auto
 //! camera = [0.0, 0.0, 3.2]              # yaw°, pitch°, distance
 //! spin = false                         # turn the probe slowly
+//! material = { ka = 0.15, m = 32.0 }    # k_a, k_d, k_s in 0..1, m in 1..10000
 //! controls = ["effects", "material"]    # panels this lesson shows
 //! figure = "sh-gallery"                 # a live figure beside the viewport
 //! try = ["Turn off diffuse and watch …"]
@@ -43,6 +44,18 @@ pub struct LessonScene {
     /// Turn the probe about the up axis while the lesson is shown.
     #[serde(default)]
     pub spin: bool,
+    /// Material values to set (the rest keep what the scene has).
+    pub material: Option<LessonMaterial>,
+}
+
+/// `[scene.material]`: k_a, k_d, k_s and the Phong exponent m.
+#[derive(Clone, Copy, Debug, Default, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct LessonMaterial {
+    pub ka: Option<f32>,
+    pub kd: Option<f32>,
+    pub ks: Option<f32>,
+    pub m: Option<f32>,
 }
 
 #[derive(Clone, Debug, Deserialize)]
@@ -178,6 +191,18 @@ pub fn parse(file: &str, text: &str, probes: &[&str]) -> Result<Lesson, LessonEr
             format!("controls: unknown panel '{c}' ({})", CONTROLS.join(", ")),
         ));
     }
+    if let Some(m) = &matter.scene.material {
+        let unit = [("ka", m.ka), ("kd", m.kd), ("ks", m.ks)];
+        if let Some((name, v)) = unit.iter().find(|(_, v)| v.is_some_and(|v| !(0.0..=1.0).contains(&v))) {
+            return Err(err(
+                line_of_key(text, "material"),
+                format!("scene.material.{name}: {} is outside 0..1", v.unwrap_or_default()),
+            ));
+        }
+        if let Some(v) = m.m.filter(|v| !(1.0..=crate::scene::MAX_SHININESS).contains(v)) {
+            return Err(err(line_of_key(text, "material"), format!("scene.material.m: {v} is outside 1..10000")));
+        }
+    }
     if let Some(f) = matter.figure.as_deref()
         && !FIGURES.contains(&f)
     {
@@ -226,6 +251,13 @@ impl Lesson {
             camera.zoom(distance / camera.distance);
         }
         scene.camera = camera;
+        if let Some(m) = s.material {
+            let target = &mut scene.material;
+            target.ka = m.ka.unwrap_or(target.ka);
+            target.kd = m.kd.unwrap_or(target.kd);
+            target.ks = m.ks.unwrap_or(target.ks);
+            target.shininess = m.m.unwrap_or(target.shininess);
+        }
         s.window.as_deref().and_then(crate::sh::WindowKind::from_name).unwrap_or(crate::sh::WindowKind::None)
     }
 }

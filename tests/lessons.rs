@@ -91,10 +91,17 @@ fn a_lesson_names_a_known_figure_and_sets_exactly_its_scene() {
     let e = error_of(&good.replace("\"bands\"", "\"pie-chart\""));
     assert_eq!(e.line, 5, "{e}");
     assert!(e.message.contains("pie-chart") && e.message.contains("sh-gallery"), "{e}");
+    let e = error_of(&good.replace("spin = true\n", "spin = true\nmaterial = { ka = 2.0 }\n"));
+    assert!(e.message.contains("scene.material.ka") && e.line == 10, "{e}");
     // apply() replaces the effects (never merges them with what was on).
     let mut scene = shlab::scene::Scene { effects: Effects::REFLECTION | Effects::BUMP, ..Default::default() };
     let window = l.apply(&mut scene);
     assert_eq!((scene.effects, scene.order, window), (Effects::SH_IRRADIANCE, 3, shlab::sh::WindowKind::None));
+    let with_material = good.replace("spin = true\n", "spin = true\nmaterial = { ka = 0.3, m = 100.0 }\n");
+    let l = lesson::parse("m.md", &with_material, &lesson::probe_names()).expect("parses");
+    l.apply(&mut scene);
+    assert_eq!((scene.material.ka, scene.material.shininess), (0.3, 100.0));
+    assert_eq!(scene.material.kd, shlab::scene::Material::default().kd, "unnamed values stay");
 }
 
 #[test]
