@@ -871,7 +871,8 @@ impl ShLabApp {
             ui.separator();
             let min = self.numbers.min_irradiance.iter().fold(f64::INFINITY, |a, &b| a.min(b));
             let text = format!("min E_L {min:.3e}");
-            if min < 0.0 {
+            // Ringing matters where SH irradiance is on screen.
+            if min < 0.0 && self.scene.effects.intersects(Effects::SH_IRRADIANCE | Effects::ERROR_VIEW) {
                 ui.colored_label(egui::Color32::from_rgb(230, 60, 230), format!("{text} (ringing)"));
             } else {
                 ui.label(text);
