@@ -16,10 +16,14 @@ pub const EXACT_GRID: (usize, usize) = (64, 32);
 /// texels (stated in the UI): 512×256 keeps it near a second on 2 cores.
 pub const EXACT_MAX_TEXELS: usize = 512 * 256;
 
-/// The probe the brute force sums over: area-downsampled to at most
-/// [`EXACT_MAX_TEXELS`].
-pub fn exact_input(probe: &Probe) -> Probe {
-    probe.downsample(probe.downsample_factor_for(EXACT_MAX_TEXELS))
+/// Probes above this many texels are area-averaged down when they load.
+pub const MAX_PROBE_TEXELS: usize = 4096 * 2048;
+
+/// Decodes file bytes as the app loads a probe: any layout, area-averaged
+/// to [`MAX_PROBE_TEXELS`] (the report says so). The error names the file.
+pub fn decode(name: &str, bytes: &[u8]) -> Result<Probe, String> {
+    let probe = Probe::decode(name, bytes, crate::probe::LayoutChoice::Auto).map_err(|e| e.to_string())?;
+    Ok(probe.downsampled_to(MAX_PROBE_TEXELS))
 }
 
 /// A finished brute force: the map on [`EXACT_GRID`], its time, and the
@@ -31,18 +35,22 @@ pub struct ExactResult {
     pub texels: usize,
 }
 
-/// The brute force as every caller runs it (parallel natively).
-pub fn compute_exact(probe: &Probe, progress: &(dyn Fn(f64) + Sync)) -> ExactResult {
-    let small = exact_input(probe);
+/// The brute force as every caller runs it (parallel natively), over
+/// `small`: a state's [`ProbeState::small`] copy.
+pub fn compute_exact(small: &Probe, progress: &(dyn Fn(f64) + Sync)) -> ExactResult {
     let timer = Timer::start();
-    let map = reference::exact_irradiance(&small, EXACT_GRID.0, EXACT_GRID.1, progress);
+    let map = reference::exact_irradiance(small, EXACT_GRID.0, EXACT_GRID.1, progress);
     ExactResult { map, seconds: timer.seconds(), texels: small.width() * small.height() }
 }
 
 /// A probe and what has been computed from it.
 #[derive(Clone, Debug)]
 pub struct ProbeState {
-    pub probe: Probe,
+    /// Shared, not copied, with worker threads and measurements.
+    pub probe: std::sync::Arc<Probe>,
+    /// The probe area-averaged to at most [`EXACT_MAX_TEXELS`], made once
+    /// when it loads: what the brute force sums over and figures draw.
+    pub small: std::sync::Arc<Probe>,
     /// L_lm up to [`MAX_ORDER`].
     pub radiance: Coefficients,
     pub project_seconds: f64,
@@ -64,10 +72,18 @@ impl ProbeState {
         ProbeState::from_projection(probe, radiance, project_seconds)
     }
 
-    /// A probe whose projection was done elsewhere (the browser's worker).
+    /// A probe whose projection was done elsewhere.
     pub fn from_projection(probe: Probe, radiance: Coefficients, project_seconds: f64) -> ProbeState {
+        let small = probe.downsampled_to(EXACT_MAX_TEXELS);
+        ProbeState::from_parts(probe, small, radiance, project_seconds)
+    }
+
+    /// A probe, its area-averaged [`ProbeState::small`] copy and its
+    /// projection, all made elsewhere (the browser's worker).
+    pub fn from_parts(probe: Probe, small: Probe, radiance: Coefficients, project_seconds: f64) -> ProbeState {
         ProbeState {
-            probe,
+            small: std::sync::Arc::new(small),
+            probe: std::sync::Arc::new(probe),
             radiance,
             project_seconds,
             exact: None,
@@ -94,7 +110,9 @@ impl ProbeState {
             .collect();
         let probe = Probe::from_pixels(name, crate::probe::Layout::Equirect, 128, 64, pixels)
             .expect("a 128×64 equirect grid is valid");
+        let probe = std::sync::Arc::new(probe);
         ProbeState {
+            small: probe.clone(),
             probe,
             radiance: sh::windowed(radiance, MAX_ORDER, &sh::Window::None),
             project_seconds: 0.0,
@@ -108,7 +126,7 @@ impl ProbeState {
     /// The brute-force irradiance map, computed on first need.
     pub fn ensure_exact(&mut self, progress: &(dyn Fn(f64) + Sync)) -> &IrradianceMap {
         if self.exact.is_none() {
-            self.set_exact(compute_exact(&self.probe, progress));
+            self.set_exact(compute_exact(&self.small, progress));
         }
         self.exact.as_ref().expect("just computed")
     }
@@ -182,13 +200,7 @@ pub fn measure_order(state: &ProbeState, order: usize, window: sh::WindowKind) -
     let basis = sh::ShBasis::<f64>::new(order);
     let mut scratch = vec![0.0; basis.len()];
     let (gw, gh) = EVAL_GRID;
-    let normals: Vec<[f64; 3]> = (0..gw * gh)
-        .map(|k| {
-            let theta = std::f64::consts::PI * ((k / gw) as f64 + 0.5) / gh as f64;
-            let phi = std::f64::consts::TAU * ((k % gw) as f64 + 0.5) / gw as f64;
-            sh::direction(theta, phi)
-        })
-        .collect();
+    let normals: Vec<[f64; 3]> = (0..gw * gh).map(|k| reference::grid_normal(gw, gh, k / gw, k % gw)).collect();
     let grid = seconds_per_call(0.01, || {
         for n in &normals {
             std::hint::black_box(sh::evaluate_with(&basis, &e, *n, &mut scratch));
@@ -264,7 +276,7 @@ pub struct WindowRow {
 
 /// Every window at `order` on `state`.
 pub fn window_table(state: &ProbeState, order: usize) -> Vec<WindowRow> {
-    let mean = state.radiance.first().map_or(0.0, |c| (c[0] + c[1] + c[2]) / 3.0) / (4.0 * std::f64::consts::PI).sqrt();
+    let mean = sh::mean_value(&state.radiance);
     sh::WindowKind::ALL
         .iter()
         .map(|&(kind, _, _)| {
@@ -294,22 +306,48 @@ impl Timer {
 /// An exposure that maps the probe's mean radiance to about 0.6 of white,
 /// so any probe, dim or blinding, shows detail at first sight.
 pub fn auto_exposure(radiance: &[[f64; 3]]) -> f32 {
-    let mean = radiance.first().map_or(0.0, |c| (c[0] + c[1] + c[2]) / 3.0) / (4.0 * std::f64::consts::PI).sqrt();
+    let mean = sh::mean_value(radiance);
     if mean > 0.0 { (0.6 / mean) as f32 } else { 1.0 }
 }
 
-/// Hands the renderer what `scene.effects` reads from `state`, and nothing
-/// else: the environment only for reflection/background, the exact map
-/// only for the exact/error views (computing it if needed).
+/// Which probe generation each renderer resource was uploaded from: every
+/// resource goes up once per probe, and only when a key reads it (the
+/// environment for reflection/background, the exact map for exact/error).
+#[derive(Debug, Default)]
+pub struct Uploaded {
+    radiance: Option<usize>,
+    environment: Option<usize>,
+    exact: Option<usize>,
+}
+
+impl Uploaded {
+    /// Uploads what `effects` reads from `state` (generation `generation`)
+    /// and the renderer does not hold yet.
+    pub fn sync(&mut self, renderer: &mut Renderer, effects: Effects, state: &ProbeState, generation: usize) {
+        if self.radiance != Some(generation) {
+            renderer.set_radiance(&state.radiance);
+            self.radiance = Some(generation);
+        }
+        if effects.intersects(Effects::ENVIRONMENT) && self.environment != Some(generation) {
+            renderer.set_environment(&state.probe);
+            self.environment = Some(generation);
+        }
+        let exact = state.exact.is_some().then_some(generation);
+        if effects.intersects(Effects::EXACT_MAP) && self.exact != exact {
+            renderer.set_exact_irradiance(state.exact.as_ref());
+            self.exact = exact;
+        }
+    }
+}
+
+/// Hands a fresh renderer what `scene.effects` reads from `state`, as the
+/// app does ([`Uploaded::sync`]), computing the exact map first if a view
+/// needs it.
 pub fn prepare(renderer: &mut Renderer, scene: &Scene, state: &mut ProbeState, progress: &(dyn Fn(f64) + Sync)) {
-    renderer.set_radiance(&state.radiance);
-    if scene.effects.intersects(Effects::ENVIRONMENT) {
-        renderer.set_environment(&state.probe);
-    }
     if scene.effects.intersects(Effects::EXACT_MAP) && !state.coefficients_only {
-        let map = state.ensure_exact(progress);
-        renderer.set_exact_irradiance(Some(map));
+        state.ensure_exact(progress);
     }
+    Uploaded::default().sync(renderer, scene.effects, state, 0);
 }
 
 /// Renders a scene offscreen on a headless device: `shlab render` and tests.

@@ -398,6 +398,12 @@ pub fn evaluate(coefficients: &[[f64; 3]], d: [f64; 3]) -> [f64; 3] {
     evaluate_with(&basis, &coefficients[..basis.len().min(coefficients.len())], d, &mut scratch)
 }
 
+/// The mean of a function over the sphere, L_00 Y_00 = L_00 / √(4π),
+/// averaged over the three channels.
+pub fn mean_value(coefficients: &[[f64; 3]]) -> f64 {
+    coefficients.first().map_or(0.0, |c| (c[0] + c[1] + c[2]) / 3.0) / (4.0 * PI).sqrt()
+}
+
 /// Per-band energy Σ_m L_lm² per channel: invariant under rotation of the
 /// environment, so it compares probes given in different layouts.
 pub fn band_energies(coefficients: &[[f64; 3]]) -> Vec<[f64; 3]> {

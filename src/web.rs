@@ -10,8 +10,8 @@
 //! to [`WebHandle::load_decoded`], which only copies it in.
 
 use crate::app::{AppStart, ShLabApp};
-use crate::lab::{ProbeState, Timer};
-use crate::probe::{Layout, LayoutChoice, LoadReport, Probe};
+use crate::lab::ProbeState;
+use crate::probe::{Layout, LoadReport, Probe};
 use wasm_bindgen::prelude::*;
 
 #[wasm_bindgen]
@@ -105,68 +105,103 @@ impl WebHandle {
 
 /// A probe decoded in the worker, ready to cross to the page as plain
 /// arrays (pixels as RGB f32, coefficients as RGB f64 up to order 16).
+/// Decoding and projecting are two calls so the worker can report progress
+/// between them.
 #[wasm_bindgen]
-pub struct DecodedProbe {
-    probe: Probe,
-    radiance: Vec<[f64; 3]>,
-    project_seconds: f64,
+pub struct DecodedProbe(Stage);
+
+enum Stage {
+    Decoded(Probe),
+    /// After [`DecodedProbe::project`]: the app's own projection.
+    Projected(ProbeState),
 }
 
 impl std::fmt::Debug for DecodedProbe {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("DecodedProbe").field("name", &self.probe.name).finish_non_exhaustive()
+        f.debug_struct("DecodedProbe").field("name", &self.probe().name).finish_non_exhaustive()
     }
 }
 
-/// Decodes file bytes into a probe (area-downsampled to the app's budget,
-/// as natively): the first half of the worker's job. The error names the file.
+/// Decodes file bytes as the app does ([`crate::lab::decode`]): the first
+/// half of the worker's job. The error names the file.
 #[wasm_bindgen]
 pub fn decode_probe(name: String, bytes: Vec<u8>) -> Result<DecodedProbe, String> {
-    let probe = Probe::decode(&name, &bytes, LayoutChoice::Auto).map_err(|e| e.to_string())?;
-    let probe = probe.downsample(probe.downsample_factor_for(crate::app::MAX_PROBE_TEXELS));
-    Ok(DecodedProbe { probe, radiance: Vec::new(), project_seconds: 0.0 })
+    Ok(DecodedProbe(Stage::Decoded(crate::lab::decode(&name, &bytes)?)))
+}
+
+impl DecodedProbe {
+    fn probe(&self) -> &Probe {
+        match &self.0 {
+            Stage::Decoded(p) => p,
+            Stage::Projected(s) => &s.probe,
+        }
+    }
+
+    fn state(&self) -> Option<&ProbeState> {
+        match &self.0 {
+            Stage::Decoded(_) => None,
+            Stage::Projected(s) => Some(s),
+        }
+    }
 }
 
 #[wasm_bindgen]
 impl DecodedProbe {
     /// Projects onto SH up to the app's maximum order: the second half.
-    pub fn project(&mut self) {
-        let timer = Timer::start();
-        self.radiance = crate::project::project(&self.probe, crate::scene::MAX_ORDER);
-        self.project_seconds = timer.seconds();
+    /// (In JS this consumes the object: use the one it returns.)
+    pub fn project(self) -> DecodedProbe {
+        match self.0 {
+            Stage::Decoded(probe) => DecodedProbe(Stage::Projected(ProbeState::new(probe))),
+            projected => DecodedProbe(projected),
+        }
     }
 
     pub fn name(&self) -> String {
-        self.probe.name.clone()
+        self.probe().name.clone()
     }
 
     pub fn layout(&self) -> String {
-        self.probe.layout().name().to_string()
+        self.probe().layout().name().to_string()
     }
 
     pub fn width(&self) -> usize {
-        self.probe.width()
+        self.probe().width()
     }
 
     pub fn height(&self) -> usize {
-        self.probe.height()
+        self.probe().height()
     }
 
     pub fn pixels(&self) -> Vec<f32> {
-        self.probe.pixels.iter().flatten().copied().collect()
+        self.probe().pixels.iter().flatten().copied().collect()
     }
 
+    /// The area-averaged copy the brute force sums over (made with the
+    /// projection, so the page does not downsample): width, height, pixels.
+    pub fn small_width(&self) -> usize {
+        self.state().map_or(0, |s| s.small.width())
+    }
+
+    pub fn small_height(&self) -> usize {
+        self.state().map_or(0, |s| s.small.height())
+    }
+
+    pub fn small_pixels(&self) -> Vec<f32> {
+        self.state().iter().flat_map(|s| s.small.pixels.iter().flatten().copied()).collect()
+    }
+
+    /// Empty before [`DecodedProbe::project`].
     pub fn radiance(&self) -> Vec<f64> {
-        self.radiance.iter().flatten().copied().collect()
+        self.state().iter().flat_map(|s| s.radiance.iter().flatten().copied()).collect()
     }
 
     pub fn project_seconds(&self) -> f64 {
-        self.project_seconds
+        self.state().map_or(0.0, |s| s.project_seconds)
     }
 
     /// What decoding changed (bad pixels, downsampling), as JSON.
     pub fn report(&self) -> String {
-        serde_json::to_string(&self.probe.report).unwrap_or_default()
+        serde_json::to_string(&self.probe().report).unwrap_or_default()
     }
 }
 
@@ -182,6 +217,9 @@ impl WebHandle {
         width: usize,
         height: usize,
         pixels: Vec<f32>,
+        small_width: usize,
+        small_height: usize,
+        small_pixels: Vec<f32>,
         radiance: Vec<f64>,
         project_seconds: f64,
         report: String,
@@ -190,15 +228,21 @@ impl WebHandle {
         let state = (|| {
             let layout = Layout::from_name(&layout).ok_or_else(|| format!("{name}: unknown layout '{layout}'"))?;
             if pixels.len() != 3 * width * height
+                || small_pixels.len() != 3 * small_width * small_height
                 || radiance.len() != 3 * crate::sh::coefficient_count(crate::scene::MAX_ORDER)
             {
                 return Err(format!("{name}: the decoded arrays do not match {width}×{height}"));
             }
-            let texels = pixels.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect();
-            let mut probe = Probe::from_pixels(&name, layout, width, height, texels).map_err(|e| e.to_string())?;
-            probe.report = serde_json::from_str::<LoadReport>(&report).unwrap_or_default();
+            let rgb = |v: &[f32]| v.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect::<Vec<_>>();
+            let report = serde_json::from_str::<LoadReport>(&report).unwrap_or_default();
+            let mut probe =
+                Probe::from_pixels(&name, layout, width, height, rgb(&pixels)).map_err(|e| e.to_string())?;
+            let mut small = Probe::from_pixels(&name, layout, small_width, small_height, rgb(&small_pixels))
+                .map_err(|e| e.to_string())?;
+            small.report = report.clone();
+            probe.report = report;
             let radiance = radiance.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect();
-            Ok(ProbeState::from_projection(probe, radiance, project_seconds))
+            Ok(ProbeState::from_parts(probe, small, radiance, project_seconds))
         })();
         app.open_state(state);
     }

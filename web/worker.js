@@ -22,10 +22,11 @@ self.onmessage = async (event) => {
   }
   try {
     self.postMessage({ id, stage: "decoding", fraction: 0.1 });
-    const decoded = decode_probe(name, new Uint8Array(bytes));
+    const unprojected = decode_probe(name, new Uint8Array(bytes));
     self.postMessage({ id, stage: "projecting", fraction: 0.5 });
-    decoded.project();
+    const decoded = unprojected.project();
     const pixels = decoded.pixels();
+    const smallPixels = decoded.small_pixels();
     const radiance = decoded.radiance();
     self.postMessage({
       id,
@@ -34,10 +35,13 @@ self.onmessage = async (event) => {
       width: decoded.width(),
       height: decoded.height(),
       pixels,
+      smallWidth: decoded.small_width(),
+      smallHeight: decoded.small_height(),
+      smallPixels,
       radiance,
       seconds: decoded.project_seconds(),
       report: decoded.report(),
-    }, [pixels.buffer, radiance.buffer]);
+    }, [pixels.buffer, smallPixels.buffer, radiance.buffer]);
     decoded.free();
   } catch (e) {
     self.postMessage({ id, error: String(e && e.message || e) });

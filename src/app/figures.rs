@@ -98,6 +98,45 @@ impl<R: Clone + Send + 'static> Stepped<R> {
     }
 }
 
+/// A stepped measurement in `slot`, (re)started when `key` changes and the
+/// app is idle (timings taken while it loads or sums would measure that),
+/// shown with its caption, progress and a "measure again" button. Returns
+/// the results so far, or None while it waits to start.
+fn measurement<K: PartialEq, R: Clone + Send + 'static>(
+    slot: &mut Option<(K, Stepped<R>)>,
+    ui: &mut egui::Ui,
+    ctx: &egui::Context,
+    view: &View,
+    key: K,
+    caption: &str,
+    steps: impl FnOnce() -> Vec<Step<R>>,
+) -> Option<Vec<R>> {
+    if slot.as_ref().is_none_or(|(k, _)| *k != key) {
+        if view.busy {
+            ui.label("Waiting for the app's own work to finish before timing anything…");
+            return None;
+        }
+        *slot = Some((key, Stepped::start(ctx, steps())));
+    }
+    let (_, job) = slot.as_mut()?;
+    job.poll(ctx);
+    let results = job.results();
+    let done = job.done();
+    let fraction = job.fraction();
+    let mut again = false;
+    ui.horizontal_wrapped(|ui| {
+        ui.label(caption);
+        again = done && ui.button("measure again").clicked();
+    });
+    if !done {
+        ui.add(egui::ProgressBar::new(fraction).text("measuring").show_percentage());
+    }
+    if again {
+        *slot = None;
+    }
+    Some(results)
+}
+
 /// The projection figure's state: which Y_lm, on which probe, how far the
 /// sum has run.
 struct ProjectionFigure {
@@ -131,6 +170,35 @@ impl ResultRow {
     }
 }
 
+/// What several figures read of the probe, once per probe rather than per
+/// frame or per slider move.
+struct Digest {
+    generation: usize,
+    /// The state's area-averaged copy (shared): what figures draw and sum.
+    small: Arc<Probe>,
+    /// Direction (probe frame) of the brightest texel of that copy.
+    brightest: [f64; 3],
+}
+
+/// The digest of `view`'s probe, made when the probe changed.
+fn digest<'a>(cache: &'a mut Option<Digest>, view: &View) -> &'a Digest {
+    if cache.as_ref().is_none_or(|d| d.generation != view.generation) {
+        let small = view.state.small.clone();
+        *cache = Some(Digest { generation: view.generation, brightest: brightest_direction(&small), small });
+    }
+    cache.as_ref().expect("just made")
+}
+
+/// A value with the key it was made for.
+type Cached<K, V> = Option<(K, V)>;
+
+/// The lobe plot of one Y_lm.
+struct Lobe {
+    positive: Vec<[f64; 2]>,
+    negative: Vec<[f64; 2]>,
+    sign_changes: usize,
+}
+
 /// An image with its caption and what else drawing it needs.
 type Captioned<T> = (String, egui::TextureHandle, T);
 /// (figure, probe generation, order, window, exact known): what the maps show.
@@ -139,8 +207,11 @@ type MapsKey = (&'static str, usize, usize, sh::Window, bool);
 /// Caches and running measurements of every figure.
 #[derive(Default)]
 pub(super) struct Figures {
+    digest: Option<Digest>,
     gallery: Option<Vec<(usize, i32, egui::TextureHandle)>>,
     lobe: (usize, i32),
+    /// (l, m) → the lobe's points (Y ≥ 0, Y < 0) and its sign changes.
+    lobe_points: Cached<(usize, i32), Lobe>,
     bands_log: bool,
     projection_lm: (usize, i32),
     projection: Option<ProjectionFigure>,
@@ -155,6 +226,10 @@ pub(super) struct Figures {
     remembered: Option<usize>,
     result_images: Option<(usize, [(&'static str, egui::TextureHandle); 2])>,
     bundled: Option<Stepped<Result<ResultRow, String>>>,
+    /// (generation, order, exact known) → every window's row.
+    windows: Cached<(usize, usize, bool), Vec<lab::WindowRow>>,
+    /// (generation, exact known) → errors at orders 0, 1, 2.
+    nine: Cached<(usize, bool), Vec<Option<crate::reference::ErrorMetrics>>>,
 }
 
 impl std::fmt::Debug for Figures {
@@ -210,8 +285,8 @@ impl Figures {
                     self.order_cost(ui, &ctx, view);
                     None
                 }
-                "nine-terms" => nine_terms(ui, view),
-                "hard-cases" => hard_cases(ui, view),
+                "nine-terms" => self.nine_terms(ui, view),
+                "hard-cases" => self.hard_cases(ui, view),
                 "results" => self.results(ui, &ctx, view),
                 "matrices" => {
                     matrices(ui, view.state, &view.scene.window);
@@ -282,19 +357,37 @@ impl Figures {
         // The plane through the up axis where the lobe is largest: φ = 0 for
         // cos mφ, φ = π/(2|m|) for sin |m|φ.
         let phi0 = if m < 0 { std::f64::consts::PI / (2.0 * m.unsigned_abs() as f64) } else { 0.0 };
-        let (mut positive, mut negative) = (Vec::new(), Vec::new());
-        for i in 0..1440 {
-            let t = std::f64::consts::TAU * i as f64 / 1440.0;
-            let d = [t.sin() * phi0.cos(), t.sin() * phi0.sin(), t.cos()];
-            let y = sh::y_lm(l, m, d);
-            let p = [y.abs() * t.sin(), y.abs() * t.cos()];
-            if y >= 0.0 { positive.push(p) } else { negative.push(p) }
+        if self.lobe_points.as_ref().is_none_or(|(k, _)| *k != (l, m)) {
+            let basis = sh::ShBasis::<f64>::new(l);
+            let mut y = vec![0.0; basis.len()];
+            let (mut positive, mut negative, mut changes) = (Vec::new(), Vec::new(), 0);
+            let mut last_sign = 0.0f64;
+            for i in 0..1440 {
+                let t = std::f64::consts::TAU * i as f64 / 1440.0;
+                basis.eval([t.sin() * phi0.cos(), t.sin() * phi0.sin(), t.cos()], &mut y);
+                let v = y[sh::index(l, m)];
+                let p = [v.abs() * t.sin(), v.abs() * t.cos()];
+                if v >= 0.0 {
+                    positive.push(p)
+                } else {
+                    negative.push(p)
+                }
+                // Sign changes around the closed loop (zeros at the poles skipped).
+                if v.abs() > 1e-9 {
+                    if last_sign != 0.0 && v.signum() != last_sign {
+                        changes += 1;
+                    }
+                    last_sign = v.signum();
+                }
+            }
+            self.lobe_points = Some(((l, m), Lobe { positive, negative, sign_changes: changes }));
         }
+        let Some((_, lobe)) = &self.lobe_points else { return };
+        let (positive, negative, changes) = (lobe.positive.clone(), lobe.negative.clone(), lobe.sign_changes);
         ui.label(format!(
-            "|Y_{l}^{m}| as the distance from the centre, in the vertical plane at φ = {:.0}° (up is z); the \
-             lobes alternate in sign {} times around the circle.",
+            "|Y_{l}^{m}| as the distance from the centre, in the vertical plane at φ = {:.0}° (up is z): its sign \
+             changes {changes} times on the way round.",
             phi0.to_degrees(),
-            2 * l
         ));
         Plot::new("lobes").data_aspect(1.0).height(ui.available_height().max(220.0)).legend(Legend::default()).show(
             ui,
@@ -360,8 +453,7 @@ impl Figures {
         let (l, m) = self.projection_lm;
         let key = (view.generation, l, m);
         if self.projection.as_ref().is_none_or(|p| p.key != key) {
-            let probe = &view.state.probe;
-            let small = probe.downsample(probe.downsample_factor_for(PROJECTION_TEXELS));
+            let small = digest(&mut self.digest, view).small.downsampled_to(PROJECTION_TEXELS);
             let weights = crate::project::weight_image(&small, l, m);
             let partial = crate::project::row_partial_sums(&small, &weights);
             let max_w = weights.iter().fold(0.0f64, |a, w| a.max(w.abs())).max(1e-300);
@@ -426,9 +518,9 @@ impl Figures {
 
     fn layouts(&mut self, ui: &mut egui::Ui, view: &View) {
         let ctx = ui.ctx().clone();
+        let brightest = digest(&mut self.digest, view).brightest;
         if self.layouts.as_ref().is_none_or(|(g, _)| *g != view.generation) {
-            let probe = &view.state.probe;
-            let small = probe.downsample(probe.downsample_factor_for(512 * 256));
+            let small = &digest(&mut self.digest, view).small;
             let exposure = view.scene.exposure;
             let images = [(Layout::Equirect, 128), (Layout::Angular, 192), (Layout::HCross, 64)]
                 .into_iter()
@@ -449,7 +541,6 @@ impl Figures {
             "One probe, three layouts: each pixel is a direction. The markers are the same world directions in \
              each (forward is −z, up is +y); the yellow ring is the brightest texel.",
         );
-        let brightest = brightest_direction(&view.state.probe);
         let marks: Vec<([f64; 3], &str)> = vec![
             (world_to_probe([0.0, 0.0, -1.0]), "fwd"),
             (world_to_probe([0.0, 0.0, 1.0]), "back"),
@@ -506,8 +597,8 @@ impl Figures {
         if self.maps.as_ref().is_none_or(|(k, _)| *k != key) {
             let exposure = view.scene.exposure;
             let (w, h) = (128, 64);
-            let radiance =
-                state.probe.downsample(state.probe.downsample_factor_for(512 * 256)).resample(Layout::Equirect, 64);
+            let d = digest(&mut self.digest, view);
+            let (radiance, s) = (d.small.resample(Layout::Equirect, 64), d.brightest);
             let irradiance_tex = |label: &str, map: &crate::reference::IrradianceMap| {
                 let img = color_image(map.width, map.height, |k| {
                     map.values[k].map(|v| (v / std::f64::consts::PI) as f32 * exposure)
@@ -517,9 +608,7 @@ impl Figures {
             let mut images = Vec::new();
             if figure == "irradiance-maps" {
                 // A directional source of the same power as the probe's mean, from its brightest direction.
-                let s = brightest_direction(&state.probe);
-                let mean = state.radiance.first().map_or(0.0, |c| (c[0] + c[1] + c[2]) / 3.0)
-                    / (4.0 * std::f64::consts::PI).sqrt();
+                let mean = sh::mean_value(&state.radiance);
                 let g = Geometry::new(Layout::Equirect, w, h);
                 let source = g.direction_to_pixel(s);
                 let (sx, sy) = (source.x as usize % w, (source.y as usize).min(h - 1));
@@ -529,7 +618,7 @@ impl Figures {
                 });
                 images.push(("directional source".to_string(), ctx.load_texture("dir-L", dot_image, LINEAR), ()));
                 let lit = color_image(w, h, |k| {
-                    let n = grid_normal(w, h, k / w, k % w);
+                    let n = crate::reference::grid_normal(w, h, k / w, k % w);
                     let c = (n[0] * s[0] + n[1] * s[1] + n[2] * s[2]).max(0.0);
                     // E = E_0 max(0, n·s) with E_0 = 4π L̄ (the probe's power), shown as E/π.
                     [(4.0 * mean * c) as f32 * exposure; 3]
@@ -589,39 +678,24 @@ impl Figures {
             ui.label("A coefficient-only preset has no probe to sum over: open a probe.");
             return;
         }
-        if self.brute.as_ref().is_none_or(|(g, _)| *g != generation) {
-            if view.busy {
-                ui.label("Waiting for the app's own work to finish before timing anything…");
-                return;
-            }
-            let probe = Arc::new(view.state.probe.clone());
-            let steps: Vec<Step<BruteForcePoint>> = lab::scaling_factors(&probe)
+        let caption = format!(
+            "T = {}×{} normals fixed; S grows. Brute force: every texel for every normal. SH: project to 9 \
+             coefficients, then evaluate T normals. Measured here, now.",
+            lab::SCALING_GRID.0,
+            lab::SCALING_GRID.1
+        );
+        let probe = &view.state.probe;
+        let Some(points) = measurement(&mut self.brute, ui, ctx, view, generation, &caption, || {
+            lab::scaling_factors(probe)
                 .into_iter()
                 .map(|f| {
                     let p = probe.clone();
                     Box::new(move || lab::measure_brute_force(&p, f)) as Step<BruteForcePoint>
                 })
-                .collect();
-            self.brute = Some((generation, Stepped::start(ctx, steps)));
-        }
-        let Some((_, job)) = self.brute.as_mut() else { return };
-        job.poll(ctx);
-        let points = job.results();
-        let mut again = false;
-        ui.horizontal_wrapped(|ui| {
-            ui.label(format!(
-                "T = {}×{} normals fixed; S grows. Brute force: every texel for every normal. SH: project to 9 \
-                 coefficients, then evaluate T normals. Measured here, now.",
-                lab::SCALING_GRID.0,
-                lab::SCALING_GRID.1
-            ));
-            if job.done() && ui.button("measure again").clicked() {
-                again = true;
-            }
-        });
-        if !job.done() {
-            ui.add(egui::ProgressBar::new(job.fraction()).text("timing the brute force").show_percentage());
-        }
+                .collect()
+        }) else {
+            return;
+        };
         // The two largest S, where fixed per-call costs matter least.
         if let [.., a, b] = points.as_slice() {
             ui.label(format!(
@@ -660,9 +734,6 @@ impl Figures {
                 p.line(Line::new("SH", line(|p| p.sh_seconds)).color(BLUE));
                 p.points(Points::new("SH", line(|p| p.sh_seconds)).color(BLUE).radius(3.0));
             });
-        if again {
-            self.brute = None;
-        }
     }
 
     fn order_cost(&mut self, ui: &mut egui::Ui, ctx: &egui::Context, view: &View) {
@@ -672,42 +743,28 @@ impl Figures {
             ui.label("Computing the brute force first (the truth each order is measured against)…");
             return;
         }
-        if self.order_cost.as_ref().is_none_or(|(k, _)| *k != key) {
-            if view.busy {
-                ui.label("Waiting for the app's own work to finish before timing anything…");
-                return;
-            }
+        let caption = format!(
+            "{} with window {}: error against the brute force, and time on this device (CPU; the brute force \
+             took {} over {} texels for {} normals).",
+            state.probe.name,
+            view.window_choice.label(),
+            ms(state.exact_seconds),
+            state.exact_texels,
+            lab::EXACT_GRID.0 * lab::EXACT_GRID.1
+        );
+        let Some(rows) = measurement(&mut self.order_cost, ui, ctx, view, key, &caption, || {
+            // The state shares its probe: cloning it copies coefficients and maps.
             let shared = Arc::new(state.clone());
             let window = view.window_choice;
-            let steps: Vec<Step<OrderCost>> = (0..=MAX_ORDER)
+            (0..=MAX_ORDER)
                 .map(|order| {
                     let s = shared.clone();
                     Box::new(move || lab::measure_order(&s, order, window)) as Step<OrderCost>
                 })
-                .collect();
-            self.order_cost = Some((key, Stepped::start(ctx, steps)));
-        }
-        let Some((_, job)) = self.order_cost.as_mut() else { return };
-        job.poll(ctx);
-        let rows = job.results();
-        let mut again = false;
-        ui.horizontal_wrapped(|ui| {
-            ui.label(format!(
-                "{} with window {}: error against the brute force, and time on this device (CPU; the \
-                 brute force took {} over {} texels for {} normals).",
-                state.probe.name,
-                view.window_choice.label(),
-                ms(state.exact_seconds),
-                state.exact_texels,
-                lab::EXACT_GRID.0 * lab::EXACT_GRID.1
-            ));
-            if job.done() && ui.button("measure again").clicked() {
-                again = true;
-            }
-        });
-        if !job.done() {
-            ui.add(egui::ProgressBar::new(job.fraction()).text("measuring each order").show_percentage());
-        }
+                .collect()
+        }) else {
+            return;
+        };
         let half = (ui.available_width() / 2.0 - 8.0).max(200.0);
         let height = 190.0;
         let log = |v: f64| v.max(1e-9).log10();
@@ -749,24 +806,12 @@ impl Figures {
             for r in &rows {
                 ui.label(r.order.to_string());
                 ui.label(sh::coefficient_count(r.order).to_string());
-                match &r.error {
-                    Some(e) => {
-                        ui.label(format!("{:.2}%", 100.0 * e.nrms[3]));
-                        ui.label(format!("{:.1}%", 100.0 * e.max_rel[3]));
-                    }
-                    None => {
-                        ui.label("—");
-                        ui.label("—");
-                    }
-                }
+                error_cells(ui, r.error.as_ref());
                 ui.label(ms(r.project_seconds));
                 ui.label(format!("{:.0} ns", r.eval_seconds * 1e9));
                 ui.end_row();
             }
         });
-        if again {
-            self.order_cost = None;
-        }
     }
 
     fn results(&mut self, ui: &mut egui::Ui, ctx: &egui::Context, view: &View) -> Option<Action> {
@@ -808,10 +853,7 @@ impl Figures {
                     .iter()
                     .map(|&(name, bytes)| {
                         Box::new(move || {
-                            let probe = Probe::decode(name, bytes, crate::probe::LayoutChoice::Auto)
-                                .map_err(|e| e.to_string())?;
-                            let mut s =
-                                ProbeState::new(probe.downsample(probe.downsample_factor_for(super::MAX_PROBE_TEXELS)));
+                            let mut s = ProbeState::new(lab::decode(name, bytes)?);
                             s.ensure_exact(&|_| {});
                             ResultRow::of(&s).ok_or_else(|| format!("{name}: no brute force"))
                         }) as Step<Result<ResultRow, String>>
@@ -889,6 +931,21 @@ fn ms(seconds: f64) -> String {
     }
 }
 
+/// The nrms and max relative error (channel mean) as two table cells, or
+/// dashes before the brute force is known.
+fn error_cells(ui: &mut egui::Ui, error: Option<&crate::reference::ErrorMetrics>) {
+    match error {
+        Some(e) => {
+            ui.label(format!("{:.2}%", 100.0 * e.nrms[3]));
+            ui.label(format!("{:.1}%", 100.0 * e.max_rel[3]));
+        }
+        None => {
+            ui.label("—");
+            ui.label("—");
+        }
+    }
+}
+
 fn table(ui: &mut egui::Ui, id: &str, header: &[&str], body: impl FnOnce(&mut egui::Ui)) {
     egui::Grid::new(id).striped(true).spacing([14.0, 2.0]).show(ui, |ui| {
         for h in header {
@@ -912,13 +969,6 @@ fn color_image(width: usize, height: usize, pixel: impl Fn(usize) -> [f32; 3]) -
 fn signed(v: f64) -> [f32; 3] {
     let a = v.abs().min(1.0) as f32;
     if v >= 0.0 { [a, 0.55 * a, 0.12 * a] } else { [0.15 * a, 0.45 * a, a] }
-}
-
-/// Normal at the centre of cell (row, col) of an equirect grid (probe frame).
-fn grid_normal(width: usize, height: usize, row: usize, col: usize) -> [f64; 3] {
-    let theta = std::f64::consts::PI * (row as f64 + 0.5) / height as f64;
-    let phi = std::f64::consts::TAU * (col as f64 + 0.5) / width as f64;
-    sh::direction(theta, phi)
 }
 
 /// Direction (probe frame) of the brightest texel.
@@ -997,91 +1047,94 @@ fn lambert(ui: &mut egui::Ui, view: &View) {
         });
 }
 
-/// Orders 0, 1, 2 measured beside the paper's 25% / 8% / 1%.
-fn nine_terms(ui: &mut egui::Ui, view: &View) -> Option<Action> {
-    let state = view.state;
-    let mut action = None;
-    if state.exact.is_none() {
-        ui.label(if state.coefficients_only {
-            "A coefficient table has no image to measure against: open a probe."
-        } else {
-            "Computing the brute force (the correct image)…"
-        });
-        return None;
-    }
-    ui.label(format!("RMS error of the irradiance against the correct image, {}:", state.probe.name));
-    table(ui, "nine table", &["order", "terms", "measured nrms", "max relative", "paper", ""], |ui| {
-        for (order, paper) in [(0usize, "25%"), (1, "8%"), (2, "1%")] {
-            let e = state.error(order, &sh::Window::None);
-            ui.label(order.to_string());
-            ui.label(sh::coefficient_count(order).to_string());
-            ui.label(e.as_ref().map_or("—".into(), |e| format!("{:.2}%", 100.0 * e.nrms[3])));
-            ui.label(e.as_ref().map_or("—".into(), |e| format!("{:.1}%", 100.0 * e.max_rel[3])));
-            ui.label(paper);
-            if ui.small_button(format!("show order {order}")).clicked() {
-                action = Some(Action::SetOrder(order));
-            }
-            ui.end_row();
-        }
-    });
-    ui.label(
-        egui::RichText::new(
-            "The paper's figures are for its probes (Grace Cathedral, Eucalyptus Grove…). Probes with a small \
-             bright sun do worse at low order: the energy sits in high bands.",
-        )
-        .small(),
-    );
-    action
-}
-
-/// Every window at the current order on the loaded probe.
-fn hard_cases(ui: &mut egui::Ui, view: &View) -> Option<Action> {
-    let mut action = None;
-    ui.horizontal(|ui| {
-        ui.label(format!("{} at order {}:", view.state.probe.name, view.scene.order));
-        for name in [lab::SUN_PROBE_NAME, crate::assets::DEFAULT_PROBE_NAME] {
-            if ui.add_enabled(view.state.probe.name != name, egui::Button::new(format!("use {name}"))).clicked() {
-                action = Some(Action::OpenProbe(name.to_string()));
-            }
-        }
-    });
-    let rows = lab::window_table(view.state, view.scene.order);
-    table(ui, "windows table", &["window", "as used", "min E_L / (π · mean L)", "nrms", "max rel"], |ui| {
-        for r in &rows {
-            ui.label(r.kind.label());
-            ui.label(r.window.name());
-            let text = format!("{:+.4}", r.relative_min);
-            if r.relative_min < 0.0 {
-                ui.colored_label(egui::Color32::from_rgb(230, 60, 230), format!("{text} ringing"));
+impl Figures {
+    /// Orders 0, 1, 2 measured beside the paper's 25% / 8% / 1%.
+    fn nine_terms(&mut self, ui: &mut egui::Ui, view: &View) -> Option<Action> {
+        let state = view.state;
+        let mut action = None;
+        if state.exact.is_none() {
+            ui.label(if state.coefficients_only {
+                "A coefficient table has no image to measure against: open a probe."
             } else {
-                ui.label(text);
-            }
-            match &r.error {
-                Some(e) => {
-                    ui.label(format!("{:.2}%", 100.0 * e.nrms[3]));
-                    ui.label(format!("{:.1}%", 100.0 * e.max_rel[3]));
-                }
-                None => {
-                    ui.label("…");
-                    ui.label("…");
-                }
-            }
-            ui.end_row();
+                "Computing the brute force (the correct image)…"
+            });
+            return None;
         }
-    });
-    let order = view.scene.order;
-    Plot::new("window weights")
-        .height(ui.available_height().max(140.0))
-        .legend(Legend::default())
-        .x_axis_label("band l")
-        .y_axis_label("w_l")
-        .show(ui, |p| {
-            for r in &rows {
-                let pts: PlotPoints = (0..=order.max(1)).map(|l| [l as f64, r.window.weight(l)]).collect();
-                p.line(Line::new(r.kind.label(), pts));
+        let key = (view.generation, state.exact.is_some());
+        if self.nine.as_ref().is_none_or(|(k, _)| *k != key) {
+            self.nine = Some((key, (0..=2).map(|order| state.error(order, &sh::Window::None)).collect()));
+        }
+        let errors = self.nine.as_ref().map(|(_, e)| e.as_slice()).unwrap_or_default();
+        ui.label(format!("RMS error of the irradiance against the correct image, {}:", state.probe.name));
+        table(ui, "nine table", &["order", "terms", "measured nrms", "max relative", "paper", ""], |ui| {
+            for (order, paper) in [(0usize, "25%"), (1, "8%"), (2, "1%")] {
+                let e = errors.get(order).cloned().flatten();
+                ui.label(order.to_string());
+                ui.label(sh::coefficient_count(order).to_string());
+                error_cells(ui, e.as_ref());
+                ui.label(paper);
+                if ui.small_button(format!("show order {order}")).clicked() {
+                    action = Some(Action::SetOrder(order));
+                }
+                ui.end_row();
             }
         });
-    action
+        ui.label(
+            egui::RichText::new(
+                "The paper's figures are for its probes (Grace Cathedral, Eucalyptus Grove…). Probes with a small \
+             bright sun do worse at low order: the energy sits in high bands.",
+            )
+            .small(),
+        );
+        action
+    }
+
+    /// Every window at the current order on the loaded probe.
+    fn hard_cases(&mut self, ui: &mut egui::Ui, view: &View) -> Option<Action> {
+        let mut action = None;
+        ui.horizontal(|ui| {
+            ui.label(format!("{} at order {}:", view.state.probe.name, view.scene.order));
+            for name in [lab::SUN_PROBE_NAME, crate::assets::DEFAULT_PROBE_NAME] {
+                if ui.add_enabled(view.state.probe.name != name, egui::Button::new(format!("use {name}"))).clicked() {
+                    action = Some(Action::OpenProbe(name.to_string()));
+                }
+            }
+        });
+        // The auto window bisects and every row measures its error: once per
+        // probe, order and exact map, not per frame.
+        let key = (view.generation, view.scene.order, view.state.exact.is_some());
+        if self.windows.as_ref().is_none_or(|(k, _)| *k != key) {
+            self.windows = Some((key, lab::window_table(view.state, view.scene.order)));
+        }
+        let rows = self.windows.as_ref().map(|(_, r)| r.as_slice()).unwrap_or_default();
+        table(ui, "windows table", &["window", "as used", "min E_L / (π · mean L)", "nrms", "max rel"], |ui| {
+            for r in rows {
+                ui.label(r.kind.label());
+                ui.label(r.window.name());
+                let text = format!("{:+.4}", r.relative_min);
+                if r.relative_min < 0.0 {
+                    ui.colored_label(egui::Color32::from_rgb(230, 60, 230), format!("{text} ringing"));
+                } else {
+                    ui.label(text);
+                }
+                error_cells(ui, r.error.as_ref());
+                ui.end_row();
+            }
+        });
+        let order = view.scene.order;
+        Plot::new("window weights")
+            .height(ui.available_height().max(140.0))
+            .legend(Legend::default())
+            .x_axis_label("band l")
+            .y_axis_label("w_l")
+            .show(ui, |p| {
+                for r in rows {
+                    let pts: PlotPoints = (0..=order.max(1)).map(|l| [l as f64, r.window.weight(l)]).collect();
+                    p.line(Line::new(r.kind.label(), pts));
+                }
+            });
+        action
+    }
 }
 
 /// The irradiance matrices of the probe (E = nᵀMn), live, with copy buttons

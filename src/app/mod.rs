@@ -9,7 +9,6 @@
 mod figures;
 
 use crate::lab::{self, ProbeState, Timer};
-use crate::probe::{LayoutChoice, Probe};
 use crate::reference::ErrorMetrics;
 use crate::render::{Renderer, TARGET_FORMAT};
 use crate::scene::{Camera, Effects, LightKind, MAX_LIGHTS, MAX_ORDER, MAX_SHININESS, MeshKind, Scene};
@@ -69,19 +68,12 @@ fn spawn(
     Job { what, progress, result }
 }
 
-/// Probes above this many texels are area-averaged down when they load.
-pub const MAX_PROBE_TEXELS: usize = 4096 * 2048;
-
 /// Decodes bytes into a probe and projects it: the loading job.
 fn load_job(name: String, bytes: Vec<u8>) -> impl FnOnce(&(dyn Fn(f64) + Sync)) -> JobResult + Send + 'static {
     move |progress| {
-        let probe = Probe::decode(&name, &bytes, LayoutChoice::Auto).map_err(|e| e.to_string());
+        let probe = lab::decode(&name, &bytes);
         progress(0.5);
-        JobResult::Probe(probe.map(|p| {
-            // Big probes are area-averaged to the budget first, and say so.
-            let factor = p.downsample_factor_for(MAX_PROBE_TEXELS);
-            ProbeState::new(p.downsample(factor))
-        }))
+        JobResult::Probe(probe.map(ProbeState::new))
     }
 }
 
@@ -90,14 +82,6 @@ struct Viewport {
     view: wgpu::TextureView,
     id: egui::TextureId,
     size: (u32, u32),
-}
-
-/// Probe generation of what the renderer holds.
-#[derive(Default)]
-struct Uploaded {
-    radiance: Option<usize>,
-    environment: Option<usize>,
-    exact: Option<usize>,
 }
 
 /// Cached numbers that change only with probe, order, window or exact map.
@@ -128,7 +112,7 @@ pub struct ShLabApp {
     frame_ms: f32,
     render_ms: f32,
     adapter: String,
-    uploaded: Uploaded,
+    uploaded: lab::Uploaded,
     /// The brute force on the UI thread, a few rows per frame (the browser
     /// has no threads here), with its probe generation.
     #[cfg(target_arch = "wasm32")]
@@ -221,7 +205,7 @@ impl ShLabApp {
             frame_ms: 0.0,
             render_ms: 0.0,
             adapter,
-            uploaded: Uploaded::default(),
+            uploaded: lab::Uploaded::default(),
             #[cfg(target_arch = "wasm32")]
             stepping_exact: None,
             #[cfg(target_arch = "wasm32")]
@@ -249,7 +233,7 @@ impl ShLabApp {
     pub fn link_hash(&self) -> String {
         let probe = (!self.state.coefficients_only).then_some(self.state.probe.name.as_str());
         let mut hash = link_hash(&self.scene, self.window_choice, probe);
-        if let Some(l) = self.lesson.and_then(|i| self.lessons.get(i)) {
+        if let Some(l) = self.current_lesson() {
             hash = format!("lesson={}&{hash}", l.id);
         }
         hash
@@ -296,7 +280,7 @@ impl ShLabApp {
         *seen = newest;
         match crate::lesson::load_dir(dir) {
             Ok(lessons) => {
-                let current = self.lesson.and_then(|i| self.lessons.get(i)).map(|l| l.id.clone());
+                let current = self.current_lesson().map(|l| l.id.clone());
                 self.lessons = lessons;
                 self.lesson = current.and_then(|id| self.lessons.iter().position(|l| l.id == id));
                 self.lesson_states.clear();
@@ -359,6 +343,12 @@ impl ShLabApp {
         self.probe_request.take()
     }
 
+    /// Presenter mode: large type, controls hidden.
+    fn set_presenter(&mut self, ctx: &egui::Context, on: bool) {
+        self.presenter = on;
+        ctx.set_zoom_factor(if on { 1.6 } else { 1.0 });
+    }
+
     fn lesson_keys(&mut self, ctx: &egui::Context) {
         if ctx.egui_wants_keyboard_input() || self.lessons.is_empty() {
             return;
@@ -379,8 +369,7 @@ impl ShLabApp {
             self.go_to_lesson(self.lesson.map_or(0, |i| i.saturating_sub(1)));
         }
         if presenter || (escape && self.presenter) {
-            self.presenter = !self.presenter && !escape;
-            ctx.set_zoom_factor(if self.presenter { 1.6 } else { 1.0 });
+            self.set_presenter(ctx, !self.presenter && !escape);
         }
     }
 
@@ -399,14 +388,11 @@ impl ShLabApp {
                 self.go_to_lesson(at.map_or(0, |i| i + 1));
             }
             if ui.selectable_label(self.presenter, "presenter (F)").clicked() {
-                self.presenter = !self.presenter;
-                ui.ctx().set_zoom_factor(if self.presenter { 1.6 } else { 1.0 });
+                self.set_presenter(ui.ctx(), !self.presenter);
             }
         });
         egui::ComboBox::from_id_salt("lesson list")
-            .selected_text(
-                self.lesson.and_then(|i| self.lessons.get(i)).map_or("choose a lesson", |l| l.title.as_str()),
-            )
+            .selected_text(self.current_lesson().map_or("choose a lesson", |l| l.title.as_str()))
             .show_ui(ui, |ui| {
                 let mut pick = None;
                 for (i, l) in self.lessons.iter().enumerate() {
@@ -419,7 +405,7 @@ impl ShLabApp {
                 }
             });
         ui.separator();
-        let Some(lesson) = self.lesson.and_then(|i| self.lessons.get(i)).cloned() else {
+        let Some(lesson) = self.current_lesson().cloned() else {
             ui.label(
                 "Step through the lecture with the Left and Right arrow keys (or PgUp/PgDn); F for presenter mode.",
             );
@@ -477,9 +463,14 @@ impl ShLabApp {
         self.ctx.request_repaint();
     }
 
+    /// The lesson shown, if any.
+    fn current_lesson(&self) -> Option<&crate::lesson::Lesson> {
+        self.lesson.and_then(|i| self.lessons.get(i))
+    }
+
     /// Id of the lesson shown, if any.
     pub fn lesson_id(&self) -> Option<&str> {
-        self.lesson.and_then(|i| self.lessons.get(i)).map(|l| l.id.as_str())
+        self.current_lesson().map(|l| l.id.as_str())
     }
 
     /// Ids of the lessons, in order.
@@ -555,9 +546,9 @@ impl ShLabApp {
             if self.jobs.iter().any(|j| j.what.starts_with("exact")) {
                 return;
             }
-            let probe = self.state.probe.clone();
+            let small = self.state.small.clone();
             self.jobs.push(spawn(ctx, "exact irradiance (brute force)".into(), move |progress| {
-                JobResult::Exact(lab::compute_exact(&probe, progress), generation)
+                JobResult::Exact(lab::compute_exact(&small, progress), generation)
             }));
         }
         #[cfg(target_arch = "wasm32")]
@@ -565,8 +556,8 @@ impl ShLabApp {
             if self.stepping_exact.as_ref().is_some_and(|(_, g, _, _)| *g == generation) {
                 return;
             }
-            let small = lab::exact_input(&self.state.probe);
-            let job = crate::reference::ExactIrradianceJob::new(&small, lab::EXACT_GRID.0, lab::EXACT_GRID.1);
+            let small = &self.state.small;
+            let job = crate::reference::ExactIrradianceJob::new(small, lab::EXACT_GRID.0, lab::EXACT_GRID.1);
             self.stepping_exact = Some((job, generation, small.width() * small.height(), Timer::start()));
             ctx.request_repaint();
         }
@@ -898,17 +889,14 @@ impl ShLabApp {
 
     /// The figure of the lesson shown, if it has one.
     fn figure(&self) -> Option<&str> {
-        self.lesson.and_then(|i| self.lessons.get(i)).and_then(|l| l.figure.as_deref())
+        self.current_lesson().and_then(|l| l.figure.as_deref())
     }
 
     /// Whether a control section shows: every one outside a lesson, the
     /// lesson's own list (or all, when it lists none) inside one.
     fn shows(&self, section: &str) -> bool {
         self.all_controls
-            || self
-                .lesson
-                .and_then(|i| self.lessons.get(i))
-                .is_none_or(|l| l.controls.is_empty() || l.controls.iter().any(|c| c == section))
+            || self.current_lesson().is_none_or(|l| l.controls.is_empty() || l.controls.iter().any(|c| c == section))
     }
 
     fn stepping_exact_active(&self) -> bool {
@@ -923,7 +911,7 @@ impl ShLabApp {
     }
 
     fn lesson_limits_controls(&self) -> bool {
-        self.lesson.and_then(|i| self.lessons.get(i)).is_some_and(|l| !l.controls.is_empty())
+        self.current_lesson().is_some_and(|l| !l.controls.is_empty())
     }
 
     fn figure_ui(&mut self, ui: &mut egui::Ui) {
@@ -1017,21 +1005,7 @@ impl ShLabApp {
             );
             return;
         };
-        // Upload each resource once per probe, and only when a key reads it.
-        let generation = self.probe_generation;
-        if self.uploaded.radiance != Some(generation) {
-            renderer.set_radiance(&self.state.radiance);
-            self.uploaded.radiance = Some(generation);
-        }
-        if self.scene.effects.intersects(Effects::ENVIRONMENT) && self.uploaded.environment != Some(generation) {
-            renderer.set_environment(&self.state.probe);
-            self.uploaded.environment = Some(generation);
-        }
-        let exact = self.state.exact.is_some().then_some(generation);
-        if self.scene.effects.intersects(Effects::EXACT_MAP) && self.uploaded.exact != exact {
-            renderer.set_exact_irradiance(self.state.exact.as_ref());
-            self.uploaded.exact = exact;
-        }
+        self.uploaded.sync(renderer, self.scene.effects, &self.state, self.probe_generation);
         if self.viewport.as_ref().is_none_or(|v| v.size != px) {
             let texture = crate::render::texture_2d(
                 renderer.device(),

@@ -330,6 +330,12 @@ impl Probe {
         }
         factor
     }
+
+    /// Area-downsampled by [`Probe::downsample_factor_for`] `max_texels`
+    /// (an exact copy when it is within budget).
+    pub fn downsampled_to(&self, max_texels: usize) -> Probe {
+        self.downsample(self.downsample_factor_for(max_texels))
+    }
 }
 
 fn check_dimensions(name: &str, width: usize, height: usize) -> Result<(), ProbeError> {
