@@ -75,9 +75,11 @@ fn preprocessor_nests_and_reports_errors() {
     assert_eq!(shader::preprocess("a\n  // note\nb\n", &[]).expect("ok"), "a\nb\n");
     assert_eq!(shader::preprocess(src, &defs(&["X"])).expect("ok"), "a\nb\nd\n");
     assert_eq!(shader::preprocess(src, &defs(&[])).expect("ok"), "a\ne\n");
-    assert!(shader::preprocess("#ifdef X\n", &[]).is_err_and(|e| e.contains("open")));
-    assert!(shader::preprocess("#endif\n", &[]).is_err_and(|e| e.contains("line 1")));
-    assert!(shader::preprocess("#include x\n", &[]).is_err_and(|e| e.contains("unknown directive")));
+    assert!(shader::preprocess("#ifdef X\n", &[]).is_err_and(|e| e.message.contains("open")));
+    let endif = shader::preprocess("a\n#endif\n", &[]).expect_err("an #endif without #ifdef");
+    assert_eq!((endif.file.as_deref(), endif.line), (None, Some(2)), "{endif}");
+    assert!(endif.to_string().starts_with("line 2: "), "{endif}");
+    assert!(shader::preprocess("#include x\n", &[]).is_err_and(|e| e.message.contains("unknown directive")));
 }
 
 #[test]
@@ -152,7 +154,8 @@ fn a_shader_error_points_at_the_original_file_and_line() {
         [("shaders/common.wgsl", "const A: f32 = 1.0;\nconst B: f32 = 2.0;\n"), ("shaders/broken.wgsl", broken)];
     let composed = shader::compose_parts(&parts, &[]).expect("composes");
     let error = composed.validate().expect_err("an unknown name does not validate");
-    assert!(error.starts_with("shaders/broken.wgsl:3:"), "{error}");
+    assert_eq!((error.file.as_deref(), error.line), (Some("shaders/broken.wgsl"), Some(3)), "{error}");
+    assert!(error.to_string().starts_with("shaders/broken.wgsl:3:"), "{error}");
     // The app's own modules compose with their origins too.
     let module = shader::scene_module(Effects::from_bits(u32::MAX)).expect("composes");
     assert_eq!(module.origin(1).map(|(f, _)| f), Some("prelude (src/render/shader.rs)"));

@@ -5,7 +5,7 @@
 //! normals: a narrow negative lobe between grid normals is still found, and
 //! the direction where it is reached is printed with it.
 
-use super::{ProbeArgs, WindowArgs, check_order, load, parse_size, progress_printer, window_for};
+use super::{CliError, ProbeArgs, WindowArgs, check_order, load, parse_size, progress_printer, window_for};
 use shlab::probe::Probe;
 use shlab::reference::{self, ErrorMetrics};
 use shlab::{project, sh};
@@ -20,8 +20,8 @@ pub struct Args {
     #[command(flatten)]
     window: WindowArgs,
     /// Grid of normals for the comparison, WxH (equirect).
-    #[arg(long, default_value = "64x32")]
-    grid: String,
+    #[arg(long, default_value = "64x32", value_parser = parse_size)]
+    grid: (usize, usize),
     /// Brute force on a probe area-downsampled to at most this many texels.
     #[arg(long)]
     exact_max_texels: Option<usize>,
@@ -29,10 +29,10 @@ pub struct Args {
     json: bool,
 }
 
-pub fn run(args: Args) -> Result<(), String> {
+pub fn run(args: Args) -> Result<(), CliError> {
     let Args { probe, max_order, window, grid, exact_max_texels, json } = args;
     check_order(max_order)?;
-    let (gw, gh) = parse_size(&grid)?;
+    let (gw, gh) = grid;
     let p = load(&probe)?;
     let exact_probe = match exact_max_texels {
         Some(max) => {
@@ -93,6 +93,56 @@ fn certified_minimum(radiance: &sh::Coefficients, order: usize, window: &sh::Win
     }
 }
 
+/// `shlab error --json`: the probe, the brute force's size and time, one
+/// entry per order.
+#[derive(serde::Serialize)]
+struct ErrorReport<'a> {
+    probe: &'a str,
+    layout: &'a str,
+    width: usize,
+    height: usize,
+    grid: [usize; 2],
+    exact_texels: usize,
+    exact_seconds: f64,
+    orders: Vec<OrderReport<'a>>,
+}
+
+/// One order of [`ErrorReport`]: arrays are R, G, B and their mean.
+#[derive(serde::Serialize)]
+struct OrderReport<'a> {
+    order: usize,
+    window: &'a str,
+    nrms: [f64; 4],
+    max_rel: [f64; 4],
+    /// Certified over the whole sphere, within `min_irradiance_tolerance`.
+    min_irradiance: [f64; 4],
+    min_irradiance_direction: [[f64; 3]; 4],
+    min_irradiance_lower_bound: [f64; 4],
+    min_irradiance_tolerance: f64,
+    /// The smallest value on the grid of normals only.
+    min_irradiance_grid: [f64; 4],
+    project_seconds: f64,
+    eval_seconds: f64,
+}
+
+impl<'a> OrderReport<'a> {
+    fn of(r: &'a ErrorRow) -> OrderReport<'a> {
+        OrderReport {
+            order: r.order,
+            window: &r.window,
+            nrms: r.metrics.nrms,
+            max_rel: r.metrics.max_rel,
+            min_irradiance: r.minimum.value,
+            min_irradiance_direction: r.minimum.direction,
+            min_irradiance_lower_bound: r.minimum.lower_bound,
+            min_irradiance_tolerance: sh::CERTIFIED_TOLERANCE,
+            min_irradiance_grid: r.metrics.min_irradiance,
+            project_seconds: r.project_seconds,
+            eval_seconds: r.eval_seconds,
+        }
+    }
+}
+
 fn print_error(
     path: &str,
     p: &Probe,
@@ -103,35 +153,17 @@ fn print_error(
     json: bool,
 ) {
     if json {
-        let orders: Vec<serde_json::Value> = rows
-            .iter()
-            .map(|r| {
-                serde_json::json!({
-                    "order": r.order,
-                    "window": r.window,
-                    "nrms": r.metrics.nrms,
-                    "max_rel": r.metrics.max_rel,
-                    "min_irradiance": r.minimum.value,
-                    "min_irradiance_direction": r.minimum.direction,
-                    "min_irradiance_lower_bound": r.minimum.lower_bound,
-                    "min_irradiance_tolerance": sh::CERTIFIED_TOLERANCE,
-                    "min_irradiance_grid": r.metrics.min_irradiance,
-                    "project_seconds": r.project_seconds,
-                    "eval_seconds": r.eval_seconds,
-                })
-            })
-            .collect();
-        let value = serde_json::json!({
-            "probe": path,
-            "layout": p.layout().name(),
-            "width": p.width(),
-            "height": p.height(),
-            "grid": [grid.0, grid.1],
-            "exact_texels": exact_texels,
-            "exact_seconds": exact_seconds,
-            "orders": orders,
-        });
-        println!("{}", serde_json::to_string_pretty(&value).unwrap_or_default());
+        let report = ErrorReport {
+            probe: path,
+            layout: p.layout().name(),
+            width: p.width(),
+            height: p.height(),
+            grid: [grid.0, grid.1],
+            exact_texels,
+            exact_seconds,
+            orders: rows.iter().map(OrderReport::of).collect(),
+        };
+        println!("{}", serde_json::to_string_pretty(&report).unwrap_or_default());
         return;
     }
     println!("probe {path}: {} {}×{}; normals {}×{}", p.layout().name(), p.width(), p.height(), grid.0, grid.1);

@@ -1,6 +1,6 @@
 //! `shlab irradiance`: an irradiance environment map, SH of an order or exact.
 
-use super::{ProbeArgs, WindowArgs, check_order, load, parse_size, progress_printer, window_for};
+use super::{CliError, ProbeArgs, WindowArgs, check_order, load, parse_size, progress_printer, window_for};
 use shlab::probe::write_image;
 use shlab::{project, reference, sh};
 use std::time::Instant;
@@ -17,16 +17,16 @@ pub struct Args {
     #[command(flatten)]
     window: WindowArgs,
     /// Output size WxH (equirect).
-    #[arg(long, default_value = "128x64")]
-    size: String,
+    #[arg(long, default_value = "128x64", value_parser = parse_size)]
+    size: (usize, usize),
     /// .exr or .hdr (irradiance in W/m²) or .png (E/π, the colour of a white Lambertian surface).
     #[arg(long)]
     out: String,
 }
 
-pub fn run(args: Args) -> Result<(), String> {
+pub fn run(args: Args) -> Result<(), CliError> {
     let Args { probe, order, exact, window, size, out } = args;
-    let (w, h) = parse_size(&size)?;
+    let (w, h) = size;
     let p = load(&probe)?;
     let start = Instant::now();
     let map = if exact {
@@ -38,7 +38,7 @@ pub fn run(args: Args) -> Result<(), String> {
         let win = window_for(&window, &radiance, order)?;
         reference::sh_irradiance(&sh::irradiance_coefficients(&radiance, order, &win), w, h)
     };
-    write_image(&out, w, h, &map.to_f32(), 1.0 / std::f32::consts::PI).map_err(|e| e.to_string())?;
+    write_image(&out, w, h, &map.to_f32(), 1.0 / std::f32::consts::PI)?;
     eprintln!("wrote {out} ({w}×{h}, {:.3} s)", start.elapsed().as_secs_f64());
     Ok(())
 }

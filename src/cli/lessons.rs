@@ -7,22 +7,18 @@ pub struct Args {
     check: Option<String>,
 }
 
-pub fn run(args: Args) -> Result<(), String> {
+pub fn run(args: Args) -> Result<(), super::CliError> {
     let Args { check } = args;
     let lessons = match &check {
         Some(dir) => shlab::lesson::load_dir(std::path::Path::new(dir), &shlab::ui::figures::vocabulary()),
         None => shlab::lesson::embedded(&shlab::ui::figures::vocabulary()),
     };
-    match lessons {
-        Ok(lessons) => {
-            for (i, l) in lessons.iter().enumerate() {
-                println!("{:>2}  {:<24} {}", i + 1, l.id, l.title);
-            }
-            if let Some(dir) = check {
-                eprintln!("{dir}: {} lesson(s), all valid", lessons.len());
-            }
-            Ok(())
-        }
-        Err(errors) => Err(errors.iter().map(|e| e.to_string()).collect::<Vec<_>>().join("\n")),
+    let lessons = lessons?;
+    for (i, l) in lessons.iter().enumerate() {
+        println!("{:>2}  {:<24} {}", i + 1, l.id, l.title);
     }
+    if let Some(dir) = check {
+        eprintln!("{dir}: {} lesson(s), all valid", lessons.len());
+    }
+    Ok(())
 }

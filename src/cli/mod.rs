@@ -1,15 +1,18 @@
 //! The command line: one file per subcommand (`sh`, `error`, `irradiance`,
-//! `render`, `lessons`, `convert`), each an `Args` struct and a `run`; the
-//! options several share (probe, window) and their parsers live here.
+//! `render`, `lessons`, `convert`), each an `Args` struct and a `run`
+//! returning a typed [`CliError`] (`failure.rs`); the options several share
+//! (probe, window, sizes) and their clap value parsers live here.
 
 mod convert;
 mod error;
+mod failure;
 mod irradiance;
 mod lessons;
 mod render;
 mod sh;
 
 use clap::{Parser, Subcommand};
+pub use failure::CliError;
 use shlab::probe::{Layout, LayoutChoice, Probe};
 use shlab::scene::{Effects, MeshKind};
 use std::process::ExitCode;
@@ -104,8 +107,8 @@ pub fn run() -> ExitCode {
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
-        Err(message) => {
-            eprintln!("shlab: {message}");
+        Err(error) => {
+            eprintln!("shlab: {error}");
             ExitCode::FAILURE
         }
     }
@@ -118,11 +121,10 @@ fn open_app(
     order: Option<usize>,
     lessons: Option<String>,
     lesson: Option<String>,
-) -> Result<(), String> {
+) -> Result<(), CliError> {
     if let Some(dir) = &lessons {
         // Say what is wrong before opening a window on broken lessons.
-        shlab::lesson::load_dir(std::path::Path::new(dir), &shlab::ui::figures::vocabulary())
-            .map_err(|errors| errors.iter().map(|e| e.to_string()).collect::<Vec<_>>().join("\n"))?;
+        shlab::lesson::load_dir(std::path::Path::new(dir), &shlab::ui::figures::vocabulary())?;
     }
     let probe = match probe {
         Some(path) => {
@@ -138,34 +140,31 @@ fn open_app(
         lesson,
         lessons_dir: lessons.map(std::path::PathBuf::from),
         ..Default::default()
-    })
+    })?;
+    Ok(())
 }
 
-pub fn load(args: &ProbeArgs) -> Result<Probe, String> {
-    let probe = Probe::load(&args.probe, args.layout).map_err(|e| e.to_string())?;
+pub fn load(args: &ProbeArgs) -> Result<Probe, CliError> {
+    let probe = Probe::load(&args.probe, args.layout)?;
     for w in probe.report.warnings(&args.probe) {
         eprintln!("warning: {w}");
     }
     Ok(probe)
 }
 
-pub fn check_order(order: usize) -> Result<(), String> {
-    if order > CLI_MAX_ORDER {
-        Err(format!("order {order} is above the supported maximum of {CLI_MAX_ORDER}"))
-    } else {
-        Ok(())
-    }
+pub fn check_order(order: usize) -> Result<(), CliError> {
+    if order > CLI_MAX_ORDER { Err(CliError::OrderTooHigh { order }) } else { Ok(()) }
 }
 
 pub fn window_for(
     args: &WindowArgs,
     radiance: &shlab::sh::Coefficients,
     order: usize,
-) -> Result<shlab::sh::Window, String> {
+) -> Result<shlab::sh::Window, CliError> {
     if let Some(cutoff) = args.cutoff
         && !(cutoff.is_finite() && cutoff > 0.0)
     {
-        return Err(format!("--cutoff must be a positive number, got {cutoff}"));
+        return Err(CliError::BadCutoff { cutoff });
     }
     Ok(args.window.resolve(radiance, order, args.cutoff))
 }
@@ -175,6 +174,7 @@ pub fn parse_window(name: &str) -> Result<shlab::sh::WindowKind, String> {
         .ok_or_else(|| format!("unknown window '{name}' ({})", shlab::sh::WindowKind::names()))
 }
 
+/// `--size`, `--grid`: WxH with both sides in 1..=16384 (a clap value parser).
 pub fn parse_size(s: &str) -> Result<(usize, usize), String> {
     let bad = || format!("size '{s}' is not WxH with positive integers (e.g. 64x32)");
     let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
@@ -185,7 +185,7 @@ pub fn parse_size(s: &str) -> Result<(usize, usize), String> {
     Ok((w, h))
 }
 
-fn execute(command: Command) -> Result<(), String> {
+fn execute(command: Command) -> Result<(), CliError> {
     match command {
         Command::Sh(args) => sh::run(args),
         Command::Error(args) => error::run(args),

@@ -1,6 +1,6 @@
 //! `shlab render`: the scene offscreen to a PNG (headless, lavapipe works).
 
-use super::{ProbeArgs, WindowArgs, load, parse_layout_choice, parse_size, window_for};
+use super::{CliError, ProbeArgs, WindowArgs, load, parse_layout_choice, parse_size, window_for};
 use shlab::model::ProbeState;
 use shlab::probe::LayoutChoice;
 use shlab::render::Bindings;
@@ -49,7 +49,7 @@ fn parse_render_size(s: &str) -> Result<(usize, usize), String> {
     Ok((w, h))
 }
 
-pub fn run(args: Args) -> Result<(), String> {
+pub fn run(args: Args) -> Result<(), CliError> {
     let Args { probe, layout, mesh, effects, order, window, size, yaw, pitch, exposure, out } = args;
     let (w, h) = size;
     let mut scene =
@@ -69,7 +69,7 @@ pub fn run(args: Args) -> Result<(), String> {
     scene.exposure = exposure.unwrap_or(if image_based { shlab::model::auto_exposure(&state.radiance) } else { 1.0 });
     let image = shlab::render::upload::render_offscreen(&scene, &mut state, w as u32, h as u32)?;
     image::save_buffer(&out, &image, w as u32, h as u32, image::ExtendedColorType::Rgba8)
-        .map_err(|e| format!("{out}: cannot write: {e}"))?;
+        .map_err(|source| CliError::WriteImage { path: out.clone(), source })?;
     eprintln!("wrote {out} ({w}×{h}, effects {}, {:.2} s)", scene.effects, start.elapsed().as_secs_f64());
     Ok(())
 }

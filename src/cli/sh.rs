@@ -2,7 +2,7 @@
 //! another engine's file), optionally rotated, and its matrices M, in SH
 //! Lab's format or any engine's.
 
-use super::{ProbeArgs, WindowArgs, check_order, load, parse_layout_choice, window_for};
+use super::{CliError, ProbeArgs, WindowArgs, check_order, load, parse_layout_choice, window_for};
 use clap::ValueEnum;
 use shlab::export::Engine;
 use shlab::probe::{LayoutChoice, Probe};
@@ -86,7 +86,7 @@ struct Source {
     image: Option<(String, usize, usize)>,
 }
 
-pub fn run(args: Args) -> Result<(), String> {
+pub fn run(args: Args) -> Result<(), CliError> {
     if args.list_presets {
         for p in assets::presets() {
             println!("{:<18} {}", p.id, p.name);
@@ -94,33 +94,28 @@ pub fn run(args: Args) -> Result<(), String> {
         return Ok(());
     }
     if args.irradiance && args.format.engine().is_some() {
-        return Err(format!(
-            "--irradiance applies to text, json, wgsl and glsl; the {} format has its own scaling",
-            args.format.engine().map_or("", Engine::name)
-        ));
+        return Err(CliError::IrradianceWithEngine { engine: args.format.engine().map_or("", Engine::name) });
     }
     let start = Instant::now();
     let (source, radiance, order) = if let Some(id) = &args.preset {
-        let preset = assets::preset(id).ok_or_else(|| {
-            let ids: Vec<&str> = assets::presets().iter().map(|p| p.id).collect();
-            format!("unknown preset '{id}' ({})", ids.join(", "))
-        })?;
+        let preset = assets::preset(id).ok_or_else(|| CliError::UnknownPreset { id: id.clone() })?;
         let order = args.order.unwrap_or(2);
         check_order(order)?;
         (Source { name: preset.name.to_string(), image: None }, preset.coefficients.to_vec(), order)
     } else if let Some(from) = &args.from {
         let (format, file) = (&from[0], &from[1]);
-        let engine = Engine::from_name(format)
-            .ok_or_else(|| format!("unknown format '{format}' for --from ({})", shlab::export::engine_names()))?;
-        let text = std::fs::read_to_string(file).map_err(|e| format!("{file}: cannot read: {e}"))?;
-        let radiance = engine.read(&text).map_err(|e| format!("{file}: {e}"))?;
+        let engine = Engine::from_name(format).ok_or_else(|| CliError::UnknownEngine { name: format.clone() })?;
+        let text = std::fs::read_to_string(file).map_err(|source| CliError::Read { path: file.clone(), source })?;
+        let radiance = engine.read(&text).map_err(|reason| CliError::EngineFile { path: file.clone(), reason })?;
         let order = args.order.unwrap_or(sh::order_of(&radiance).unwrap_or(0));
         check_order(order)?;
         (Source { name: file.clone(), image: None }, radiance, order)
     } else {
-        let path =
-            args.probe.clone().ok_or("give a probe file, --preset NAME, --from FORMAT FILE or --list-presets")?;
-        let order = args.order.ok_or("--order L is required for a probe")?;
+        let path = args
+            .probe
+            .clone()
+            .ok_or(CliError::Missing("give a probe file, --preset NAME, --from FORMAT FILE or --list-presets"))?;
+        let order = args.order.ok_or(CliError::Missing("--order L is required for a probe"))?;
         check_order(order)?;
         let p: Probe = load(&ProbeArgs { probe: path.clone(), layout: args.layout })?;
         let radiance = project::project(&p, order);
@@ -131,7 +126,7 @@ pub fn run(args: Args) -> Result<(), String> {
     let radiance = match &args.rotate {
         Some(spec) => {
             let world = parse_rotation(spec)?;
-            rotation::rotate(&radiance, &world_rotation_in_probe_frame(&world)).map_err(|e| e.to_string())?
+            rotation::rotate(&radiance, &world_rotation_in_probe_frame(&world))?
         }
         None => radiance,
     };
@@ -160,10 +155,10 @@ pub fn run(args: Args) -> Result<(), String> {
 }
 
 /// `AXIS:DEG[,AXIS:DEG…]` → the world-frame rotation, the first one applied first.
-pub fn parse_rotation(spec: &str) -> Result<Matrix3, String> {
+pub fn parse_rotation(spec: &str) -> Result<Matrix3, CliError> {
     let mut total = rotation::IDENTITY;
     for part in spec.split(',') {
-        let bad = || format!("--rotate: '{part}' is not AXIS:DEG with AXIS one of X, Y, Z (e.g. Y:90)");
+        let bad = || CliError::BadRotation { part: part.to_string() };
         let (axis, degrees) = part.trim().split_once(':').ok_or_else(bad)?;
         let axis = match axis.trim() {
             "X" | "x" => [1.0, 0.0, 0.0],
@@ -188,6 +183,31 @@ pub fn world_rotation_in_probe_frame(world: &Matrix3) -> Matrix3 {
     rotation::multiply(&rotation::multiply(&w, world), &rotation::transpose(&w))
 }
 
+/// `shlab sh --format json`; the image fields only for a probe image,
+/// `rotate` only when rotated, `matrices` only for order ≥ 2.
+#[derive(serde::Serialize)]
+struct ShReport<'a> {
+    probe: &'a str,
+    order: usize,
+    window: String,
+    kind: &'a str,
+    frame: &'a str,
+    coefficients: &'a [[f64; 3]],
+    seconds: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    layout: Option<&'a str>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    width: Option<usize>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    height: Option<usize>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    weights: Option<&'a str>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    rotate: Option<&'a str>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    matrices: Option<&'a [[[f64; 4]; 4]; 3]>,
+}
+
 fn print_sh(
     source: &Source,
     order: usize,
@@ -203,28 +223,23 @@ fn print_sh(
     let path = &source.name;
     match format {
         Format::Json => {
-            let mut value = serde_json::json!({
-                "probe": path,
-                "order": order,
-                "window": window.name(),
-                "kind": kind,
-                "frame": "probe (z up); world (x, y, z) = (-y, z, x)",
-                "coefficients": coefficients,
-                "seconds": seconds,
-            });
-            if let Some((layout, width, height)) = &source.image {
-                value["layout"] = serde_json::json!(layout);
-                value["width"] = serde_json::json!(width);
-                value["height"] = serde_json::json!(height);
-                value["weights"] = serde_json::json!("exact texel solid angle");
-            }
-            if let Some(r) = rotate {
-                value["rotate"] = serde_json::json!(r);
-            }
-            if let Some(m) = matrices {
-                value["matrices"] = serde_json::json!(m);
-            }
-            println!("{}", serde_json::to_string_pretty(&value).unwrap_or_default());
+            let image = source.image.as_ref();
+            let report = ShReport {
+                probe: path,
+                order,
+                window: window.name(),
+                kind,
+                frame: "probe (z up); world (x, y, z) = (-y, z, x)",
+                coefficients,
+                seconds,
+                layout: image.map(|(layout, _, _)| layout.as_str()),
+                width: image.map(|&(_, w, _)| w),
+                height: image.map(|&(_, _, h)| h),
+                weights: image.map(|_| "exact texel solid angle"),
+                rotate,
+                matrices,
+            };
+            println!("{}", serde_json::to_string_pretty(&report).unwrap_or_default());
         }
         Format::Text => {
             match &source.image {

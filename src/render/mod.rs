@@ -8,11 +8,13 @@
 //! so the same code runs where float32 filtering is missing (WebGL2).
 
 pub mod bindings;
+pub mod error;
 pub mod pipelines;
 pub mod shader;
 pub mod upload;
 
 pub use bindings::Bindings;
+pub use error::{RenderError, ShaderError};
 pub use pipelines::Variant;
 pub use shader::ERROR_RAMP;
 
@@ -129,20 +131,20 @@ impl std::fmt::Debug for Renderer {
 
 /// A headless device and queue (lavapipe in CI), for `shlab render` and tests.
 #[cfg(not(target_arch = "wasm32"))]
-pub fn headless_device() -> Result<(wgpu::Device, wgpu::Queue, wgpu::AdapterInfo), String> {
+pub fn headless_device() -> Result<(wgpu::Device, wgpu::Queue, wgpu::AdapterInfo), RenderError> {
     let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env());
     let adapter = pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
         power_preference: wgpu::PowerPreference::HighPerformance,
         ..Default::default()
     }))
-    .map_err(|e| format!("no GPU adapter (install mesa-vulkan-drivers for lavapipe): {e}"))?;
+    .map_err(|e| RenderError::NoAdapter { reason: e.to_string() })?;
     let info = adapter.get_info();
     let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
         label: Some("shlab headless"),
         required_limits: wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits()),
         ..Default::default()
     }))
-    .map_err(|e| format!("cannot open the GPU device {}: {e}", info.name))?;
+    .map_err(|e| RenderError::NoDevice { adapter: info.name.clone(), reason: e.to_string() })?;
     Ok((device, queue, info))
 }
 
@@ -243,12 +245,12 @@ impl Renderer {
     }
 
     /// The compiled state of one key, building it on first use.
-    pub fn variant(&mut self, effects: Effects) -> Result<&Variant, String> {
-        if !self.variants.contains_key(&effects) {
-            let v = pipelines::build_variant(&self.device, effects)?;
-            self.variants.insert(effects, v);
+    pub fn variant(&mut self, effects: Effects) -> Result<&Variant, ShaderError> {
+        use std::collections::hash_map::Entry;
+        match self.variants.entry(effects) {
+            Entry::Occupied(built) => Ok(built.into_mut()),
+            Entry::Vacant(slot) => Ok(slot.insert(pipelines::build_variant(&self.device, effects)?)),
         }
-        self.variants.get(&effects).ok_or_else(|| "variant vanished".to_string())
     }
 
     fn upload_sh(&mut self, order: usize, window: Window) {
@@ -303,18 +305,19 @@ impl Renderer {
         }
     }
 
-    fn bind_group(&mut self, effects: Effects) -> Result<wgpu::BindGroup, String> {
+    /// The bind group of a built variant (None if `effects` has none yet).
+    fn bind_group(&mut self, effects: Effects) -> Option<wgpu::BindGroup> {
         let bindings = Bindings::of(effects);
         self.ensure_black();
-        let variant = self.variants.get(&effects).ok_or("variant not built")?;
+        let variant = self.variants.get(&effects)?;
         let resources = bindings::Resources {
             globals: &self.globals,
             sh: &self.sh_buffer,
             environment: self.environment.as_ref().map(|t| &t.view),
             exact: self.exact.as_ref().map(|t| &t.view),
-            placeholder: &self.black.as_ref().ok_or("no placeholder texture")?.view,
+            placeholder: &self.black.as_ref()?.view,
         };
-        Ok(self.device.create_bind_group(&wgpu::BindGroupDescriptor {
+        Some(self.device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("scene"),
             layout: &variant.layout,
             entries: &bindings.group_entries(&resources),
@@ -363,7 +366,13 @@ impl Renderer {
 
     /// Records the scene into `target` (a [`TARGET_FORMAT`] view of
     /// `width`×`height`): the background pass if on, then the mesh.
-    pub fn render(&mut self, scene: &Scene, target: &wgpu::TextureView, width: u32, height: u32) -> Result<(), String> {
+    pub fn render(
+        &mut self,
+        scene: &Scene,
+        target: &wgpu::TextureView,
+        width: u32,
+        height: u32,
+    ) -> Result<(), RenderError> {
         let effects = scene.effects;
         self.variant(effects)?;
         if Bindings::of(effects).sh {
@@ -371,7 +380,7 @@ impl Renderer {
         }
         self.write_globals(scene, width as f32 / height.max(1) as f32, (0, 0));
         if !self.bind_groups.contains_key(&effects) {
-            let group = self.bind_group(effects)?;
+            let group = self.bind_group(effects).expect("the variant was built and the placeholder made above");
             self.bind_groups.insert(effects, group);
         }
         let (depth, samples) = self.pass_targets(width, height);
@@ -416,7 +425,7 @@ impl Renderer {
     }
 
     /// Renders offscreen and reads back RGBA8 (sRGB-encoded) rows.
-    pub fn render_to_rgba8(&mut self, scene: &Scene, width: u32, height: u32) -> Result<Vec<u8>, String> {
+    pub fn render_to_rgba8(&mut self, scene: &Scene, width: u32, height: u32) -> Result<Vec<u8>, RenderError> {
         let texture = texture_2d(
             &self.device,
             "offscreen",
@@ -438,13 +447,13 @@ impl Renderer {
         window: Window,
         width: u32,
         height: u32,
-    ) -> Result<Vec<[f32; 4]>, String> {
+    ) -> Result<Vec<[f32; 4]>, RenderError> {
         if self.irradiance_map.is_none() {
             self.irradiance_map = Some(pipelines::build_irradiance_map(&self.device)?);
         }
         self.upload_sh(order, window);
         self.write_globals(&Scene::default(), 1.0, (width, height));
-        let (layout, pipeline) = self.irradiance_map.as_ref().ok_or("irradiance pipeline")?;
+        let (layout, pipeline) = self.irradiance_map.as_ref().expect("built above");
         let bind_group = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("irradiance map"),
             layout,
@@ -495,7 +504,7 @@ impl Renderer {
         width: u32,
         height: u32,
         texel_bytes: u32,
-    ) -> Result<Vec<u8>, String> {
+    ) -> Result<Vec<u8>, RenderError> {
         let row = width * texel_bytes;
         let padded = row.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
         let buffer = self.device.create_buffer(&wgpu::BufferDescriptor {
@@ -522,9 +531,10 @@ impl Renderer {
         buffer.map_async(wgpu::MapMode::Read, .., move |r| {
             let _ = sender.send(r);
         });
-        self.device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| format!("GPU poll failed: {e}"))?;
-        receiver.recv().map_err(|e| e.to_string())?.map_err(|e| format!("readback failed: {e}"))?;
-        let data = buffer.get_mapped_range(..).map_err(|e| format!("readback mapping: {e}"))?;
+        let failed = |reason: String| RenderError::Readback { reason };
+        self.device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| failed(format!("GPU poll: {e}")))?;
+        receiver.recv().map_err(|e| failed(e.to_string()))?.map_err(|e| failed(e.to_string()))?;
+        let data = buffer.get_mapped_range(..).map_err(|e| failed(format!("mapping: {e}")))?;
         let mut out = Vec::with_capacity((row * height) as usize);
         for r in 0..height {
             let start = (r * padded) as usize;

@@ -3,6 +3,7 @@
 //! the SH irradiance-map pass the GPU-vs-CPU test reads back.
 
 use super::bindings::Bindings;
+use super::error::ShaderError;
 use super::shader::{self, ShaderStats};
 use super::{DEPTH_FORMAT, FLOAT_FORMAT, SAMPLE_COUNT, TARGET_FORMAT};
 use crate::scene::{Effects, Vertex};
@@ -93,7 +94,7 @@ fn pipeline(
 }
 
 /// Composes, validates and compiles the pipelines of one key.
-pub fn build_variant(device: &wgpu::Device, effects: Effects) -> Result<Variant, String> {
+pub fn build_variant(device: &wgpu::Device, effects: Effects) -> Result<Variant, ShaderError> {
     let composed = shader::scene_module(effects)?;
     let (_, stats) = composed.validate()?;
     let module = module(device, &format!("scene {effects}"), composed.source);
@@ -144,7 +145,9 @@ pub fn build_variant(device: &wgpu::Device, effects: Effects) -> Result<Variant,
 
 /// The SH irradiance-map pass: a fullscreen triangle writing E_L(n) for
 /// the normal of each texel into a float target.
-pub fn build_irradiance_map(device: &wgpu::Device) -> Result<(wgpu::BindGroupLayout, wgpu::RenderPipeline), String> {
+pub fn build_irradiance_map(
+    device: &wgpu::Device,
+) -> Result<(wgpu::BindGroupLayout, wgpu::RenderPipeline), ShaderError> {
     let composed = shader::irradiance_map_module()?;
     composed.validate()?;
     let module = module(device, "irradiance map", composed.source);

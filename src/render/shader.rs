@@ -12,6 +12,7 @@
 //! [`prelude`] made from the Rust constants comes first in every module.
 
 use super::bindings::Bindings;
+use super::error::ShaderError;
 use crate::scene::{Effects, MAX_LIGHTS, MAX_ORDER};
 
 /// The error view's colour ramp, linear RGB, from no error (black) to the
@@ -43,9 +44,9 @@ const IRRADIANCE_MAP: &str = include_str!("../../shaders/irradiance_map.wgsl");
 /// Keeps or drops `#ifdef`/`#ifndef`/`#else`/`#endif` blocks. A condition
 /// is one name or several joined by `||`. Whole-line comments are dropped,
 /// so the output is the code a variant runs. Errors name the line.
-pub fn preprocess(source: &str, defines: &[String]) -> Result<String, String> {
+pub fn preprocess(source: &str, defines: &[String]) -> Result<String, ShaderError> {
     let mut composed = Composed::default();
-    composed.push("", source, defines).map_err(|e| e.trim_start_matches(':').trim_start().to_string())?;
+    composed.push("", source, defines)?;
     Ok(composed.source)
 }
 
@@ -59,12 +60,16 @@ pub struct Composed {
 
 impl Composed {
     /// Appends `text` (named `file` in messages) after preprocessing it.
-    fn push(&mut self, file: &'static str, text: &str, defines: &[String]) -> Result<(), String> {
+    fn push(&mut self, file: &'static str, text: &str, defines: &[String]) -> Result<(), ShaderError> {
         let defined = |cond: &str| cond.split("||").map(str::trim).any(|name| defines.iter().any(|d| d == name));
         // Stack of (this block's condition holds, the enclosing blocks are live).
         let mut stack: Vec<(bool, bool)> = Vec::new();
         for (number, line) in text.lines().enumerate() {
-            let at = format!("{file}:line {}", number + 1);
+            let at = |message: String| ShaderError {
+                file: (!file.is_empty()).then(|| file.to_string()),
+                line: Some(number + 1),
+                message,
+            };
             let trimmed = line.trim_start();
             let live = stack.last().is_none_or(|&(cond, parent)| cond && parent);
             if let Some(cond) = trimmed.strip_prefix("#ifdef ") {
@@ -72,12 +77,12 @@ impl Composed {
             } else if let Some(cond) = trimmed.strip_prefix("#ifndef ") {
                 stack.push((!defined(cond), live));
             } else if trimmed.starts_with("#else") {
-                let top = stack.last_mut().ok_or_else(|| format!("{at}: #else without #ifdef"))?;
+                let top = stack.last_mut().ok_or_else(|| at("#else without #ifdef".into()))?;
                 top.0 = !top.0;
             } else if trimmed.starts_with("#endif") {
-                stack.pop().ok_or_else(|| format!("{at}: #endif without #ifdef"))?;
+                stack.pop().ok_or_else(|| at("#endif without #ifdef".into()))?;
             } else if trimmed.starts_with('#') {
-                return Err(format!("{at}: unknown directive '{trimmed}'"));
+                return Err(at(format!("unknown directive '{trimmed}'")));
             } else if live && !trimmed.starts_with("//") {
                 self.source.push_str(line);
                 self.source.push('\n');
@@ -85,7 +90,11 @@ impl Composed {
             }
         }
         if !stack.is_empty() {
-            return Err(format!("{file}: {} #ifdef block(s) left open at the end", stack.len()));
+            return Err(ShaderError {
+                file: (!file.is_empty()).then(|| file.to_string()),
+                line: None,
+                message: format!("{} #ifdef block(s) left open at the end", stack.len()),
+            });
         }
         Ok(())
     }
@@ -97,13 +106,13 @@ impl Composed {
 
     /// Parses and validates with naga; an error starts with the original
     /// `shaders/<file>:<line>:` and then shows naga's report.
-    pub fn validate(&self) -> Result<(naga::Module, ShaderStats), String> {
+    pub fn validate(&self) -> Result<(naga::Module, ShaderStats), ShaderError> {
         validate_with(&self.source, |line| self.origin(line))
     }
 }
 
 /// The parts of a module in order, each composed with the same defines.
-fn compose(parts: &[(&'static str, &str)], defines: &[String]) -> Result<Composed, String> {
+fn compose(parts: &[(&'static str, &str)], defines: &[String]) -> Result<Composed, ShaderError> {
     let mut composed = Composed::default();
     for (file, text) in parts {
         composed.push(file, text, defines)?;
@@ -112,7 +121,7 @@ fn compose(parts: &[(&'static str, &str)], defines: &[String]) -> Result<Compose
 }
 
 /// The scene shader (mesh and background) of one key, with its origins.
-pub fn scene_module(effects: Effects) -> Result<Composed, String> {
+pub fn scene_module(effects: Effects) -> Result<Composed, ShaderError> {
     let bindings = Bindings::of(effects);
     let mut defines = effects.defines();
     defines.extend(bindings.defines());
@@ -126,12 +135,12 @@ pub fn scene_module(effects: Effects) -> Result<Composed, String> {
 }
 
 /// The WGSL of the scene shader (mesh and background) for one key.
-pub fn scene_source(effects: Effects) -> Result<String, String> {
+pub fn scene_source(effects: Effects) -> Result<String, ShaderError> {
     scene_module(effects).map(|c| c.source)
 }
 
 /// The SH irradiance-map pass, with its origins.
-pub fn irradiance_map_module() -> Result<Composed, String> {
+pub fn irradiance_map_module() -> Result<Composed, ShaderError> {
     let mut defines = vec!["EFFECT_SH".to_string()];
     defines.extend(Bindings::of(Effects::SH_IRRADIANCE).defines());
     let prelude = prelude();
@@ -145,13 +154,13 @@ pub fn irradiance_map_module() -> Result<Composed, String> {
 }
 
 /// The WGSL of the SH irradiance-map pass.
-pub fn irradiance_map_source() -> Result<String, String> {
+pub fn irradiance_map_source() -> Result<String, ShaderError> {
     irradiance_map_module().map(|c| c.source)
 }
 
 /// Composes `parts` (name, text) as the app does: for tests of the error
 /// report, with any text.
-pub fn compose_parts(parts: &[(&'static str, &str)], defines: &[String]) -> Result<Composed, String> {
+pub fn compose_parts(parts: &[(&'static str, &str)], defines: &[String]) -> Result<Composed, ShaderError> {
     compose(parts, defines)
 }
 
@@ -170,7 +179,7 @@ pub struct ShaderStats {
 }
 
 /// Parses and validates a WGSL module with naga, returning its size.
-pub fn validate(source: &str) -> Result<(naga::Module, ShaderStats), String> {
+pub fn validate(source: &str) -> Result<(naga::Module, ShaderStats), ShaderError> {
     validate_with(source, |_| None)
 }
 
@@ -178,17 +187,16 @@ pub fn validate(source: &str) -> Result<(naga::Module, ShaderStats), String> {
 fn validate_with(
     source: &str,
     origin: impl Fn(usize) -> Option<(&'static str, usize)>,
-) -> Result<(naga::Module, ShaderStats), String> {
-    let at = |location: Option<naga::SourceLocation>| {
-        location
-            .and_then(|l| origin(l.line_number as usize))
-            .map_or(String::new(), |(file, line)| format!("{file}:{line}: "))
+) -> Result<(naga::Module, ShaderStats), ShaderError> {
+    let error = |location: Option<naga::SourceLocation>, message: String| {
+        let (file, line) = location.and_then(|l| origin(l.line_number as usize)).unzip();
+        ShaderError { file: file.map(str::to_string), line, message }
     };
-    let module = naga::front::wgsl::parse_str(source)
-        .map_err(|e| format!("{}{}", at(e.location(source)), e.emit_to_string(source)))?;
+    let module =
+        naga::front::wgsl::parse_str(source).map_err(|e| error(e.location(source), e.emit_to_string(source)))?;
     naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::default())
         .validate(&module)
-        .map_err(|e| format!("{}{}", at(e.location(source)), e.emit_to_string(source)))?;
+        .map_err(|e| error(e.location(source), e.emit_to_string(source)))?;
     let expressions = module.functions.iter().map(|(_, f)| f.expressions.len()).sum::<usize>()
         + module.entry_points.iter().map(|e| e.function.expressions.len()).sum::<usize>();
     let bindings = module

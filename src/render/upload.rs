@@ -48,7 +48,12 @@ pub fn prepare(renderer: &mut Renderer, scene: &Scene, state: &mut ProbeState, p
 
 /// Renders a scene offscreen on a headless device: `shlab render` and tests.
 #[cfg(not(target_arch = "wasm32"))]
-pub fn render_offscreen(scene: &Scene, state: &mut ProbeState, width: u32, height: u32) -> Result<Vec<u8>, String> {
+pub fn render_offscreen(
+    scene: &Scene,
+    state: &mut ProbeState,
+    width: u32,
+    height: u32,
+) -> Result<Vec<u8>, super::RenderError> {
     let (device, queue, _) = super::headless_device()?;
     let mut renderer = Renderer::new(device, queue);
     prepare(&mut renderer, scene, state, &|_| {});

@@ -257,7 +257,7 @@ impl eframe::App for ShLabApp {
 
 /// Opens the native window.
 #[cfg(not(target_arch = "wasm32"))]
-pub fn run_native(start: AppStart) -> Result<(), String> {
+pub fn run_native(start: AppStart) -> Result<(), WindowError> {
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
             .with_inner_size([1280.0, 800.0])
@@ -266,21 +266,35 @@ pub fn run_native(start: AppStart) -> Result<(), String> {
         ..Default::default()
     };
     eframe::run_native("SH Lab", options, Box::new(move |cc| Ok(Box::new(ShLabApp::new(cc, start)))))
-        .map_err(|e| window_error_message(&e))
+        .map_err(WindowError)
 }
 
-/// What to do when the window cannot open: no display (draw headless or
-/// under Xvfb), or no GPU adapter at all (name the software drivers).
+/// The window did not open; its message says what to do: no display (draw
+/// headless or under Xvfb), or no GPU adapter at all (name the software
+/// drivers).
 #[cfg(not(target_arch = "wasm32"))]
-fn window_error_message(e: &eframe::Error) -> String {
-    match e {
-        eframe::Error::Wgpu(_) => format!(
-            "cannot open the window: {e}\n(no Vulkan or OpenGL adapter: without a GPU driver install Mesa's software \
-             renderers, e.g. `apt-get install mesa-vulkan-drivers libvulkan1` on Debian/Ubuntu or \
-             `dnf install mesa-vulkan-drivers` on Fedora)"
-        ),
-        _ => format!(
-            "cannot open the window: {e}\n(no display? `shlab render --out x.png` draws headless, or run under xvfb-run)"
-        ),
+#[derive(Debug)]
+pub struct WindowError(pub eframe::Error);
+
+#[cfg(not(target_arch = "wasm32"))]
+impl std::fmt::Display for WindowError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let e = &self.0;
+        match e {
+            eframe::Error::Wgpu(_) => write!(
+                f,
+                "cannot open the window: {e}\n(no Vulkan or OpenGL adapter: without a GPU driver install Mesa's \
+                 software renderers, e.g. `apt-get install mesa-vulkan-drivers libvulkan1` on Debian/Ubuntu or \
+                 `dnf install mesa-vulkan-drivers` on Fedora)"
+            ),
+            _ => write!(
+                f,
+                "cannot open the window: {e}\n(no display? `shlab render --out x.png` draws headless, or run under \
+                 xvfb-run)"
+            ),
+        }
     }
 }
+
+#[cfg(not(target_arch = "wasm32"))]
+impl std::error::Error for WindowError {}

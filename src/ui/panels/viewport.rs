@@ -69,7 +69,7 @@ impl Viewport {
                 );
             }
             Err(e) => {
-                ui.colored_label(egui::Color32::RED, e);
+                ui.colored_label(egui::Color32::RED, e.to_string());
             }
         }
         let compiled = renderer.compiled_keys().len();
