@@ -284,9 +284,11 @@ mod tests {
     }
 
     /// The model is the app without a screen: no file under src/model/
-    /// may name egui, eframe or wgpu (in code or in a `use`).
+    /// may name egui (or its plot and Markdown crates), eframe, wgpu or
+    /// naga, nor reach into `render` or `ui` (in code or in a `use`).
     #[test]
     fn the_model_imports_no_ui_and_no_gpu() {
+        const FORBIDDEN_CRATES: [&str; 6] = ["egui", "eframe", "wgpu", "naga", "egui_plot", "egui_commonmark"];
         let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src/model");
         let mut files = 0;
         for entry in std::fs::read_dir(&dir).expect("src/model").flatten() {
@@ -295,12 +297,14 @@ mod tests {
             // Code up to the tests (which name what they look for).
             for (n, line) in text.lines().take_while(|l| !l.starts_with("#[cfg(test)]")).enumerate() {
                 let code = line.split("//").next().unwrap_or("");
-                for crate_name in ["egui::", "eframe::", "wgpu::", "crate::render", "crate::ui"] {
-                    let named = code.match_indices(crate_name).any(|(i, _)| {
-                        let before = code[..i].chars().next_back();
-                        !before.is_some_and(|c| c.is_alphanumeric() || c == '_')
-                    });
-                    assert!(!named, "{}:{}: names {crate_name}: {line}", entry.path().display(), n + 1);
+                let words: Vec<&str> = code.split(|c: char| !(c.is_alphanumeric() || c == '_')).collect();
+                let at = format!("{}:{}", entry.path().display(), n + 1);
+                for name in FORBIDDEN_CRATES {
+                    assert!(!words.contains(&name), "{at}: names {name}: {line}");
+                }
+                let compact: String = code.chars().filter(|c| !c.is_whitespace()).collect();
+                for module in ["crate::render", "crate::ui", "super::render", "super::ui"] {
+                    assert!(!compact.contains(module), "{at}: reaches into {module}: {line}");
                 }
             }
         }

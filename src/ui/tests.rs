@@ -1,6 +1,8 @@
 //! Tests that pin the app's design, run on the real app without a GPU
 //! (eframe's kittest contexts; the viewport says "no GPU device"), frame by
-//! frame, reading back what egui drew (egui_kittest's way, without the crate).
+//! frame, reading back what egui drew; the figures one by one under an
+//! egui_kittest `Harness` on a bare `egui::Context`, queried through the
+//! accessibility tree.
 
 use super::*;
 use crate::lesson::{Control, Lesson};
@@ -128,46 +130,93 @@ fn registry_ids_are_unique_and_exactly_what_lessons_accept() {
     assert_eq!(figures::vocabulary().figures, ids, "lessons accept the registry's ids, no more, no fewer");
 }
 
-/// Draws `figure` alone for a few frames on `model`; returns what it wrote.
-fn draw_figure(ctx: &egui::Context, figure: &mut dyn figures::Figure, model: &Model) -> Vec<String> {
-    let mut texts = Vec::new();
-    for _ in 0..3 {
-        let input = egui::RawInput {
-            screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, SCREEN)),
-            ..Default::default()
-        };
-        let output = ctx.run_ui(input, |ui| {
-            egui::CentralPanel::default().show(ui, |ui| figure.ui(ui, model));
-        });
-        texts.clear();
-        for clipped in &output.shapes {
-            collect_texts(&clipped.shape, &mut texts);
-        }
-    }
-    texts
-}
-
 fn model_of(state: crate::model::ProbeState) -> Model {
     let scene = Scene { order: 2, ..Default::default() };
     Model::new(state, scene, WindowKind::None, std::sync::Arc::new(|| {}), Bindings::exact_effects())
 }
 
+/// What a figure under test draws on: the model and the figure itself.
+struct Shown {
+    figure: Box<dyn figures::Figure>,
+    model: Model,
+}
+
+/// A kittest harness drawing `figure` alone in a central panel, as the lecture does.
+fn figure_harness(figure: Box<dyn figures::Figure>, model: Model) -> egui_kittest::Harness<'static, Shown> {
+    egui_kittest::Harness::builder().with_size(SCREEN).build_ui_state(
+        |ui, shown: &mut Shown| {
+            egui::CentralPanel::default().show(ui, |ui| {
+                let Shown { figure, model } = shown;
+                figure.ui(ui, model);
+            });
+        },
+        Shown { figure, model },
+    )
+}
+
+/// Steps `harness` until its figure shows no progress bar and no waiting
+/// notice (a measurement runs on a worker thread; the test's waker does
+/// not repaint, so it polls).
+fn settle(harness: &mut egui_kittest::Harness<'static, Shown>) {
+    use egui_kittest::kittest::Queryable;
+    let timer = Timer::start();
+    loop {
+        harness.step();
+        let measuring = harness.query_by_role(egui::accesskit::Role::ProgressIndicator).is_some()
+            || harness.query_by_label_contains("Waiting for the app").is_some();
+        if !measuring {
+            return;
+        }
+        let id = harness.state().figure.id();
+        assert!(timer.seconds() < JOB_TIMEOUT_SECONDS, "{id}: its measurement did not finish");
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+}
+
+/// Every figure of the registry under egui_kittest, on the default probe
+/// (its brute force done, as the app has it) and on a coefficient-only
+/// paper preset. The two figures that time things run their measurement
+/// for real and must show its table.
 #[test]
-fn every_figure_draws_with_the_default_probe_and_with_a_coefficient_table() {
-    let mut probe = crate::model::ProbeState::new(crate::model::sun_probe());
+fn every_figure_renders_with_the_default_probe_and_with_a_coefficient_only_preset() {
+    use egui_kittest::kittest::Queryable;
+    let mut probe = crate::model::ProbeState::new(crate::assets::default_probe());
     probe.ensure_exact(&|_| {});
     let (name, table) = crate::assets::PAPER_PRESETS[0];
-    for model in [model_of(probe), model_of(crate::model::ProbeState::from_coefficients(name, &table))] {
-        // Measurements wait while the app is busy: start none here.
-        let ctx = egui::Context::default();
-        for mut figure in figures::registry() {
-            if figure.id().as_str() == "brute-force-cost" || figure.id().as_str() == "order-cost" {
-                continue;
+    let preset = crate::model::ProbeState::from_coefficients(name, &table);
+    let mut walked = Vec::new();
+    for state in [probe, preset] {
+        let coefficients_only = state.coefficients_only;
+        for figure in figures::registry() {
+            let id = figure.id();
+            let mut harness = figure_harness(figure, model_of(state.clone()));
+            settle(&mut harness);
+            // It drew something a reader (and a screen reader) sees.
+            // (AccessKit keeps a Label's text in its value.)
+            let text = |node: &egui_kittest::kittest::AccessKitNode<'_>| node.label().or_else(|| node.value());
+            let labels = harness.query_all_by(move |node| text(node).is_some_and(|t| !t.trim().is_empty())).count();
+            assert!(labels > 0, "{id} drew no text on {name}", name = state.probe.name);
+            assert!(harness.query_by_label_contains("panicked").is_none(), "{id}");
+            match id.as_str() {
+                "brute-force-cost" if coefficients_only => {
+                    harness.get_by_label_contains("coefficient-only preset has no probe");
+                }
+                "brute-force-cost" => {
+                    harness.get_by_label("S (texels)");
+                    harness.get_by_label_contains("the brute force took");
+                }
+                "order-cost" => {
+                    harness.get_by_label("terms");
+                    // The last row: order MAX_ORDER, (MAX_ORDER+1)² terms.
+                    let last = crate::sh::coefficient_count(crate::scene::MAX_ORDER).to_string();
+                    harness.get_by_label(&last);
+                }
+                _ => {}
             }
-            let texts = draw_figure(&ctx, figure.as_mut(), &model);
-            assert!(!texts.is_empty(), "{} drew no text on {}", figure.id(), model.probe().probe.name);
+            walked.push(id.as_str());
         }
     }
+    assert_eq!(walked.len(), 2 * figures::ids().len(), "every figure, twice: {walked:?}");
 }
 
 #[test]
