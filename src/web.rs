@@ -11,6 +11,7 @@
 
 use crate::model::{LoadError, ProbeState};
 use crate::probe::{Layout, LoadReport, Probe};
+use crate::ui::recovery::Host;
 use crate::ui::{AppStart, ShLabApp};
 use wasm_bindgen::prelude::*;
 
@@ -43,20 +44,52 @@ impl WebHandle {
                 if backend == "webgl" { wgpu::Backends::GL } else { wgpu::Backends::BROWSER_WEBGPU };
         }
         let start = AppStart::from_hash(&web_sys::window().and_then(|w| w.location().hash().ok()).unwrap_or_default());
-        self.runner.start(canvas, options, Box::new(|cc| Ok(Box::new(ShLabApp::new(cc, start))))).await
+        self.runner.start(canvas, options, Box::new(|cc| Ok(Box::new(Host::new(cc, ShLabApp::new(cc, start)))))).await
+    }
+
+    /// The app, unless it has been parked (or the runner panicked).
+    fn app(&self) -> Option<std::cell::RefMut<'_, ShLabApp>> {
+        std::cell::RefMut::filter_map(self.runner.app_mut::<Host>()?, |host| host.app_mut()).ok()
+    }
+
+    /// Why the GPU device was lost, or "" while it is fine: the page polls
+    /// this and restarts the app on a new canvas (see `ui::recovery`).
+    #[wasm_bindgen]
+    pub fn device_lost(&self) -> String {
+        if crate::ui::recovery::is_parked() {
+            return "parked".to_string();
+        }
+        self.runner.app_mut::<Host>().and_then(|host| host.lost()).unwrap_or_default()
+    }
+
+    /// Parks the app (model, lecture, settings) for the next runner and
+    /// stops this one: the page calls it when the device or the WebGL
+    /// context is lost, then starts a new `WebHandle` on a new canvas.
+    #[wasm_bindgen]
+    pub fn park_and_stop(&self, reason: String) {
+        if let Some(mut host) = self.runner.app_mut::<Host>() {
+            host.park(reason);
+        }
+        self.runner.destroy();
+    }
+
+    /// Why the previous device was lost once the app has recovered ("" if it never was).
+    #[wasm_bindgen]
+    pub fn recovered_from(&self) -> String {
+        self.app().and_then(|app| app.recovered_from().map(str::to_string)).unwrap_or_default()
     }
 
     /// Which backend and adapter the app runs on, for the page and tests.
     #[wasm_bindgen]
     pub fn backend(&self) -> String {
-        self.runner.app_mut::<ShLabApp>().map(|app| app.adapter_name().to_string()).unwrap_or_default()
+        self.app().map(|app| app.adapter_name().to_string()).unwrap_or_default()
     }
 
     /// Loads a probe from file bytes (file input, drop or fetch). A bad file
     /// shows a message and the previous probe stays.
     #[wasm_bindgen]
     pub fn load_probe(&self, name: String, bytes: Vec<u8>) {
-        if let Some(mut app) = self.runner.app_mut::<ShLabApp>() {
+        if let Some(mut app) = self.app() {
             app.open_probe_bytes(name, bytes);
         }
     }
@@ -64,32 +97,32 @@ impl WebHandle {
     /// The probe shown now.
     #[wasm_bindgen]
     pub fn probe_name(&self) -> String {
-        self.runner.app_mut::<ShLabApp>().map(|app| app.probe_name().to_string()).unwrap_or_default()
+        self.app().map(|app| app.probe_name().to_string()).unwrap_or_default()
     }
 
     /// A bundled probe the app asks for (a lesson names it), or "": the
     /// page fetches it from probes/ and loads it like any other file.
     #[wasm_bindgen]
     pub fn take_probe_request(&self) -> String {
-        self.runner.app_mut::<ShLabApp>().and_then(|mut app| app.take_probe_request()).unwrap_or_default()
+        self.app().and_then(|mut app| app.take_probe_request()).unwrap_or_default()
     }
 
     /// Id of the lesson shown ("" outside the lessons).
     #[wasm_bindgen]
     pub fn lesson(&self) -> String {
-        self.runner.app_mut::<ShLabApp>().and_then(|app| app.lesson_id().map(str::to_string)).unwrap_or_default()
+        self.app().and_then(|app| app.lesson_id().map(str::to_string)).unwrap_or_default()
     }
 
     /// Ids of every lesson, in order, one per line.
     #[wasm_bindgen]
     pub fn lessons(&self) -> String {
-        self.runner.app_mut::<ShLabApp>().map(|app| app.lesson_ids().join("\n")).unwrap_or_default()
+        self.app().map(|app| app.lesson_ids().join("\n")).unwrap_or_default()
     }
 
     /// The messages the app shows, newest last, one per line.
     #[wasm_bindgen]
     pub fn messages(&self) -> String {
-        self.runner.app_mut::<ShLabApp>().map(|app| app.messages().join("\n")).unwrap_or_default()
+        self.app().map(|app| app.messages().join("\n")).unwrap_or_default()
     }
 
     #[wasm_bindgen]
@@ -225,7 +258,7 @@ impl WebHandle {
         project_seconds: f64,
         report: String,
     ) {
-        let Some(mut app) = self.runner.app_mut::<ShLabApp>() else { return };
+        let Some(mut app) = self.app() else { return };
         let state = (|| {
             let layout = Layout::from_name(&layout).ok_or_else(|| format!("{name}: unknown layout '{layout}'"))?;
             if pixels.len() != 3 * width * height
@@ -250,7 +283,7 @@ impl WebHandle {
 
     /// The worker could not decode a file: show why; the probe stays.
     pub fn probe_failed(&self, message: String) {
-        if let Some(mut app) = self.runner.app_mut::<ShLabApp>() {
+        if let Some(mut app) = self.app() {
             app.open_state(Err(LoadError::Handover(message)));
         }
     }

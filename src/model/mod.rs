@@ -98,6 +98,14 @@ impl Model {
         model
     }
 
+    /// Shows `message` to the user, once: a message that repeats every frame
+    /// (a failing render, a GPU error) is not added again.
+    pub fn note(&mut self, message: String) {
+        if !self.messages.contains(&message) {
+            self.messages.push(message);
+        }
+    }
+
     /// The probe shown and what has been computed from it.
     pub fn probe(&self) -> &ProbeState {
         &self.state

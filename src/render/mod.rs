@@ -11,6 +11,7 @@ pub mod bindings;
 pub mod pipelines;
 pub mod shader;
 pub mod upload;
+pub mod watch;
 
 pub use bindings::Bindings;
 pub use pipelines::Variant;

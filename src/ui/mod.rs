@@ -13,6 +13,7 @@ pub mod deep_link;
 pub mod figures;
 pub mod lecture;
 pub mod panels;
+pub mod recovery;
 #[cfg(test)]
 mod tests;
 
@@ -48,12 +49,26 @@ pub struct ShLabApp {
     prefs: Prefs,
     viewport: Viewport,
     address_bar: deep_link::AddressBar,
+    /// The context that background jobs wake (moves with the app on a recovery).
+    wake: recovery::WakeTarget,
+    /// Why the previous device was lost, once the app has recovered from it.
+    recovered_from: Option<String>,
 }
 
 impl std::fmt::Debug for ShLabApp {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("ShLabApp").field("model", &self.model).field("lecture", &self.lecture).finish_non_exhaustive()
     }
+}
+
+/// egui's fonts, with a fallback: the UI font lacks ∈, ←, → and a few
+/// more that lessons use, so the monospace font's glyphs stand in for them.
+fn app_fonts() -> egui::FontDefinitions {
+    let mut fonts = egui::FontDefinitions::default();
+    if let Some(family) = fonts.families.get_mut(&egui::FontFamily::Proportional) {
+        family.push("Hack".to_string());
+    }
+    fonts
 }
 
 /// The deep link of what is shown now (see [`link_hash`]).
@@ -68,14 +83,13 @@ fn link_of(model: &Model, lecture: &Lecture) -> String {
 }
 
 impl ShLabApp {
+    /// The app on `cc`'s device: the one a device loss parked (see
+    /// [`recovery`]), with its state, or a new one as `start` says.
     pub fn new(cc: &eframe::CreationContext<'_>, start: AppStart) -> ShLabApp {
-        // The UI font lacks ∈, ←, → and a few more that lessons use: fall
-        // back to the monospace font's glyphs for them.
-        let mut fonts = egui::FontDefinitions::default();
-        if let Some(family) = fonts.families.get_mut(&egui::FontFamily::Proportional) {
-            family.push("Hack".to_string());
+        if let Some(parked) = recovery::take_parked() {
+            return ShLabApp::resume(cc, parked);
         }
-        cc.egui_ctx.set_fonts(fonts);
+        cc.egui_ctx.set_fonts(app_fonts());
         let state = start.probe.unwrap_or_else(|| ProbeState::new(crate::assets::default_probe()));
         let default_effects = Effects::DIFFUSE | Effects::SPECULAR | Effects::SH_IRRADIANCE | Effects::BACKGROUND;
         let mut camera = Camera::default();
@@ -93,8 +107,11 @@ impl ShLabApp {
             material: crate::scene::Material { ka: 0.0, ..Default::default() },
             ..Default::default()
         };
-        let ctx = cc.egui_ctx.clone();
-        let waker = std::sync::Arc::new(move || ctx.request_repaint());
+        let wake = recovery::WakeTarget::new(&cc.egui_ctx);
+        let waker = {
+            let wake = wake.clone();
+            std::sync::Arc::new(move || wake.wake())
+        };
         let window = start.window.unwrap_or(WindowKind::None);
         let mut model = Model::new(state, scene, window, waker, Bindings::exact_effects());
         let mut lecture = Lecture::new(start.lessons_dir, &mut model);
@@ -109,7 +126,26 @@ impl ShLabApp {
             prefs: Prefs::default(),
             viewport: Viewport::new(cc),
             address_bar: Default::default(),
+            wake,
+            recovered_from: None,
         }
+    }
+
+    /// The parked app on a new device: the same model, lecture and
+    /// preferences, a new viewport (which uploads everything again), and a
+    /// message that says what happened.
+    fn resume(cc: &eframe::CreationContext<'_>, parked: recovery::Parked) -> ShLabApp {
+        let recovery::Parked { mut app, reason } = parked;
+        cc.egui_ctx.set_fonts(app_fonts());
+        app.wake.retarget(&cc.egui_ctx);
+        app.viewport = Viewport::new(cc);
+        app.model.note(format!(
+            "The GPU device was lost ({reason}). SH Lab made a new one on {} and kept your probe, lesson and \
+             settings.",
+            app.viewport.adapter
+        ));
+        app.recovered_from = Some(reason);
+        app
     }
 
     /// The deep link of what is shown now (see [`link_hash`]).
@@ -139,6 +175,11 @@ impl ShLabApp {
     /// A bundled probe the app wants and the page should fetch, taken once.
     pub fn take_probe_request(&mut self) -> Option<String> {
         self.model.take_probe_request()
+    }
+
+    /// Why the previous GPU device was lost, once the app has recovered from it.
+    pub fn recovered_from(&self) -> Option<&str> {
+        self.recovered_from.as_deref()
     }
 
     /// Id of the lesson shown, if any.
@@ -209,18 +250,12 @@ impl ShLabApp {
 }
 
 impl eframe::App for ShLabApp {
-    /// Lets web.rs reach the app through eframe's WebRunner.
-    #[cfg(target_arch = "wasm32")]
-    fn as_any_mut(&mut self) -> Option<&mut dyn std::any::Any> {
-        Some(self)
-    }
-
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         let frame_timer = Timer::start();
         let ctx = ui.ctx().clone();
         ctx.set_visuals(if self.prefs.dark { egui::Visuals::dark() } else { egui::Visuals::light() });
         self.update_model(&ctx);
-        let ShLabApp { model, lecture, prefs, viewport, address_bar } = self;
+        let ShLabApp { model, lecture, prefs, viewport, address_bar, .. } = self;
         if !lecture.presenter {
             egui::Panel::left("controls").resizable(true).show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| panels::controls::panel_ui(ui, model, lecture, prefs));
@@ -265,8 +300,20 @@ pub fn run_native(start: AppStart) -> Result<(), String> {
             .with_drag_and_drop(true),
         ..Default::default()
     };
-    eframe::run_native("SH Lab", options, Box::new(move |cc| Ok(Box::new(ShLabApp::new(cc, start)))))
-        .map_err(|e| window_error_message(&e))
+    // One eframe run per GPU device: a run ends with the app parked when
+    // its device is lost (see `recovery`), and the next run resumes it.
+    let mut start = Some(start);
+    loop {
+        let first = start.take();
+        let app = move |cc: &eframe::CreationContext<'_>| -> Result<Box<dyn eframe::App>, _> {
+            let app = ShLabApp::new(cc, first.unwrap_or_default());
+            Ok(Box::new(recovery::Host::new(cc, app)))
+        };
+        eframe::run_native("SH Lab", options.clone(), Box::new(app)).map_err(|e| window_error_message(&e))?;
+        if !recovery::is_parked() {
+            return Ok(());
+        }
+    }
 }
 
 /// What to do when the window cannot open: no display (draw headless or

@@ -27,6 +27,8 @@ pub struct Viewport {
     /// The mesh the cursor is picked against, and the point under it.
     pick_mesh: Option<(MeshKind, crate::scene::Mesh)>,
     pub hover: Option<crate::scene::Hit>,
+    /// Frames the renderer drew on this device (the recovery test reads it).
+    pub frames_drawn: u64,
 }
 
 impl std::fmt::Debug for Viewport {
@@ -48,7 +50,15 @@ impl Viewport {
             }
             None => (None, "no wgpu device".to_string()),
         };
-        Viewport { renderer, target: None, uploaded: Uploaded::default(), adapter, pick_mesh: None, hover: None }
+        Viewport {
+            renderer,
+            target: None,
+            uploaded: Uploaded::default(),
+            adapter,
+            pick_mesh: None,
+            hover: None,
+            frames_drawn: 0,
+        }
     }
 
     /// The key's shader size and bindings, and how many pipelines exist.
@@ -137,8 +147,9 @@ impl Viewport {
         }
         let Some(target) = self.target.as_ref() else { return };
         let timer = Timer::start();
-        if let Err(e) = renderer.render(&model.scene, &target.view, px.0, px.1) {
-            model.messages.push(format!("render: {e}"));
+        match renderer.render(&model.scene, &target.view, px.0, px.1) {
+            Ok(()) => self.frames_drawn += 1,
+            Err(e) => model.note(format!("render: {e}")),
         }
         model.render_ms = (timer.seconds() * 1e3) as f32;
         let uv = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
