@@ -3,7 +3,8 @@
 // backend, compiles the wasm once, starts the app and the probe worker, and
 // turns every way the start can fail into a message on the page instead of
 // a blank canvas: no WebGPU and no WebGL2, a wasm that does not compile, a
-// start that throws, a panic, and running out of memory.
+// start that throws, a panic, and running out of memory. A GPU device lost
+// later is survived: the app restarts on a new canvas with its state.
 const status = document.getElementById("status");
 const statusText = document.getElementById("status_text");
 function fail(title, detail) {
@@ -34,6 +35,60 @@ async function chooseBackend() {
 function hasWebGl2() {
   try { return !!document.createElement("canvas").getContext("webgl2"); } catch (e) { return false; }
 }
+
+// The running app. It changes when the GPU device is lost: the app is
+// parked, its runner stopped, and a new one starts on a fresh canvas with
+// the same state (src/ui/recovery.rs).
+function current() { return window.shlab; }
+
+// A lost GPU device: a lost WebGL context (a driver reset, a GPU switch,
+// WEBGL_lose_context) or a lost GPUDevice (the app reports it). The app
+// keeps its probe, lesson and settings; the page says so in the app.
+// window.shlabRecoveries records each recovery, for the browser test.
+window.shlabRecoveries = [];
+let restarting = null;
+const RESTART_ATTEMPTS = 5;
+function watchCanvas(canvas) {
+  canvas.addEventListener("webglcontextlost", (e) => {
+    e.preventDefault();
+    recover("the WebGL context was lost");
+  });
+}
+function recover(reason) {
+  if (restarting) return restarting;
+  restarting = (async () => {
+    console.warn("SH Lab: " + reason + "; restarting on a new canvas");
+    try { current().park_and_stop(reason); } catch (e) { console.warn("parking the app: " + e); }
+    for (let attempt = 1; ; attempt++) {
+      // A fresh canvas gets a fresh context (the lost one may take a while
+      // to be restored, or never be).
+      const old = document.getElementById("sh_lab_canvas");
+      const canvas = document.createElement("canvas");
+      canvas.id = old.id;
+      canvas.className = old.className;
+      old.replaceWith(canvas);
+      try {
+        const handle = new wasmExports.WebHandle();
+        await handle.start(canvas, window.shlabBackend);
+        window.shlab = handle;
+        watchCanvas(canvas);
+        window.shlabRecoveries.push({ reason, attempt });
+        break;
+      } catch (e) {
+        if (attempt >= RESTART_ATTEMPTS) {
+          fail("SH Lab lost its GPU device and could not get a new one.",
+               reason + ". Reload the page; if it persists, restart the browser.\n\n" + String(e && e.message || e));
+          break;
+        }
+        // Give the browser's GPU process time to come back.
+        await new Promise((ok) => setTimeout(ok, 500 * attempt));
+      }
+    }
+    restarting = null;
+  })();
+  return restarting;
+}
+let wasmExports = null;
 
 // A deep link (#order=2&effects=sh,background&mesh=teapot) is read at
 // start; following another one, or going back and forward, restarts there.
@@ -71,7 +126,7 @@ function failOutOfMemory(detail) {
 }
 let nextId = 0;
 const pending = new Map();
-function startWorker(handle) {
+function startWorker() {
   try {
     worker = new Worker(new URL("./worker.js", import.meta.url), { type: "module" });
     worker.postMessage({ module: wasmModule });
@@ -82,7 +137,7 @@ function startWorker(handle) {
   worker.onerror = (e) => {
     console.warn("the probe worker failed (" + (e.message || "no message") + "); probes decode on the page");
     worker = null;
-    for (const [, job] of pending) inPage(handle, job.name, job.bytes);
+    for (const [, job] of pending) inPage(job.name, job.bytes);
     pending.clear();
     showProgress(null);
   };
@@ -96,27 +151,27 @@ function startWorker(handle) {
     if (m.fatal) {
       console.warn("the probe worker could not start (" + m.fatal + "); probes decode on the page");
       worker = null;
-      inPage(handle, job.name, job.bytes);
+      inPage(job.name, job.bytes);
     } else if (m.error) {
-      handle.probe_failed(m.error);
+      current().probe_failed(m.error);
       window.shlabProbeLoads.push({ name: job.name, via: "worker", ok: false });
       if (m.restart) {
         // The worker's wasm trapped (out of memory, say): its state is
         // gone, so start a fresh one for the next probe.
         const waiting = [...pending.entries()];
         worker.terminate();
-        startWorker(handle);
+        startWorker();
         for (const [id, j] of waiting) if (worker) worker.postMessage({ id, name: j.name, bytes: j.bytes.slice(0) });
       }
     } else {
-      handle.load_decoded(m.name, m.layout, m.width, m.height, m.pixels, m.smallWidth, m.smallHeight,
+      current().load_decoded(m.name, m.layout, m.width, m.height, m.pixels, m.smallWidth, m.smallHeight,
                           m.smallPixels, m.radiance, m.seconds, m.report);
       window.shlabProbeLoads.push({ name: job.name, via: "worker", ok: true });
     }
   };
 }
-function inPage(handle, name, bytes) {
-  handle.load_probe(name, new Uint8Array(bytes));
+function inPage(name, bytes) {
+  current().load_probe(name, new Uint8Array(bytes));
   window.shlabProbeLoads.push({ name, via: "page" });
 }
 function showProgress(text, fraction) {
@@ -128,8 +183,8 @@ function showProgress(text, fraction) {
     if (fraction === undefined) bar.removeAttribute("value"); else bar.value = fraction;
   }
 }
-function loadProbe(handle, name, buffer) {
-  if (!worker) return inPage(handle, name, buffer);
+function loadProbe(name, buffer) {
+  if (!worker) return inPage(name, buffer);
   const id = nextId++;
   // The worker gets a copy; the page keeps the bytes for the fallback.
   pending.set(id, { name, bytes: buffer.slice(0) });
@@ -137,11 +192,11 @@ function loadProbe(handle, name, buffer) {
   worker.postMessage({ id, name, bytes: buffer }, [buffer]);
 }
 
-function wireProbeInputs(handle) {
+function wireProbeInputs() {
   const bar = document.getElementById("probe_bar");
   bar.style.display = "flex";
-  startWorker(handle);
-  const load = async (name, buffer) => loadProbe(handle, name, buffer);
+  startWorker();
+  const load = async (name, buffer) => loadProbe(name, buffer);
   document.getElementById("probe_file").addEventListener("change", async (e) => {
     const file = e.target.files[0];
     if (file) await load(file.name, await file.arrayBuffer());
@@ -175,6 +230,7 @@ try {
   } else {
     statusText.textContent = "Loading SH Lab (" + backend + ")…";
     const wasm = await import("./shlab.js");
+    wasmExports = wasm;
     // Compiled once: the page and the probe worker share the module.
     try {
       wasmModule = await compileWasm();
@@ -189,15 +245,17 @@ try {
     const handle = new wasm.WebHandle();
     window.shlab = handle;
     window.shlabBackend = backend;
-    await handle.start(document.getElementById("sh_lab_canvas"), backend);
+    const canvas = document.getElementById("sh_lab_canvas");
+    watchCanvas(canvas);
+    await handle.start(canvas, backend);
     status.style.display = "none";
-    wireProbeInputs(handle);
+    wireProbeInputs();
     // #probe=forest.exr names a bundled probe to open.
     const linked = new URLSearchParams(location.hash.slice(1)).get("probe");
     if (linked) {
       if (/^[a-z]+\.exr$/.test(linked)) {
         const response = await fetch("probes/" + linked);
-        if (response.ok) loadProbe(handle, linked, await response.arrayBuffer());
+        if (response.ok) loadProbe(linked, await response.arrayBuffer());
         else console.warn("ignoring probe=" + linked + " in the URL hash: " + response.status);
       } else {
         console.warn("ignoring probe=" + linked + " in the URL hash");
@@ -205,18 +263,24 @@ try {
     }
     // A lesson that names a bundled probe asks for it; fetch it then.
     setInterval(async () => {
-      const wanted = handle.has_panicked() ? "" : handle.take_probe_request();
+      if (restarting) return;
+      const wanted = current().has_panicked() ? "" : current().take_probe_request();
       if (!wanted) return;
       const response = await fetch("probes/" + wanted);
-      if (response.ok) loadProbe(handle, wanted, await response.arrayBuffer());
+      if (response.ok) loadProbe(wanted, await response.arrayBuffer());
       else console.warn("probes/" + wanted + ": " + response.status);
     }, 200);
     // A panic stops the app: say so instead of leaving a frozen canvas.
+    // A lost GPUDevice is seen by the app (wgpu's device-lost callback).
     const watch = setInterval(() => {
-      if (handle.has_panicked()) {
+      if (restarting) return;
+      if (current().has_panicked()) {
         clearInterval(watch);
-        fail("SH Lab stopped with an error.", handle.panic_message() || "");
+        fail("SH Lab stopped with an error.", current().panic_message() || "");
+        return;
       }
+      const lost = current().device_lost();
+      if (lost) recover(lost === "parked" ? "the GPU device was lost" : lost);
     }, 500);
   }
 } catch (e) {

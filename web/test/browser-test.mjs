@@ -31,6 +31,10 @@ const START_TIMEOUT_MS = 180_000;
 const SETTLE_MS = 4_000;
 /// Frames after each lesson step (its probe loads, its figure draws).
 const LESSON_SETTLE_MS = 2_500;
+/// Mean luminance (8-bit steps) of the sphere at the viewport's centre before
+/// a device loss and after the recovery: the same scene redrawn, moved a
+/// little when the recovery's message shrinks the viewport.
+const RECOVERED_DIFFERENCE = 12;
 
 const MIME = { ".html": "text/html", ".js": "text/javascript", ".wasm": "application/wasm", ".exr": "application/octet-stream" };
 const server = http.createServer((req, res) => {
@@ -126,6 +130,16 @@ async function openPage(flags, errors) {
     if (!url.startsWith(origin + "/") && !url.startsWith("data:") && !url.startsWith("blob:")) errors.push(`request to another origin: ${url}`);
   });
   await page.addInitScript(() => {
+    // The device-loss check destroys the app's GPUDevice: keep a handle on each one made.
+    window.shlabTestDevices = [];
+    if (window.GPUAdapter) {
+      const requestDevice = GPUAdapter.prototype.requestDevice;
+      GPUAdapter.prototype.requestDevice = async function (...args) {
+        const device = await requestDevice.apply(this, args);
+        window.shlabTestDevices.push(device);
+        return device;
+      };
+    }
     window.shlabCspViolations = [];
     document.addEventListener("securitypolicyviolation", (e) => window.shlabCspViolations.push(`${e.violatedDirective} blocked ${e.blockedURI} at ${e.sourceFile}:${e.lineNumber} ${e.sample}`));
   });
@@ -161,6 +175,9 @@ async function run(name, flags, query, expectBackend, probes, lessons) {
   page.on("pageerror", (e) => errors.push(String(e)));
   const shots = {};
   for (const [label, hash] of [["order2", "#order=2&effects=diffuse,specular,sh,background"], ["order0", "#order=0&effects=diffuse,specular,sh,background"]]) {
+    // A full load each time: a goto that changes only the hash would make
+    // the page reload itself (its hashchange handler) while the test reads it.
+    await page.goto("about:blank");
     await page.goto(`${origin}/${query}${hash}`);
     await waitUntil(page, () => document.getElementById("status").style.display === "none" || document.getElementById("status").className === "error", null, { timeout: START_TIMEOUT_MS });
     const failed = await page.evaluate(() => document.getElementById("status").className === "error" ? document.getElementById("status").innerText : "");
@@ -190,6 +207,34 @@ async function run(name, flags, query, expectBackend, probes, lessons) {
     console.log(`${name}: screenshot ${file2}; messages: ${after.messages.split("\n").pop()}`);
     if (!after.messages.includes("broken.exr")) errors.push(`no message names the corrupt file (messages: ${after.messages})`);
     if (after.probe !== "night.exr" || after.panicked) errors.push(`after the corrupt file: probe ${after.probe}, panicked ${after.panicked}`);
+
+    // The GPU device goes away (a driver reset, a GPU switch): on WebGL2 the
+    // canvas loses its context, on WebGPU the device is destroyed. The page
+    // must draw again, with the probe the student loaded still there.
+    const how = await page.evaluate((webgl) => {
+      if (webgl) {
+        const gl = document.getElementById("sh_lab_canvas").getContext("webgl2");
+        const lose = gl && gl.getExtension("WEBGL_lose_context");
+        if (!lose) return "";
+        lose.loseContext();
+        setTimeout(() => lose.restoreContext(), 1000);
+        return "WEBGL_lose_context.loseContext()";
+      }
+      const device = window.shlabTestDevices.at(-1);
+      if (!device) return "";
+      device.destroy();
+      return "GPUDevice.destroy()";
+    }, expectBackend === "Gl");
+    if (!how) errors.push("device loss: no way to lose the device (no WEBGL_lose_context / no GPUDevice captured)");
+    await waitUntil(page, () => window.shlabRecoveries.length > 0 && window.shlab.recovered_from() !== "", null, { timeout: 60_000 }).catch(() => {});
+    await page.waitForTimeout(SETTLE_MS);
+    const file3 = path.join(out, `${name}-device-lost.png`);
+    shots.recovered = decodePng(await page.screenshot({ path: file3 }));
+    const recovered = await page.evaluate(() => ({ recoveries: window.shlabRecoveries, from: window.shlab.recovered_from(), probe: window.shlab.probe_name(), panicked: window.shlab.has_panicked(), messages: window.shlab.messages() }));
+    console.log(`${name}: ${how}: ${JSON.stringify(recovered.recoveries)}, recovered from "${recovered.from}", probe ${recovered.probe}; screenshot ${file3}`);
+    if (!recovered.recoveries.length || !recovered.from) errors.push(`device loss (${how}): the page did not recover (${JSON.stringify(recovered)})`);
+    if (recovered.probe !== "night.exr" || recovered.panicked) errors.push(`after the device loss: probe ${recovered.probe} (expected night.exr kept), panicked ${recovered.panicked}`);
+    if (!recovered.messages.includes("GPU device was lost")) errors.push("after the device loss the app does not say what happened");
 
     // Both went through the Web Worker, not the page's thread.
     const loads = await page.evaluate(() => window.shlabProbeLoads);
@@ -235,6 +280,14 @@ async function run(name, flags, query, expectBackend, probes, lessons) {
       const background = shots.night ? meanDifference(shots.order0, shots.night) : 0;
       check(background > 5, `loading night.exr did not change the picture (mean difference ${background.toFixed(2)})`);
       check(shots.corrupt && stats(shots.corrupt, 0.3, 0.0, 1.0, 0.85).sd > 10, "the page went blank after a corrupt file");
+      const redrawn = shots.recovered && stats(shots.recovered, 0.3, 0.0, 1.0, 0.85);
+      check(redrawn && redrawn.sd > 10, `the page is blank after the device loss (sd ${redrawn && redrawn.sd.toFixed(1)})`);
+      // The same scene: the sphere at the viewport's centre as bright as before
+      // (the recovery's message may shrink the viewport a little, so pixels move).
+      const centre = (img) => stats(img, 0.45, 0.3, 0.65, 0.5).mean;
+      const same = shots.recovered && shots.corrupt ? Math.abs(centre(shots.corrupt) - centre(shots.recovered)) : 255;
+      check(same < RECOVERED_DIFFERENCE, `the recovered picture is not the scene before the loss (sphere mean differs by ${same.toFixed(2)})`);
+      console.log(`${name}: after the device loss: viewport sd ${redrawn && redrawn.sd.toFixed(1)}, sphere mean differs from before by ${same.toFixed(2)}`);
       console.log(`${name}: night.exr changed the picture by ${background.toFixed(2)}`);
     }
   } else {
