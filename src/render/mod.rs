@@ -12,6 +12,7 @@ pub mod error;
 pub mod pipelines;
 pub mod shader;
 pub mod upload;
+pub mod watch;
 
 pub use bindings::Bindings;
 pub use error::{RenderError, ShaderError};
