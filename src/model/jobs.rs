@@ -56,6 +56,8 @@ pub enum JobResult {
 #[derive(Debug)]
 pub struct Job {
     pub kind: JobKind,
+    /// When it was started, in [`Jobs`]'s order (the latest probe asked for wins).
+    started: u64,
     progress: Arc<AtomicU32>,
     result: Receiver<JobResult>,
 }
@@ -115,11 +117,21 @@ impl SteppedExact {
 }
 
 /// The jobs of the app, and how to wake its UI.
+///
+/// Probes asked for in a row (ten files dropped one after another, a preset
+/// clicked while a file still decodes) finish in any order; the one asked
+/// for last wins: a probe from a job started before the probe shown now is
+/// dropped, so the picture never goes back to an older choice. A failed
+/// older load still says why.
 pub struct Jobs {
     running: Vec<Job>,
     waker: Waker,
     /// The browser's brute force, a few rows per frame.
     pub stepping: Option<SteppedExact>,
+    /// Jobs started so far (each gets the next number).
+    started: u64,
+    /// Probes from jobs started at or before this one are stale.
+    superseded: u64,
 }
 
 impl std::fmt::Debug for Jobs {
@@ -130,7 +142,7 @@ impl std::fmt::Debug for Jobs {
 
 impl Jobs {
     pub fn new(waker: Waker) -> Jobs {
-        Jobs { running: Vec::new(), waker, stepping: None }
+        Jobs { running: Vec::new(), waker, stepping: None, started: 0, superseded: 0 }
     }
 
     /// The UI's repaint request, for measurements that run on their own.
@@ -154,7 +166,15 @@ impl Jobs {
         std::thread::spawn(run);
         #[cfg(target_arch = "wasm32")]
         run();
-        self.running.push(Job { kind, progress, result });
+        self.started += 1;
+        self.running.push(Job { kind, started: self.started, progress, result });
+    }
+
+    /// A probe was shown that no job made (a preset, the generated sun, a
+    /// probe handed over by the browser's worker): probes from the jobs
+    /// running now are older than it.
+    pub fn supersede_probes(&mut self) {
+        self.superseded = self.started;
     }
 
     /// Loads a probe from file bytes in the background.
@@ -162,18 +182,32 @@ impl Jobs {
         self.spawn(JobKind::Load(name.clone()), move |progress| JobResult::Probe(load(&name, &bytes, progress)));
     }
 
-    /// The results of the jobs that finished since the last call.
+    /// The results of the jobs that finished since the last call, in the
+    /// order they were started, without the probes that a newer one has
+    /// replaced already.
     pub fn poll(&mut self) -> Vec<JobResult> {
         let mut finished = Vec::new();
         self.running.retain(|job| match job.result.try_recv() {
             Ok(result) => {
-                finished.push(result);
+                finished.push((job.started, result));
                 false
             }
             Err(std::sync::mpsc::TryRecvError::Empty) => true,
             Err(std::sync::mpsc::TryRecvError::Disconnected) => false,
         });
-        finished
+        finished.sort_by_key(|(started, _)| *started);
+        let mut fresh = Vec::with_capacity(finished.len());
+        for (started, result) in finished {
+            match result {
+                JobResult::Probe(Ok(_)) if started <= self.superseded => {}
+                JobResult::Probe(Ok(state)) => {
+                    self.superseded = started;
+                    fresh.push(JobResult::Probe(Ok(state)));
+                }
+                other => fresh.push(other),
+            }
+        }
+        fresh
     }
 
     /// Whether a job of this kind is running.

@@ -116,10 +116,17 @@ impl Model {
         self.probe_id
     }
 
-    /// Shows `state` from now on: a new id, its warnings, an exposure that
-    /// suits it. A coefficient table has no exact view, so the effects that
-    /// read the brute force are turned off for it.
+    /// Shows `state` from now on, as the student's latest choice: probes
+    /// still loading from earlier choices are dropped when they finish.
     pub fn set_probe(&mut self, state: ProbeState) {
+        self.jobs.supersede_probes();
+        self.show(state);
+    }
+
+    /// Shows `state`: a new id, its warnings, an exposure that suits it. A
+    /// coefficient table has no exact view, so the effects that read the
+    /// brute force are turned off for it.
+    fn show(&mut self, state: ProbeState) {
         self.messages.extend(state.probe.report.warnings(&state.probe.name));
         self.scene.exposure = auto_exposure(&state.radiance);
         if state.coefficients_only {
@@ -131,12 +138,18 @@ impl Model {
         self.refresh();
     }
 
-    /// A probe loaded elsewhere, or why it failed (the previous one stays).
+    /// A probe loaded elsewhere (the browser's worker), or why it failed
+    /// (the previous one stays).
     pub fn open(&mut self, state: Result<ProbeState, LoadError>) {
         match state {
             Ok(s) => self.set_probe(s),
-            Err(e) => self.messages.push(format!("{e} (kept the previous probe)")),
+            Err(e) => self.refused(e),
         }
+    }
+
+    /// A probe that did not load: say why; the shown one stays.
+    fn refused(&mut self, e: LoadError) {
+        self.messages.push(format!("{e} (kept the previous probe)"));
     }
 
     /// Takes the results of finished jobs: a probe replaces the shown one,
@@ -144,7 +157,9 @@ impl Model {
     pub fn poll_jobs(&mut self) {
         for result in self.jobs.poll() {
             match result {
-                JobResult::Probe(state) => self.open(state),
+                // `Jobs::poll` dropped the probes a newer choice replaced.
+                JobResult::Probe(Ok(state)) => self.show(state),
+                JobResult::Probe(Err(e)) => self.refused(e),
                 JobResult::Cancelled => {}
                 JobResult::Exact(result, id) if id == self.probe_id => self.take_exact(result),
                 // A map for a probe replaced meanwhile is dropped.

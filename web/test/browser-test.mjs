@@ -208,34 +208,6 @@ async function run(name, flags, query, expectBackend, probes, lessons) {
     if (!after.messages.includes("broken.exr")) errors.push(`no message names the corrupt file (messages: ${after.messages})`);
     if (after.probe !== "night.exr" || after.panicked) errors.push(`after the corrupt file: probe ${after.probe}, panicked ${after.panicked}`);
 
-    // The GPU device goes away (a driver reset, a GPU switch): on WebGL2 the
-    // canvas loses its context, on WebGPU the device is destroyed. The page
-    // must draw again, with the probe the student loaded still there.
-    const how = await page.evaluate((webgl) => {
-      if (webgl) {
-        const gl = document.getElementById("sh_lab_canvas").getContext("webgl2");
-        const lose = gl && gl.getExtension("WEBGL_lose_context");
-        if (!lose) return "";
-        lose.loseContext();
-        setTimeout(() => lose.restoreContext(), 1000);
-        return "WEBGL_lose_context.loseContext()";
-      }
-      const device = window.shlabTestDevices.at(-1);
-      if (!device) return "";
-      device.destroy();
-      return "GPUDevice.destroy()";
-    }, expectBackend === "Gl");
-    if (!how) errors.push("device loss: no way to lose the device (no WEBGL_lose_context / no GPUDevice captured)");
-    await waitUntil(page, () => window.shlabRecoveries.length > 0 && window.shlab.recovered_from() !== "", null, { timeout: 60_000 }).catch(() => {});
-    await page.waitForTimeout(SETTLE_MS);
-    const file3 = path.join(out, `${name}-device-lost.png`);
-    shots.recovered = decodePng(await page.screenshot({ path: file3 }));
-    const recovered = await page.evaluate(() => ({ recoveries: window.shlabRecoveries, from: window.shlab.recovered_from(), probe: window.shlab.probe_name(), panicked: window.shlab.has_panicked(), messages: window.shlab.messages() }));
-    console.log(`${name}: ${how}: ${JSON.stringify(recovered.recoveries)}, recovered from "${recovered.from}", probe ${recovered.probe}; screenshot ${file3}`);
-    if (!recovered.recoveries.length || !recovered.from) errors.push(`device loss (${how}): the page did not recover (${JSON.stringify(recovered)})`);
-    if (recovered.probe !== "night.exr" || recovered.panicked) errors.push(`after the device loss: probe ${recovered.probe} (expected night.exr kept), panicked ${recovered.panicked}`);
-    if (!recovered.messages.includes("GPU device was lost")) errors.push("after the device loss the app does not say what happened");
-
     // Both went through the Web Worker, not the page's thread.
     const loads = await page.evaluate(() => window.shlabProbeLoads);
     console.log(`${name}: probe loads ${JSON.stringify(loads)}`);
@@ -259,6 +231,39 @@ async function run(name, flags, query, expectBackend, probes, lessons) {
       if (stats(img, 0.3, 0.0, 1.0, 0.5).sd < 5) errors.push(`lesson ${ids[i]}: the viewport is uniform`);
     }
     console.log(`${name}: stepped through ${ids.length} lessons; screenshots ${name}-lesson-*.png`);
+  }
+  if (probes && shots.order0) {
+    // Last, as it is the most disruptive: the GPU device goes away (a driver
+    // reset, a GPU switch). On WebGL2 the canvas loses its context, on
+    // WebGPU the device is destroyed. The page must draw again, with the
+    // probe and lesson the student had still there.
+    const before = await page.evaluate(() => ({ probe: window.shlab.probe_name(), lesson: window.shlab.lesson() }));
+    shots.beforeLoss = decodePng(await page.screenshot());
+    const how = await page.evaluate((webgl) => {
+      if (webgl) {
+        const gl = document.getElementById("sh_lab_canvas").getContext("webgl2");
+        const lose = gl && gl.getExtension("WEBGL_lose_context");
+        if (!lose) return "";
+        lose.loseContext();
+        setTimeout(() => lose.restoreContext(), 1000);
+        return "WEBGL_lose_context.loseContext()";
+      }
+      const device = window.shlabTestDevices.at(-1);
+      if (!device) return "";
+      device.destroy();
+      return "GPUDevice.destroy()";
+    }, expectBackend === "Gl");
+    if (!how) errors.push("device loss: no way to lose the device (no WEBGL_lose_context / no GPUDevice captured)");
+    await waitUntil(page, () => window.shlabRecoveries.length > 0 && window.shlab.recovered_from() !== "", null, { timeout: 60_000 }).catch(() => {});
+    await page.waitForTimeout(SETTLE_MS);
+    const file3 = path.join(out, `${name}-device-lost.png`);
+    shots.recovered = decodePng(await page.screenshot({ path: file3 }));
+    const recovered = await page.evaluate(() => ({ recoveries: window.shlabRecoveries, from: window.shlab.recovered_from(), probe: window.shlab.probe_name(), lesson: window.shlab.lesson(), panicked: window.shlab.has_panicked(), messages: window.shlab.messages() }));
+    console.log(`${name}: ${how}: ${JSON.stringify(recovered.recoveries)}, recovered from "${recovered.from}", probe ${recovered.probe}; screenshot ${file3}`);
+    if (!recovered.recoveries.length || !recovered.from) errors.push(`device loss (${how}): the page did not recover (${JSON.stringify(recovered)})`);
+    if (recovered.probe !== before.probe || recovered.panicked) errors.push(`after the device loss: probe ${recovered.probe} (expected ${before.probe} kept), panicked ${recovered.panicked}`);
+    if (recovered.lesson !== before.lesson) errors.push(`after the device loss: lesson '${recovered.lesson}', expected '${before.lesson}' kept`);
+    if (!recovered.messages.includes("GPU device was lost")) errors.push("after the device loss the app does not say what happened");
   }
   for (const v of await cspViolations(page)) errors.push(`CSP violation: ${v}`);
   const backend = await page.evaluate(() => (window.shlab ? window.shlab.backend() : "") + " / chose " + window.shlabBackend).catch(() => "?");
@@ -285,7 +290,7 @@ async function run(name, flags, query, expectBackend, probes, lessons) {
       // The same scene: the sphere at the viewport's centre as bright as before
       // (the recovery's message may shrink the viewport a little, so pixels move).
       const centre = (img) => stats(img, 0.45, 0.3, 0.65, 0.5).mean;
-      const same = shots.recovered && shots.corrupt ? Math.abs(centre(shots.corrupt) - centre(shots.recovered)) : 255;
+      const same = shots.recovered && shots.beforeLoss ? Math.abs(centre(shots.beforeLoss) - centre(shots.recovered)) : 255;
       check(same < RECOVERED_DIFFERENCE, `the recovered picture is not the scene before the loss (sphere mean differs by ${same.toFixed(2)})`);
       console.log(`${name}: after the device loss: viewport sd ${redrawn && redrawn.sd.toFixed(1)}, sphere mean differs from before by ${same.toFixed(2)}`);
       console.log(`${name}: night.exr changed the picture by ${background.toFixed(2)}`);
