@@ -78,6 +78,12 @@ dwa_header = exr_header(8, 4, compression=9)
 dwa = struct.pack("<9Q", 2, 2**40, 2**40, 2**40, 2**40, 2**40, 2**41, 2**40, 2**40) + struct.pack("<Q", 0)
 chunk = struct.pack("<ii", 0, len(dwa)) + dwa
 write("exr-dwab-claims-terabytes.exr", dwa_header + struct.pack("<Q", len(dwa_header) + 8) + chunk)
+# The long fuzz run's third find, rebuilt by hand: one half channel, one scan
+# line 2^24 texels wide, DWAA (compression 8). Within the texel limit, but
+# DWA's DCT keeps 768 bytes per 8×8 cell of the block: 1.5 GiB for one line.
+wide_header = exr_header(2**24, 1, channels=(("Y", HALF),), compression=8)
+wide_chunk = struct.pack("<ii", 0, len(dwa)) + dwa
+write("exr-dwaa-one-line-16m-wide.exr", wide_header + struct.pack("<Q", len(wide_header) + 8) + wide_chunk)
 
 # Radiance: a header claiming 16384×8192, a negative size, a run past the line.
 write("hdr-huge-header.hdr", b"#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 8192 +X 16384\n")
