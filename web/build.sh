@@ -11,7 +11,10 @@ if ! command -v wasm-bindgen >/dev/null || [ "$(wasm-bindgen --version | awk '{p
   cargo install wasm-bindgen-cli --version "$version"
 fi
 rustup target add wasm32-unknown-unknown >/dev/null 2>&1 || true
-cargo rustc --profile web --locked --lib --target wasm32-unknown-unknown --crate-type cdylib
+# simd128 for SH Lab's own code (projection and exact-irradiance loops):
+# every browser with WebGPU or WebGL2 has had wasm SIMD since 2021. Passed
+# to this crate only (after --), so dependencies keep their cached builds.
+cargo rustc --profile web --locked --lib --target wasm32-unknown-unknown --crate-type cdylib -- -C target-feature=+simd128
 mkdir -p "$out"
 wasm-bindgen --target web --no-typescript --out-dir "$out" --out-name shlab \
   target/wasm32-unknown-unknown/web/shlab.wasm

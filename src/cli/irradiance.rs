@@ -11,9 +11,13 @@ pub struct Args {
     probe: ProbeArgs,
     #[arg(long, conflicts_with = "exact", required_unless_present = "exact")]
     order: Option<usize>,
-    /// Brute force instead of SH.
+    /// The exact irradiance instead of SH.
     #[arg(long)]
     exact: bool,
+    /// How --exact sums: hierarchy (tile moments, exact to round-off, about
+    /// O(T·√S)) or brute (every texel for every normal, O(S·T)).
+    #[arg(long, default_value = "hierarchy", value_parser = ["hierarchy", "brute"], requires = "exact")]
+    method: String,
     #[command(flatten)]
     window: WindowArgs,
     /// Output size WxH (equirect).
@@ -25,12 +29,14 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> Result<(), String> {
-    let Args { probe, order, exact, window, size, out } = args;
+    let Args { probe, order, exact, method, window, size, out } = args;
     let (w, h) = parse_size(&size)?;
     let p = load(&probe)?;
     let start = Instant::now();
-    let map = if exact {
-        reference::exact_irradiance(&p, w, h, &progress_printer("exact irradiance"))
+    let map = if exact && method == "brute" {
+        reference::brute_force_irradiance(&p, w, h, &progress_printer("exact irradiance (brute force)"))
+    } else if exact {
+        reference::exact_irradiance(&p, w, h, &progress_printer("exact irradiance (hierarchy)"))
     } else {
         let order = order.unwrap_or(2);
         check_order(order)?;

@@ -2,6 +2,7 @@
 //! `render`, `lessons`, `convert`), each an `Args` struct and a `run`; the
 //! options several share (probe, window) and their parsers live here.
 
+mod bench;
 mod convert;
 mod error;
 mod irradiance;
@@ -87,6 +88,8 @@ enum Command {
     Lessons(lessons::Args),
     /// Resample a probe into another layout.
     Convert(convert::Args),
+    /// Time projection, exact irradiance, frames and decoding on this machine (Markdown or --json).
+    Bench(bench::Args),
 }
 
 /// Largest order the CLI accepts: the basis is stable well beyond, but the
@@ -191,6 +194,7 @@ fn execute(command: Command) -> Result<(), String> {
         Command::Render(args) => render::run(args),
         Command::Lessons(args) => lessons::run(args),
         Command::Convert(args) => convert::run(args),
+        Command::Bench(args) => bench::run(args),
     }
 }
 

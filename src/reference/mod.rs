@@ -1,11 +1,18 @@
-//! Ground truth: irradiance by brute force, and how far SH is from it.
+//! Ground truth: the exact irradiance, and how far SH is from it.
 //!
 //! E(n) = ∫ L(ω) max(0, n·ω) dω, summed over every texel of the probe for
-//! every normal of an equirect grid: O(S·T), the cost the lecture's "problem
-//! with traditional irradiance maps" slide is about. Normals use the probe
-//! frame and pixel centres of [`crate::probe`] (θ = π(i+½)/H, φ = 2π(j+½)/W),
-//! and each normal cell is weighted by its exact solid angle in the error
-//! metrics.
+//! every normal of an equirect grid. Summed texel by texel
+//! ([`brute_force_irradiance`]) that is O(S·T), the cost the lecture's
+//! "problem with traditional irradiance maps" slide is about. The same sum
+//! regrouped over a tile hierarchy ([`hierarchy`], used by
+//! [`exact_irradiance`]) is still exact but costs about O(T·√S). Normals use
+//! the probe frame and pixel centres of [`crate::probe`] (θ = π(i+½)/H,
+//! φ = 2π(j+½)/W), and each normal cell is weighted by its exact solid angle
+//! in the error metrics.
+
+pub mod hierarchy;
+
+pub use hierarchy::IrradianceHierarchy;
 
 use crate::parallel;
 use crate::probe::{Geometry, Layout, Probe};
@@ -42,11 +49,44 @@ pub fn grid_normal(width: usize, height: usize, row: usize, col: usize) -> [f64;
     sh::grid_direction(row, col, width, height)
 }
 
-/// Brute-force irradiance of `probe` on a `width`×`height` grid of normals.
-/// `progress` is called with the finished fraction (0..=1) from worker
-/// threads as rows complete.
+/// Exact irradiance of `probe` on a `width`×`height` grid of normals, by
+/// the tile hierarchy ([`IrradianceHierarchy`]): the brute force's sum,
+/// regrouped, at about O(T·√S) instead of O(S·T). `progress` is called
+/// with the finished fraction (0..=1) from worker threads as rows complete.
 pub fn exact_irradiance(probe: &Probe, width: usize, height: usize, progress: &(dyn Fn(f64) + Sync)) -> IrradianceMap {
-    let job = ExactIrradianceJob::new(probe, width, height);
+    let hierarchy = IrradianceHierarchy::new(probe);
+    hierarchy_irradiance(&hierarchy, width, height, progress)
+}
+
+/// Exact irradiance from a hierarchy built once ([`IrradianceHierarchy::new`]),
+/// rows in parallel natively.
+pub fn hierarchy_irradiance(
+    hierarchy: &IrradianceHierarchy,
+    width: usize,
+    height: usize,
+    progress: &(dyn Fn(f64) + Sync),
+) -> IrradianceMap {
+    let done = AtomicUsize::new(0);
+    let rows = parallel::map(height, |row| {
+        let out: Vec<[f64; 3]> =
+            (0..width).map(|col| hierarchy.irradiance(grid_normal(width, height, row, col))).collect();
+        let finished = done.fetch_add(1, Ordering::Relaxed) + 1;
+        progress(finished as f64 / height as f64);
+        out
+    });
+    IrradianceMap { width, height, values: rows.concat() }
+}
+
+/// The plain brute force, O(S·T): every texel for every normal, in f64.
+/// The reference the hierarchy is tested against, and the cost the
+/// lecture's O(S·T) slide is about. Rows in parallel natively.
+pub fn brute_force_irradiance(
+    probe: &Probe,
+    width: usize,
+    height: usize,
+    progress: &(dyn Fn(f64) + Sync),
+) -> IrradianceMap {
+    let job = BruteForceJob::new(probe, width, height);
     let done = AtomicUsize::new(0);
     let rows = parallel::map(height, |row| {
         let out = job.row(row);
@@ -57,13 +97,20 @@ pub fn exact_irradiance(probe: &Probe, width: usize, height: usize, progress: &(
     IrradianceMap { width, height, values: rows.concat() }
 }
 
-/// The brute force a few rows at a time, for a UI thread that must keep
-/// drawing (the browser build): `step` until `done`, then `finish`.
-/// [`exact_irradiance`] runs the same rows in parallel.
+/// Brute-force irradiance at a list of normals (for timing the brute force
+/// on a subset of a grid and scaling, as the benchmark does).
+pub fn brute_force_at(probe: &Probe, normals: &[[f64; 3]]) -> Vec<[f64; 3]> {
+    let job = BruteForceJob::new(probe, 1, 1);
+    parallel::map(normals.len(), |i| job.irradiance(normals[i]))
+}
+
+/// The exact irradiance a few rows at a time, for a UI thread that must
+/// keep drawing (the browser build): `step` until `done`, then `finish`.
+/// Builds the hierarchy when created; [`exact_irradiance`] runs the same
+/// rows in parallel and gives the same values bit for bit.
 #[derive(Debug)]
 pub struct ExactIrradianceJob {
-    /// The probe as (direction, L·Δω), black texels dropped.
-    texels: Vec<([f32; 3], [f32; 3])>,
+    hierarchy: IrradianceHierarchy,
     width: usize,
     height: usize,
     values: Vec<[f64; 3]>,
@@ -72,8 +119,58 @@ pub struct ExactIrradianceJob {
 
 impl ExactIrradianceJob {
     pub fn new(probe: &Probe, width: usize, height: usize) -> Self {
+        let hierarchy = IrradianceHierarchy::new(probe);
+        ExactIrradianceJob { hierarchy, width, height, values: Vec::with_capacity(width * height), next_row: 0 }
+    }
+
+    /// Computes up to `rows` more rows; true when all are done.
+    pub fn step(&mut self, rows: usize) -> bool {
+        for _ in 0..rows {
+            if self.next_row >= self.height {
+                break;
+            }
+            let row = self.next_row;
+            for col in 0..self.width {
+                self.values.push(self.hierarchy.irradiance(grid_normal(self.width, self.height, row, col)));
+            }
+            self.next_row += 1;
+        }
+        self.done()
+    }
+
+    pub fn done(&self) -> bool {
+        self.next_row >= self.height
+    }
+
+    pub fn progress(&self) -> f64 {
+        self.next_row as f64 / self.height.max(1) as f64
+    }
+
+    pub fn finish(self) -> IrradianceMap {
+        IrradianceMap { width: self.width, height: self.height, values: self.values }
+    }
+}
+
+/// The plain brute force a few rows at a time (same stepping API as
+/// [`ExactIrradianceJob`]); [`brute_force_irradiance`] runs it in parallel.
+#[derive(Debug)]
+pub struct BruteForceJob {
+    /// Texel directions and L·Δω, structure of arrays, black texels dropped.
+    x: Vec<f64>,
+    y: Vec<f64>,
+    z: Vec<f64>,
+    power: [Vec<f64>; 3],
+    width: usize,
+    height: usize,
+    values: Vec<[f64; 3]>,
+    next_row: usize,
+}
+
+impl BruteForceJob {
+    pub fn new(probe: &Probe, width: usize, height: usize) -> Self {
         let g = probe.geometry;
-        let mut texels = Vec::with_capacity(g.width * g.height);
+        let (mut x, mut y, mut z) = (Vec::new(), Vec::new(), Vec::new());
+        let mut power = [Vec::new(), Vec::new(), Vec::new()];
         for row in 0..g.height {
             for col in 0..g.width {
                 let p = probe.texel(row, col);
@@ -82,29 +179,33 @@ impl ExactIrradianceJob {
                 }
                 let Some(d) = g.texel_direction(row, col) else { continue };
                 let w = g.texel_solid_angle(row, col);
-                texels.push((d.map(|v| v as f32), p.map(|v| (v as f64 * w) as f32)));
+                x.push(d[0]);
+                y.push(d[1]);
+                z.push(d[2]);
+                for ch in 0..3 {
+                    power[ch].push(p[ch] as f64 * w);
+                }
             }
         }
-        ExactIrradianceJob { texels, width, height, values: Vec::with_capacity(width * height), next_row: 0 }
+        BruteForceJob { x, y, z, power, width, height, values: Vec::with_capacity(width * height), next_row: 0 }
+    }
+
+    /// E(n) = Σ L Δω max(0, n·ω) over every texel.
+    pub fn irradiance(&self, n: [f64; 3]) -> [f64; 3] {
+        let [r, g, b] = &self.power;
+        let mut sum = [0.0f64; 3];
+        for i in 0..self.x.len() {
+            let c = (n[0] * self.x[i] + n[1] * self.y[i] + n[2] * self.z[i]).max(0.0);
+            sum[0] += c * r[i];
+            sum[1] += c * g[i];
+            sum[2] += c * b[i];
+        }
+        sum
     }
 
     /// E for every normal of one grid row.
     fn row(&self, row: usize) -> Vec<[f64; 3]> {
-        (0..self.width)
-            .map(|col| {
-                let n = grid_normal(self.width, self.height, row, col).map(|v| v as f32);
-                let mut sum = [0.0f64; 3];
-                for (d, wl) in &self.texels {
-                    let c = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
-                    if c > 0.0 {
-                        sum[0] += (c * wl[0]) as f64;
-                        sum[1] += (c * wl[1]) as f64;
-                        sum[2] += (c * wl[2]) as f64;
-                    }
-                }
-                sum
-            })
-            .collect()
+        (0..self.width).map(|col| self.irradiance(grid_normal(self.width, self.height, row, col))).collect()
     }
 
     /// Computes up to `rows` more rows; true when all are done.

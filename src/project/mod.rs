@@ -2,29 +2,65 @@
 //! sum over texels, Σ L(texel) Y_lm(dir) Δω (ERRATA.md item 2: over the whole
 //! sphere, θ ∈ [0, π]).
 //!
-//! Two paths compute the same sum:
+//! Three paths compute the same sum:
 //!
 //! * [`project_generic`]: every texel of any layout, O(S·L²). The obviously
 //!   right one, kept for every layout and as the reference for tests.
 //! * [`project_separable`]: equirect maps only. Every texel of a row shares
 //!   θ and Δω, and Y_lm = P̄_lm(θ)·{cos mφ, sin mφ}, so the sum splits into a
 //!   DFT of each row in φ (m ≤ L) followed by a Legendre sum in θ:
-//!   O(H·W·L + H·L²) instead of O(H·W·L²).
+//!   O(H·W·L + H·L²) instead of O(H·W·L²). Rows are folded by the φ grid's
+//!   symmetries and mirrored row pairs share one Legendre evaluation
+//!   ([`fast`]), all in f64.
+//! * [`project_separable_f32`]: the same folded sums with f32 rows and
+//!   tables (twice the SIMD width), f64 sums over rows: within 1e-6 of the
+//!   f64 path, and a real FFT per row at high orders.
 //!
-//! Both accumulate in f64 and weight each texel by its exact solid angle
-//! ([`crate::probe::Geometry::texel_solid_angle`]); they agree to round-off.
+//! All accumulate per-row results in f64 and weight each texel by its exact
+//! solid angle ([`crate::probe::Geometry::texel_solid_angle`]).
 //! [`project_generic_f32`] does the per-texel work in f32 with compensated
-//! (Kahan) sums: what a GPU or a wasm fast path would do.
+//! (Kahan) sums: what a GPU would do.
+
+mod fast;
+
+pub use fast::{FFT_FROM_ORDER, RowTransform, project_separable_f32, project_separable_f32_with, row_transform_for};
 
 use crate::parallel;
 use crate::probe::{Layout, Probe};
 use crate::sh::{Coefficients, ShBasis, coefficient_count, index};
 
-/// Projects with the fastest exact path for the probe's layout.
+/// Projects with the fastest exact path for the probe's layout: the folded
+/// separable sums for equirect maps (f64, exact to round-off), the
+/// per-texel sum otherwise.
 pub fn project(probe: &Probe, order: usize) -> Coefficients {
     match probe.layout() {
         Layout::Equirect => project_separable(probe, order),
         _ => project_generic(probe, order),
+    }
+}
+
+/// The SIMD instruction set the projection's loops run with on this CPU
+/// (chosen at run time natively, at build time in wasm).
+pub fn simd_level() -> &'static str {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
+            "AVX2+FMA (x86-64-v3, chosen at run time)"
+        } else {
+            "SSE2 (x86-64 baseline)"
+        }
+    }
+    #[cfg(target_arch = "aarch64")]
+    {
+        "NEON"
+    }
+    #[cfg(target_arch = "wasm32")]
+    {
+        if cfg!(target_feature = "simd128") { "wasm simd128" } else { "wasm scalar (no simd128)" }
+    }
+    #[cfg(not(any(target_arch = "x86_64", target_arch = "aarch64", target_arch = "wasm32")))]
+    {
+        "scalar"
     }
 }
 
@@ -136,9 +172,24 @@ pub fn project_generic_f32(probe: &Probe, order: usize) -> Coefficients {
 }
 
 /// Separable projection of an equirect probe: per-row DFT in φ for m ≤ L,
-/// then the normalised Legendre sums in θ. Falls back to
-/// [`project_generic`] for other layouts.
+/// then the normalised Legendre sums in θ, in f64 (rows folded and paired,
+/// see [`fast`]; widths not divisible by 4 take [`project_separable_rows`]).
+/// Falls back to [`project_generic`] for other layouts.
 pub fn project_separable(probe: &Probe, order: usize) -> Coefficients {
+    let g = probe.geometry;
+    if g.layout != Layout::Equirect {
+        return project_generic(probe, order);
+    }
+    if !g.width.is_multiple_of(4) {
+        return project_separable_rows(probe, order);
+    }
+    fast::project_folded::<f64>(probe, order, RowTransform::Dft)
+}
+
+/// The separable sum row by row, unfolded (one DFT over the full width of
+/// each row, one Legendre evaluation per row): the plain version of
+/// [`project_separable`], for any width, and its reference in tests.
+pub fn project_separable_rows(probe: &Probe, order: usize) -> Coefficients {
     let g = probe.geometry;
     if g.layout != Layout::Equirect {
         return project_generic(probe, order);

@@ -1,0 +1,170 @@
+//! The exact irradiance by the tile hierarchy against the plain brute force
+//! (f64, every texel for every normal): random maps, a 0.5° sun at 10⁵, a
+//! single hot texel, every layout, and the stepping job.
+
+use shlab::probe::{Layout, Probe};
+use shlab::reference::{self, IrradianceHierarchy, IrradianceMap};
+
+/// The hierarchy regroups the brute force's f64 sum (tile moments instead
+/// of texel terms): only round-off separates them, ~1e-15 relative.
+const HIERARCHY_VS_BRUTE_RELATIVE: f64 = 1e-9;
+/// Normals whose irradiance is below this fraction of the map's brightest
+/// are measured against that floor: a tile moment's round-off is
+/// ε·Σ L Δω of the tile, which a normal that barely sees the tile (n·ω ≈ 0)
+/// cannot resolve relative to its own tiny E.
+const RELATIVE_FLOOR: f64 = 1e-6;
+
+/// Largest relative difference between two maps (see [`RELATIVE_FLOOR`]).
+fn max_relative_difference(a: &IrradianceMap, b: &IrradianceMap) -> f64 {
+    assert_eq!((a.width, a.height), (b.width, b.height));
+    let peak = b.values.iter().flat_map(|v| v.iter().copied()).fold(0.0f64, f64::max);
+    let floor = RELATIVE_FLOOR * peak;
+    let mut worst = 0.0f64;
+    for (x, y) in a.values.iter().zip(&b.values) {
+        for ch in 0..3 {
+            let denom = y[ch].max(floor);
+            if denom > 0.0 {
+                worst = worst.max((x[ch] - y[ch]).abs() / denom);
+            } else {
+                assert_eq!(x[ch], 0.0, "a black probe gives exactly 0");
+            }
+        }
+    }
+    worst
+}
+
+fn assert_matches_brute_force(probe: &Probe, width: usize, height: usize, what: &str) {
+    let brute = reference::brute_force_irradiance(probe, width, height, &|_| {});
+    let fast = reference::exact_irradiance(probe, width, height, &|_| {});
+    let diff = max_relative_difference(&fast, &brute);
+    assert!(diff < HIERARCHY_VS_BRUTE_RELATIVE, "{what}: max relative difference {diff:e}");
+    assert!(brute.values.iter().any(|v| v[0] > 0.0), "{what}: the probe lights something");
+}
+
+/// xorshift64*: reproducible noise without a dependency.
+fn noise(seed: u64) -> impl FnMut() -> f32 {
+    let mut state = seed | 1;
+    move || {
+        state ^= state >> 12;
+        state ^= state << 25;
+        state ^= state >> 27;
+        (state.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 40) as f32 / (1u64 << 24) as f32
+    }
+}
+
+fn random_probe(layout: Layout, n: usize, seed: u64) -> Probe {
+    let (w, h) = layout.image_size(n);
+    let mut rand = noise(seed);
+    // Heavy-tailed values with some black texels: HDR-like, not smooth.
+    let pixels = (0..w * h)
+        .map(|_| {
+            let u = rand();
+            let scale = if u < 0.1 {
+                0.0
+            } else if u > 0.995 {
+                1000.0
+            } else {
+                1.0
+            };
+            [rand() * scale, rand() * scale, rand() * scale]
+        })
+        .collect();
+    Probe::from_pixels("random", layout, w, h, pixels).expect("valid probe")
+}
+
+#[test]
+fn random_maps_in_every_layout_match_the_brute_force() {
+    for (i, layout) in
+        [Layout::Equirect, Layout::Angular, Layout::MirrorBall, Layout::HCross, Layout::VCross].into_iter().enumerate()
+    {
+        let probe = random_probe(layout, 96, 7 + i as u64);
+        assert_matches_brute_force(&probe, 48, 24, &format!("random {layout:?}"));
+    }
+}
+
+#[test]
+fn odd_sizes_and_non_square_tiles_match_the_brute_force() {
+    // 2×1, 3×? and sizes that split unevenly exercise the tile boundaries.
+    for (w, h) in [(2, 1), (6, 3), (38, 19), (202, 101)] {
+        let mut rand = noise(w as u64);
+        let pixels = (0..w * h).map(|_| [rand(), rand(), rand()]).collect();
+        let probe = Probe::from_pixels("odd", Layout::Equirect, w, h, pixels).expect("valid probe");
+        assert_matches_brute_force(&probe, 17, 9, &format!("{w}×{h}"));
+    }
+}
+
+#[test]
+fn a_half_degree_sun_at_1e5_matches_the_brute_force() {
+    let sun = [0.3, -0.5, 0.6];
+    let probe = Probe::sun("sun", 1024, sun, 0.5f64.to_radians(), 1e5, 1.0);
+    let sun_texels = probe.pixels.iter().filter(|p| p[0] > 1.0).count();
+    assert!(sun_texels >= 3, "the sun covers {sun_texels} texels");
+    assert_matches_brute_force(&probe, 64, 32, "0.5° sun at 1e5");
+}
+
+#[test]
+fn a_single_hot_texel_gives_its_cosine_lobe() {
+    let (w, h) = (64, 32);
+    let (row, col) = (9, 41);
+    let mut pixels = vec![[0.0f32; 3]; w * h];
+    pixels[row * w + col] = [5.0, 2.0, 1.0];
+    let probe = Probe::from_pixels("hot texel", Layout::Equirect, w, h, pixels).expect("valid probe");
+    assert_matches_brute_force(&probe, 40, 20, "single hot texel");
+    // And E(n) = L Δω max(0, n·ω) exactly in closed form.
+    let g = probe.geometry;
+    let d = g.texel_direction(row, col).expect("equirect");
+    let power = 5.0 * g.texel_solid_angle(row, col);
+    let hierarchy = IrradianceHierarchy::new(&probe);
+    assert_eq!(hierarchy.texel_count(), 1, "black texels are left out");
+    for n in [d, [0.0, 0.0, 1.0], [d[1], -d[0], 0.0], [-d[0], -d[1], -d[2]]] {
+        let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+        let n = n.map(|v| v / len);
+        let expected = power * (n[0] * d[0] + n[1] * d[1] + n[2] * d[2]).max(0.0);
+        let got = hierarchy.irradiance(n)[0];
+        assert!((got - expected).abs() <= HIERARCHY_VS_BRUTE_RELATIVE * power, "n {n:?}: {got} vs {expected}");
+    }
+}
+
+#[test]
+fn a_unit_white_environment_gives_pi_everywhere() {
+    // Known answer: ∫ max(0, n·ω) dω = π for every n (texel point sampling
+    // adds a residue of order (π/H)², 1e-4 at H = 256).
+    const FURNACE_QUADRATURE: f64 = 2e-4;
+    let probe = Probe::from_pixels("white", Layout::Equirect, 512, 256, vec![[1.0; 3]; 512 * 256]).expect("valid");
+    let map = reference::exact_irradiance(&probe, 32, 16, &|_| {});
+    for v in &map.values {
+        assert!((v[0] - std::f64::consts::PI).abs() < FURNACE_QUADRATURE * std::f64::consts::PI, "E = {}", v[0]);
+    }
+}
+
+#[test]
+fn the_hierarchy_visits_far_fewer_texels_than_the_brute_force() {
+    // O(√S) per normal, not O(S): on a 1024×512 probe a normal should touch
+    // well under 5% of the texels (measured ~1%).
+    const MAX_FRACTION_VISITED: f64 = 0.05;
+    let probe = random_probe(Layout::Equirect, 512, 3);
+    let hierarchy = IrradianceHierarchy::new(&probe);
+    let s = hierarchy.texel_count() as f64;
+    for n in [[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.6, 0.0, 0.8], [0.0, -0.8, -0.6]] {
+        let (_tiles, texels) = hierarchy.work(n);
+        assert!((texels as f64) < MAX_FRACTION_VISITED * s, "n {n:?}: {texels} of {s} texels summed one by one");
+    }
+}
+
+#[test]
+fn the_stepping_job_equals_the_parallel_map() {
+    let probe = random_probe(Layout::HCross, 64, 11);
+    let all = reference::exact_irradiance(&probe, 16, 8, &|_| {});
+    let mut job = reference::ExactIrradianceJob::new(&probe, 16, 8);
+    let mut steps = 0;
+    while !job.step(3) {
+        steps += 1;
+        assert!(job.progress() < 1.0);
+    }
+    assert_eq!(steps, 2, "8 rows in steps of 3");
+    assert_eq!(job.finish().values, all.values, "same sums in the same order");
+    let mut brute = reference::BruteForceJob::new(&probe, 16, 8);
+    while !brute.step(5) {}
+    let parallel = reference::brute_force_irradiance(&probe, 16, 8, &|_| {});
+    assert_eq!(brute.finish().values, parallel.values);
+}
