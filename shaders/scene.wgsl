@@ -9,15 +9,18 @@ struct VertexIn {
     @location(3) uv: vec2<f32>,
 };
 
+// Centroid interpolation: with multisampling, a pixel on a silhouette is
+// shaded at a point inside the triangle, not at the pixel centre, which
+// may lie outside it and extrapolate the normal past the rim.
 struct VertexOut {
     @builtin(position) clip: vec4<f32>,
-    @location(0) world: vec3<f32>,
-    @location(1) normal: vec3<f32>,
-    @location(2) tangent: vec3<f32>,
-    @location(3) uv: vec2<f32>,
+    @location(0) @interpolate(perspective, centroid) world: vec3<f32>,
+    @location(1) @interpolate(perspective, centroid) normal: vec3<f32>,
+    @location(2) @interpolate(perspective, centroid) tangent: vec3<f32>,
+    @location(3) @interpolate(perspective, centroid) uv: vec2<f32>,
 };
 
-#ifdef EFFECT_REFLECTION || EFFECT_BACKGROUND
+#ifdef BIND_ENVIRONMENT
 @group(0) @binding(2) var environment: texture_2d<f32>;
 
 // Radiance of the probe seen along a world direction.
@@ -26,7 +29,7 @@ fn environment_radiance(world_dir: vec3<f32>) -> vec3<f32> {
 }
 #endif
 
-#ifdef EFFECT_EXACT || EFFECT_ERROR
+#ifdef BIND_EXACT
 @group(0) @binding(3) var exact_irradiance_map: texture_2d<f32>;
 
 // The brute-force irradiance map (equirect grid of normals, probe frame).
@@ -45,11 +48,11 @@ fn error_colour(approx: vec3<f32>, truth: vec3<f32>) -> vec3<f32> {
     let a = (approx.r + approx.g + approx.b) / 3.0;
     let e = (truth.r + truth.g + truth.b) / 3.0;
     let t = clamp(abs(a - e) / max(e, 1e-6) / max(globals.params.w, 1e-6), 0.0, 1.0);
-    let stops = array<vec3<f32>, 5>(
-        vec3<f32>(0.0, 0.0, 0.0), vec3<f32>(0.1, 0.2, 0.9), vec3<f32>(0.1, 0.8, 0.3),
-        vec3<f32>(0.95, 0.9, 0.1), vec3<f32>(0.9, 0.1, 0.05));
-    let f = t * 4.0;
-    let i = min(u32(floor(f)), 3u);
+    // The ramp the legend draws too (ERROR_RAMP, from Rust).
+    let stops = ERROR_RAMP;
+    let segments = ERROR_RAMP_STOPS - 1u;
+    let f = t * f32(segments);
+    let i = min(u32(floor(f)), segments - 1u);
     return mix(stops[i], stops[i + 1u], f - f32(i));
 }
 #endif
@@ -80,11 +83,10 @@ fn vs_mesh(v: VertexIn) -> VertexOut {
 }
 
 @fragment
-fn fs_mesh(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
+// Back faces are culled (open surfaces are two-sided meshes), so the
+// normal always faces the side it is seen from.
+fn fs_mesh(in: VertexOut) -> @location(0) vec4<f32> {
     var n = normalize(in.normal);
-    if (!front) {
-        n = -n;
-    }
 #ifdef EFFECT_BUMP
     n = bumped_normal(n, in.tangent, in.uv);
 #endif

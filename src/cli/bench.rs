@@ -6,10 +6,11 @@
 //! against a baseline measured in the same run, so the tables compare
 //! machines fairly. `--quick` runs the same code on small inputs in seconds.
 
-use shlab::lab::{ProbeState, Timer, prepare};
+use shlab::model::{ProbeState, Timer};
 use shlab::probe::{Layout, LayoutChoice, Probe, write_image};
 use shlab::project::{self, RowTransform};
 use shlab::reference::{self, IrradianceHierarchy};
+use shlab::render::upload::prepare;
 use shlab::scene::{Effects, Scene};
 use std::fmt::Write as _;
 

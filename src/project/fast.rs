@@ -298,6 +298,7 @@ struct RowPlan<T: Sample> {
     #[cfg(not(target_arch = "wasm32"))]
     fft: Option<std::sync::Arc<dyn realfft::RealToComplex<T>>>,
     /// e^{−iπm/W} (the half-texel shift of φ_j), for the FFT path.
+    #[cfg(not(target_arch = "wasm32"))]
     shift: Vec<(f64, f64)>,
 }
 
@@ -328,6 +329,7 @@ impl<T: Sample> RowPlan<T> {
                 }
             }
         }
+        #[cfg(not(target_arch = "wasm32"))]
         let shift = (0..=order)
             .map(|m| {
                 let (s, c) = (-std::f64::consts::PI * m as f64 / width as f64).sin_cos();
@@ -344,6 +346,7 @@ impl<T: Sample> RowPlan<T> {
             sin,
             #[cfg(not(target_arch = "wasm32"))]
             fft,
+            #[cfg(not(target_arch = "wasm32"))]
             shift,
         }
     }

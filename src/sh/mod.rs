@@ -14,6 +14,8 @@
 //!   φ measured from +x towards +y. [`crate::probe`] documents how each
 //!   probe layout and the world axes map onto it.
 //! * An *order* L means bands 0..=L, (L+1)² coefficients.
+//! * Rotating the lighting is arithmetic on the coefficients, band by band:
+//!   [`rotation`].
 //!
 //! # Why a recurrence and no factorials
 //!
@@ -24,9 +26,15 @@
 //! and imaginary part of (x + iy)^m. Nothing divides by sin θ, so the poles
 //! are ordinary points, and the cost is O(L²) multiply-adds per direction.
 
+mod certify;
+mod dering;
+pub mod rotation;
 mod window;
 
-pub use window::{Window, WindowKind, auto_window, check_directions, min_irradiance};
+pub use certify::{CERTIFIED_TOLERANCE, CertifiedMinimum, Certifier, Sign, certified_minimum, certify_non_negative};
+pub use dering::{OPTIMAL_ROUNDS, band2_bound, optimal_window, sloan_lower_bound, sloan_window};
+pub use rotation::{Matrix3, ShRotation};
+pub use window::{TABULATED_BANDS, Window, WindowKind, auto_window, min_irradiance, min_irradiance_certified};
 
 use std::f64::consts::PI;
 
@@ -191,6 +199,24 @@ impl<T: Real> ShBasis<T> {
             out[index(l, m as i32)] = p * c;
             out[index(l, -(m as i32))] = p * s;
         }
+    }
+
+    /// The tables in one array by k, as a shader reads them: at
+    /// k = index(l, m), m ≥ 0, `[a_lm, b_lm, 0, 0]`; at k = index(m, m)
+    /// also the seed P̄_m^m (√2 included for m > 0) and √(2m+3) in the
+    /// last two slots. The values depend on (l, m) only, not on the order.
+    pub fn packed(&self) -> Vec<[T; 4]> {
+        let mut out = vec![[T::ZERO; 4]; self.len()];
+        for m in 0..=self.order {
+            for l in m..=self.order {
+                let (a, b) = self.recurrence[index(l, m as i32)];
+                out[index(l, m as i32)] = [a, b, T::ZERO, T::ZERO];
+            }
+            let k = index(m, m as i32);
+            out[k][2] = self.diagonal[m];
+            out[k][3] = self.sub_diagonal[m];
+        }
+        out
     }
 
     /// Convenience: all values at one direction in a fresh vector.
