@@ -42,6 +42,8 @@ pub enum CliError {
     IrradianceWithEngine { engine: &'static str },
     /// A required input left out (the message says which).
     Missing(&'static str),
+    /// `shlab bench` could not run a measurement (the message says which and why).
+    Bench(String),
 }
 
 impl fmt::Display for CliError {
@@ -76,6 +78,7 @@ impl fmt::Display for CliError {
                 write!(f, "--irradiance applies to text, json, wgsl and glsl; the {engine} format has its own scaling")
             }
             CliError::Missing(what) => f.write_str(what),
+            CliError::Bench(why) => write!(f, "bench: {why}"),
         }
     }
 }

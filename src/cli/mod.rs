@@ -3,6 +3,7 @@
 //! returning a typed [`CliError`] (`failure.rs`); the options several share
 //! (probe, window, sizes) and their clap value parsers live here.
 
+mod bench;
 mod convert;
 mod error;
 mod failure;
@@ -92,6 +93,8 @@ enum Command {
     Lessons(lessons::Args),
     /// Resample a probe into another layout.
     Convert(convert::Args),
+    /// Time projection, exact irradiance, frames and decoding on this machine (Markdown or --json).
+    Bench(bench::Args),
 }
 
 /// Largest order the CLI accepts: the basis is stable well beyond, but the
@@ -193,6 +196,7 @@ fn execute(command: Command) -> Result<(), CliError> {
         Command::Render(args) => render::run(args),
         Command::Lessons(args) => lessons::run(args),
         Command::Convert(args) => convert::run(args),
+        Command::Bench(args) => bench::run(args).map_err(CliError::Bench),
     }
 }
 
