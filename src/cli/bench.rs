@@ -356,7 +356,7 @@ fn frames(plan: &Plan, md: &mut String, json: &mut serde_json::Map<String, serde
 }
 
 fn frame_times(plan: &Plan) -> Result<(String, Vec<(String, f64)>), String> {
-    let (device, queue, info) = shlab::render::headless_device()?;
+    let (device, queue, info) = shlab::render::headless_device().map_err(|e| e.to_string())?;
     let adapter = format!("{} ({:?})", info.name, info.backend);
     let mut renderer = shlab::render::Renderer::new(device, queue);
     let mut state = ProbeState::new(shlab::assets::default_probe());
@@ -368,10 +368,10 @@ fn frame_times(plan: &Plan) -> Result<(String, Vec<(String, f64)>), String> {
         let scene = Scene { effects, order: 8, ..Default::default() };
         prepare(&mut renderer, &scene, &mut state, &|_| {});
         // The first frame builds the pipeline; time the ones after it.
-        renderer.render_to_rgba8(&scene, w, h)?;
+        renderer.render_to_rgba8(&scene, w, h).map_err(|e| e.to_string())?;
         let timer = Timer::start();
         for _ in 0..plan.frames {
-            renderer.render_to_rgba8(&scene, w, h)?;
+            renderer.render_to_rgba8(&scene, w, h).map_err(|e| e.to_string())?;
         }
         rows.push((effects.to_string(), timer.seconds() / plan.frames as f64));
     }
