@@ -22,24 +22,29 @@ struct Globals {
     albedo: vec4<f32>,
     // I_a
     ambient: vec4<f32>,
-    // exposure, environment rotation (rad), bump strength, error range
+    // exposure, -, bump strength, error range
     params: vec4<f32>,
-    // light count, -, -, -
+    // light count, irradiance map width, height, -
     counts: vec4<u32>,
+    // R⁻¹ of the probe rotation (world frame): a world direction now →
+    // where it was in the unturned probe. The SH coefficients arrive turned
+    // already; the probe's textures are looked up through this.
+    probe_inverse: mat3x3<f32>,
     lights: array<Light, MAX_LIGHTS>,
 };
 
 @group(0) @binding(0) var<uniform> globals: Globals;
 
 #ifdef EFFECT_SH || EFFECT_EXACT || EFFECT_ERROR || EFFECT_REFLECTION || EFFECT_BACKGROUND
-// World (+Y up, −Z forward) to probe frame (z up), after turning the
-// environment by `params.y` about +Y: (x, y, z)_probe = (Z, −X, Y)_world.
+// World (+Y up, −Z forward) to probe frame (z up): (x, y, z)_probe = (Z, −X, Y)_world.
 fn to_probe(world: vec3<f32>) -> vec3<f32> {
-    let c = cos(globals.params.y);
-    let s = sin(globals.params.y);
-    let x = c * world.x - s * world.z;
-    let z = s * world.x + c * world.z;
-    return vec3<f32>(z, -x, world.y);
+    return vec3<f32>(world.z, -world.x, world.y);
+}
+
+// Where a world direction of the turned probe lies in the probe's own
+// (unturned) textures: R⁻¹·d, then the probe frame.
+fn to_unturned_probe(world: vec3<f32>) -> vec3<f32> {
+    return to_probe(globals.probe_inverse * world);
 }
 
 // Equirect texture coordinates of a probe-frame direction: u = φ/2π, v = θ/π.

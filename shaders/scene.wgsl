@@ -25,16 +25,18 @@ struct VertexOut {
 
 // Radiance of the probe seen along a world direction.
 fn environment_radiance(world_dir: vec3<f32>) -> vec3<f32> {
-    return equirect_bilinear(environment, to_probe(normalize(world_dir)));
+    return equirect_bilinear(environment, to_unturned_probe(normalize(world_dir)));
 }
 #endif
 
 #ifdef BIND_EXACT
 @group(0) @binding(3) var exact_irradiance_map: texture_2d<f32>;
 
-// The brute-force irradiance map (equirect grid of normals, probe frame).
-fn exact_irradiance(d: vec3<f32>) -> vec3<f32> {
-    return equirect_bilinear(exact_irradiance_map, d);
+// The brute-force irradiance map (equirect grid of normals, probe frame)
+// at a world normal of the turned probe: computed once, for the unturned
+// probe, so it is looked up at R⁻¹·n.
+fn exact_irradiance(world_normal: vec3<f32>) -> vec3<f32> {
+    return equirect_bilinear(exact_irradiance_map, to_unturned_probe(world_normal));
 }
 #endif
 
@@ -133,7 +135,8 @@ fn fs_mesh(in: VertexOut) -> @location(0) vec4<f32> {
 #endif
     }
 #endif
-#ifdef EFFECT_SH || EFFECT_EXACT || EFFECT_ERROR
+#ifdef EFFECT_SH || EFFECT_ERROR
+    // The normal is never turned: the coefficients are (rotated on the CPU).
     let n_probe = to_probe(n);
 #endif
 #ifdef EFFECT_SH
@@ -141,13 +144,13 @@ fn fs_mesh(in: VertexOut) -> @location(0) vec4<f32> {
     colour = colour + kd * albedo * sh_irradiance(n_probe) / PI;
 #endif
 #ifdef EFFECT_EXACT
-    colour = colour + kd * albedo * exact_irradiance(n_probe) / PI;
+    colour = colour + kd * albedo * exact_irradiance(n) / PI;
 #endif
 #ifdef EFFECT_REFLECTION
     colour = colour + ks * environment_radiance(reflect(-view, n));
 #endif
 #ifdef EFFECT_ERROR
-    return vec4<f32>(error_colour(sh_irradiance(n_probe), exact_irradiance(n_probe)), 1.0);
+    return vec4<f32>(error_colour(sh_irradiance(n_probe), exact_irradiance(n)), 1.0);
 #else
     return vec4<f32>(colour * globals.params.x, 1.0);
 #endif

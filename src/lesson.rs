@@ -386,6 +386,7 @@ pub const EMBEDDED: &[(&str, &str)] = &[
     ("19-during-rendering.md", include_str!("../lessons/19-during-rendering.md")),
     ("20-results.md", include_str!("../lessons/20-results.md")),
     ("21-sh-in-games.md", include_str!("../lessons/21-sh-in-games.md")),
+    ("22-conventions.md", include_str!("../lessons/22-conventions.md")),
 ];
 
 /// Probe names lessons may use: bundled probes, paper presets and the

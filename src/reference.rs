@@ -34,6 +34,40 @@ impl IrradianceMap {
     pub fn to_f32(&self) -> Vec<[f32; 3]> {
         self.values.iter().map(|v| v.map(|x| x as f32)).collect()
     }
+
+    /// Irradiance at the unit normal `d` (probe frame), bilinear between
+    /// cell centres, wrapping in φ and clamping in θ: the lookup
+    /// shaders/common.wgsl `equirect_bilinear` does on the GPU.
+    pub fn sample(&self, d: [f64; 3]) -> [f64; 3] {
+        let (w, h) = (self.width as i64, self.height as i64);
+        let phi = d[1].atan2(d[0]).rem_euclid(std::f64::consts::TAU);
+        let theta = d[2].clamp(-1.0, 1.0).acos();
+        let x = phi / std::f64::consts::TAU * w as f64 - 0.5;
+        let y = (theta / std::f64::consts::PI * h as f64 - 0.5).clamp(0.0, (h - 1) as f64);
+        let (x0, y0) = (x.floor(), y.floor());
+        let (fx, fy) = (x - x0, y - y0);
+        let (xa, ya) = ((x0 as i64).rem_euclid(w), y0 as i64);
+        let (xb, yb) = ((xa + 1) % w, (ya + 1).min(h - 1));
+        let at = |r: i64, c: i64| self.values[(r * w + c) as usize];
+        let (a, b, c, e) = (at(ya, xa), at(ya, xb), at(yb, xa), at(yb, xb));
+        [0, 1, 2].map(|ch| {
+            let top = a[ch] + (b[ch] - a[ch]) * fx;
+            let bottom = c[ch] + (e[ch] - c[ch]) * fx;
+            top + (bottom - top) * fy
+        })
+    }
+
+    /// The map of the environment turned by `turn` (probe frame): the value
+    /// at n is this map's at turnᵀ·n, looked up as [`IrradianceMap::sample`]
+    /// (so it carries the same bilinear error the shader's lookup does).
+    pub fn turned(&self, turn: &sh::rotation::Matrix3) -> IrradianceMap {
+        let inverse = sh::rotation::transpose(turn);
+        let values = (0..self.height)
+            .flat_map(|row| (0..self.width).map(move |col| (row, col)))
+            .map(|(row, col)| self.sample(sh::rotation::apply(&inverse, self.normal(row, col))))
+            .collect();
+        IrradianceMap { width: self.width, height: self.height, values }
+    }
 }
 
 /// Normal (probe frame) at the centre of cell (row, col) of a

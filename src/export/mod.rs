@@ -37,11 +37,13 @@
 
 mod babylon;
 mod filament;
+mod mistakes;
 mod physics;
 mod shader;
 mod three;
 mod unity;
 
+pub use mistakes::Mistake;
 pub use shader::{Language, matrices_json, shader_constants};
 
 use crate::sh::rotation::{self, Matrix3, ShRotation};

@@ -7,8 +7,10 @@
 //! hit: the idle-frame test holds each counter at one over many frames.
 
 use super::ProbeId;
-use crate::reference::ErrorMetrics;
-use crate::sh::{Window, WindowKind};
+use crate::reference::{ErrorMetrics, IrradianceMap};
+use crate::scene::ProbeRotation;
+use crate::sh::rotation::{self, Matrix3};
+use crate::sh::{Coefficients, Window, WindowKind};
 
 /// One memoised value and the key it was computed for.
 #[derive(Debug)]
@@ -70,8 +72,16 @@ pub struct Derived {
     /// (order, window choice, probe) → the window as used: the auto window
     /// bisects, so it is resolved once per change.
     pub window: Memo<(usize, WindowKind, ProbeId), Window>,
-    /// (probe, order, window, exact known) → error against the brute force.
-    pub error: Memo<(ProbeId, usize, Window, bool), Option<ErrorMetrics>>,
+    /// (probe, rotation) → the radiance coefficients turned by the probe
+    /// rotation, at the maximum order: what M, the renderer and every
+    /// export read.
+    pub radiance: Memo<(ProbeId, ProbeRotation), Coefficients>,
+    /// (probe, exact known, rotation) → the brute-force map looked up at
+    /// R⁻¹·n, as the shader does (None while it is not computed).
+    pub exact: Memo<(ProbeId, bool, ProbeRotation), Option<IrradianceMap>>,
+    /// (probe, order, window, exact known, rotation) → error of the turned
+    /// SH against the turned brute force.
+    pub error: Memo<(ProbeId, usize, Window, bool, ProbeRotation), Option<ErrorMetrics>>,
     /// (probe, order, window) → the lowest E_L per channel (ringing).
     pub min_irradiance: Memo<(ProbeId, usize, Window), [f64; 3]>,
 }
@@ -81,8 +91,29 @@ impl Derived {
     pub fn counters(&self) -> Vec<(&'static str, usize)> {
         vec![
             ("window", self.window.computed()),
+            ("rotated radiance", self.radiance.computed()),
+            ("rotated exact", self.exact.computed()),
             ("error", self.error.computed()),
             ("min irradiance", self.min_irradiance.computed()),
         ]
     }
+}
+
+/// The probe rotation as it acts on probe-frame directions: W·R·Wᵀ, with W
+/// the world → probe map (x, y, z)_probe = (Z, −X, Y)_world.
+pub fn probe_frame_rotation(turn: &ProbeRotation) -> Matrix3 {
+    let w = rotation::matrix_of(crate::probe::world_to_probe);
+    rotation::multiply(&rotation::multiply(&w, &turn.world_matrix()), &rotation::transpose(&w))
+}
+
+/// Radiance coefficients of the probe turned by `turn`: each band's 2l+1
+/// numbers multiplied by its block D_l(R) (`sh::rotation`). The identity
+/// is a copy.
+pub fn rotate_radiance(radiance: &[[f64; 3]], turn: &ProbeRotation) -> Coefficients {
+    if turn.is_identity() {
+        return radiance.to_vec();
+    }
+    // A product of axis-angle rotations is orthogonal to ~1e-15, far inside
+    // the rotation's tolerance; should it ever not be, the probe stays put.
+    rotation::rotate(radiance, &probe_frame_rotation(turn)).unwrap_or_else(|_| radiance.to_vec())
 }

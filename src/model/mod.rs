@@ -14,7 +14,7 @@ pub mod jobs;
 pub mod measure;
 pub mod state;
 
-pub use derived::{Derived, Memo};
+pub use derived::{Derived, Memo, probe_frame_rotation, rotate_radiance};
 pub use jobs::{JobKind, JobResult, Jobs, Waker};
 pub use measure::{ResultRow, Timer};
 pub use state::{LoadError, ProbeState, SUN_PROBE_NAME, auto_exposure, sun_probe};
@@ -196,10 +196,28 @@ impl Model {
         let window = *self.derived.window.get((order, choice, id), || choice.resolve(radiance, order, None));
         self.scene.window = window;
         let state = &self.state;
-        self.derived.error.get((id, order, window, state.exact.is_some()), || state.error(order, &window));
+        let turn = self.scene.probe_rotation;
+        let turned = self.derived.radiance.get((id, turn), || derived::rotate_radiance(&state.radiance, &turn));
+        let known = state.exact.is_some();
+        let exact = self.derived.exact.get((id, known, turn), || {
+            let exact = state.exact.as_ref()?;
+            Some(if turn.is_identity() { exact.clone() } else { exact.turned(&derived::probe_frame_rotation(&turn)) })
+        });
+        // The turned SH against the turned brute force: the two agree as
+        // well as unturned, up to the bilinear lookup of the exact map.
+        self.derived.error.get((id, order, window, known, turn), || {
+            exact.as_ref().map(|exact| crate::reference::sh_error(turned, order, &window, exact).1)
+        });
         self.derived
             .min_irradiance
             .get((id, order, window), || crate::sh::min_irradiance(&state.radiance, order, &window));
+    }
+
+    /// Radiance coefficients L_lm of the probe as turned by the scene's
+    /// probe rotation, at the maximum order: M, the renderer and the
+    /// exports read these (as of the last [`Model::refresh`]).
+    pub fn radiance(&self) -> &crate::sh::Coefficients {
+        self.derived.radiance.last().unwrap_or(&self.state.radiance)
     }
 
     /// The window as used for the shown order (resolved by [`Model::refresh`]).

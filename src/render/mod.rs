@@ -54,6 +54,9 @@ struct GlobalsUniform {
     ambient: [f32; 4],
     params: [f32; 4],
     counts: [u32; 4],
+    /// R⁻¹ of the probe rotation, column by column (WGSL mat3x3 pads each
+    /// column to 16 bytes).
+    probe_inverse: [[f32; 4]; 3],
     lights: [LightUniform; MAX_LIGHTS],
 }
 
@@ -96,6 +99,13 @@ struct GpuMesh {
 struct FloatTexture {
     _texture: wgpu::Texture,
     view: wgpu::TextureView,
+}
+
+/// R⁻¹ = Rᵀ of the probe rotation (world frame) as the columns of a WGSL
+/// `mat3x3<f32>`: column c holds row c of R.
+fn probe_inverse_columns(turn: &crate::scene::ProbeRotation) -> [[f32; 4]; 3] {
+    let r = turn.world_matrix();
+    [0, 1, 2].map(|c| [r[c][0] as f32, r[c][1] as f32, r[c][2] as f32, 0.0])
 }
 
 /// The renderer: owns GPU resources and the per-key pipeline cache.
@@ -288,8 +298,9 @@ impl Renderer {
             material: [m.ka, m.kd, m.ks, m.shininess.clamp(1.0, crate::scene::MAX_SHININESS)],
             albedo: [m.color[0], m.color[1], m.color[2], 1.0],
             ambient: [scene.ambient[0], scene.ambient[1], scene.ambient[2], 0.0],
-            params: [scene.exposure, scene.environment_rotation, scene.bump_strength, scene.error_range],
+            params: [scene.exposure, 0.0, scene.bump_strength, scene.error_range],
             counts: [scene.lights.len().min(MAX_LIGHTS) as u32, map_size.0, map_size.1, 0],
+            probe_inverse: probe_inverse_columns(&scene.probe_rotation),
             lights,
         };
         self.queue.write_buffer(&self.globals, 0, bytemuck::bytes_of(&uniform));

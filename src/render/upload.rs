@@ -5,24 +5,34 @@
 use super::Renderer;
 use super::bindings::Bindings;
 use crate::model::{ProbeId, ProbeState};
-use crate::scene::{Effects, Scene};
+use crate::scene::{Effects, ProbeRotation, Scene};
 
-/// Which probe each renderer resource was uploaded from.
+/// Which probe each renderer resource was uploaded from (and, for the
+/// coefficients, at which probe rotation: they are the turned ones).
 #[derive(Debug, Default)]
 pub struct Uploaded {
-    radiance: Option<ProbeId>,
+    radiance: Option<(ProbeId, ProbeRotation)>,
     environment: Option<ProbeId>,
     exact: Option<ProbeId>,
 }
 
 impl Uploaded {
     /// Uploads what `effects` reads from `state` (probe `id`) and the
-    /// renderer does not hold yet.
-    pub fn sync(&mut self, renderer: &mut Renderer, effects: Effects, state: &ProbeState, id: ProbeId) {
+    /// renderer does not hold yet; `turned` is the probe rotation and the
+    /// radiance coefficients turned by it (`Model::radiance`). The
+    /// textures are the unturned probe's: the shader looks them up at R⁻¹·d.
+    pub fn sync(
+        &mut self,
+        renderer: &mut Renderer,
+        effects: Effects,
+        state: &ProbeState,
+        id: ProbeId,
+        turned: (ProbeRotation, &[[f64; 3]]),
+    ) {
         let bindings = Bindings::of(effects);
-        if self.radiance != Some(id) {
-            renderer.set_radiance(&state.radiance);
-            self.radiance = Some(id);
+        if self.radiance != Some((id, turned.0)) {
+            renderer.set_radiance(turned.1);
+            self.radiance = Some((id, turned.0));
         }
         if bindings.environment && self.environment != Some(id) {
             renderer.set_environment(&state.probe);
@@ -37,13 +47,15 @@ impl Uploaded {
 }
 
 /// Hands a fresh renderer what `scene.effects` reads from `state`, as the
-/// app does ([`Uploaded::sync`]), computing the exact map first if a view
+/// app does ([`Uploaded::sync`], with the coefficients turned by
+/// `scene.probe_rotation`), computing the exact map first if a view
 /// needs it.
 pub fn prepare(renderer: &mut Renderer, scene: &Scene, state: &mut ProbeState, progress: &(dyn Fn(f64) + Sync)) {
     if Bindings::of(scene.effects).exact && !state.coefficients_only {
         state.ensure_exact(progress);
     }
-    Uploaded::default().sync(renderer, scene.effects, state, 0);
+    let turned = crate::model::rotate_radiance(&state.radiance, &scene.probe_rotation);
+    Uploaded::default().sync(renderer, scene.effects, state, 0, (scene.probe_rotation, &turned));
 }
 
 /// Renders a scene offscreen on a headless device: `shlab render` and tests.

@@ -152,6 +152,50 @@ impl Camera {
     }
 }
 
+/// The turn of the probe, in radians, about the world's axes (+Y up, −Z
+/// forward, +X right): first `roll` about the forward axis −Z, then `pitch`
+/// about +X, then `yaw` about +Y, each right-handed. A light that was at
+/// world direction d ends at R·d with R = R_Y(yaw)·R_X(pitch)·R_−Z(roll).
+///
+/// Turning the lighting, not the normals, is the point of the "SH lighting
+/// in games" slide: R acts on the coefficients band by band
+/// (`sh::rotation`), so M and every exported number change with it, while
+/// the background, the reflection and the exact map are looked up at R⁻¹·d.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ProbeRotation {
+    pub yaw: f32,
+    pub pitch: f32,
+    pub roll: f32,
+}
+
+impl ProbeRotation {
+    /// A turn about +Y only (what "turn the probe" spins).
+    pub fn yaw(yaw: f32) -> ProbeRotation {
+        ProbeRotation { yaw, ..Default::default() }
+    }
+
+    /// Whether nothing is turned.
+    pub fn is_identity(&self) -> bool {
+        *self == ProbeRotation::default()
+    }
+
+    /// R in the world frame (row-major, acting on column vectors).
+    pub fn world_matrix(&self) -> crate::sh::rotation::Matrix3 {
+        use crate::sh::rotation::{axis_angle, multiply};
+        let yaw = axis_angle([0.0, 1.0, 0.0], self.yaw as f64);
+        let pitch = axis_angle([1.0, 0.0, 0.0], self.pitch as f64);
+        let roll = axis_angle([0.0, 0.0, -1.0], self.roll as f64);
+        multiply(&yaw, &multiply(&pitch, &roll))
+    }
+
+    /// Each angle wrapped into −π..π (the sliders' range).
+    pub fn wrapped(self) -> ProbeRotation {
+        let pi = std::f32::consts::PI;
+        let wrap = |a: f32| (a + pi).rem_euclid(std::f32::consts::TAU) - pi;
+        ProbeRotation { yaw: wrap(self.yaw), pitch: wrap(self.pitch), roll: wrap(self.roll) }
+    }
+}
+
 /// Everything the renderer needs to draw one frame.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scene {
@@ -165,8 +209,9 @@ pub struct Scene {
     /// SH order 0..=16 shown (the projection is kept at the maximum).
     pub order: usize,
     pub window: Window,
-    /// Environment rotation about the up axis, radians.
-    pub environment_rotation: f32,
+    /// How the probe (the lighting) is turned: its coefficients, the
+    /// background, the reflection and the exact map all follow it.
+    pub probe_rotation: ProbeRotation,
     /// Linear exposure multiplier before sRGB output.
     pub exposure: f32,
     /// Bump height scale (0 = flat).
@@ -189,7 +234,7 @@ impl Default for Scene {
             effects: Effects::AMBIENT | Effects::DIFFUSE | Effects::SPECULAR,
             order: 2,
             window: Window::None,
-            environment_rotation: 0.0,
+            probe_rotation: ProbeRotation::default(),
             exposure: 1.0,
             bump_strength: 0.5,
             error_range: 0.25,

@@ -192,18 +192,21 @@ impl ShLabApp {
         match action {
             figures::Action::SetOrder(order) => self.model.scene.order = order.min(MAX_ORDER),
             figures::Action::OpenProbe(probe) => self.model.open_named_probe(&probe),
+            figures::Action::OpenCoefficients(name, radiance) => {
+                self.model.set_probe(ProbeState::from_coefficients(&name, &radiance))
+            }
         }
     }
 
-    /// Turns the probe about the up axis while a lesson asks for it.
+    /// Turns the probe (its coefficients) about the up axis while a lesson asks for it.
     fn spin(&mut self, ctx: &egui::Context) {
         if !self.model.spin {
             return;
         }
         let dt = ctx.input(|i| i.stable_dt).min(0.1);
-        let pi = std::f32::consts::PI;
-        let turned = self.model.scene.environment_rotation + 0.35 * dt;
-        self.model.scene.environment_rotation = (turned + pi).rem_euclid(std::f32::consts::TAU) - pi;
+        let turn = &mut self.model.scene.probe_rotation;
+        turn.yaw += 0.35 * dt;
+        *turn = turn.wrapped();
         ctx.request_repaint();
     }
 }

@@ -32,7 +32,8 @@ impl Figure for Matrices {
 pub fn matrices_ui(ui: &mut egui::Ui, model: &Model) {
     let state = model.probe();
     let window = model.window();
-    let windowed = sh::windowed(&state.radiance, 2, &window);
+    // The turned probe's coefficients: M turns with the probe.
+    let windowed = sh::windowed(model.radiance(), 2, &window);
     let Some(m) = sh::irradiance_matrices(&windowed) else { return };
     ui.horizontal(|ui| {
         for (name, mat) in ["R", "G", "B"].iter().zip(&m) {

@@ -15,6 +15,7 @@
 
 mod bands;
 mod brute_force;
+pub mod conventions;
 mod gallery;
 mod hard_cases;
 mod lambert;
@@ -37,6 +38,9 @@ use eframe::egui;
 pub enum Action {
     SetOrder(usize),
     OpenProbe(String),
+    /// Show coefficients read from an engine's text (name, radiance in
+    /// the probe frame) as a coefficient-only probe.
+    OpenCoefficients(String, crate::sh::Coefficients),
 }
 
 /// A live figure.
@@ -75,6 +79,7 @@ pub fn registry() -> Vec<Box<dyn Figure>> {
         Box::new(projection::Projection::default()),
         Box::new(matrices::Matrices),
         Box::new(results::Results::default()),
+        Box::new(conventions::Conventions::default()),
     ]
 }
 

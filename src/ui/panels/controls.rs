@@ -92,6 +92,7 @@ fn probe_ui(ui: &mut egui::Ui, model: &mut Model, prefs: &mut Prefs) {
     #[cfg(target_arch = "wasm32")]
     let _ = prefs;
     ui.label(egui::RichText::new("or drop a .exr/.hdr/.png/.jpg onto the window").small());
+    probe_rotation_ui(ui, model);
 }
 
 /// "Open probe…" (the desktop's dialog) and a typed path.
@@ -156,10 +157,25 @@ fn sh_ui(ui: &mut egui::Ui, model: &mut Model) {
         }
     });
     ui.add(egui::Slider::new(&mut scene.exposure, 0.001..=100.0).logarithmic(true).text("exposure"));
-    let pi = std::f32::consts::PI;
-    ui.add(egui::Slider::new(&mut scene.environment_rotation, -pi..=pi).text("probe rotation"));
-    ui.checkbox(&mut model.spin, "turn the probe");
     ui.add(egui::Slider::new(&mut scene.error_range, 0.01..=2.0).logarithmic(true).text("error scale top"));
+}
+
+/// Yaw, pitch and roll of the probe (about world +Y, +X and −Z, in that
+/// order of effect: roll first), the spin, and a reset. They turn the
+/// lighting's coefficients; Shift+drag and Alt+drag in the viewport do too.
+fn probe_rotation_ui(ui: &mut egui::Ui, model: &mut Model) {
+    let pi = std::f32::consts::PI;
+    let turn = &mut model.scene.probe_rotation;
+    ui.add(egui::Slider::new(&mut turn.yaw, -pi..=pi).text("probe yaw"));
+    ui.add(egui::Slider::new(&mut turn.pitch, -pi..=pi).text("probe pitch"));
+    ui.add(egui::Slider::new(&mut turn.roll, -pi..=pi).text("probe roll"));
+    ui.horizontal(|ui| {
+        ui.checkbox(&mut model.spin, "turn the probe");
+        if ui.small_button("reset turn").clicked() {
+            model.scene.probe_rotation = crate::scene::ProbeRotation::default();
+        }
+    });
+    ui.label(egui::RichText::new("turns the coefficients (Shift+drag, Alt+drag to roll)").small());
 }
 
 fn material_ui(ui: &mut egui::Ui, model: &mut Model) {

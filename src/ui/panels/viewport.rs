@@ -1,5 +1,6 @@
 //! The 3D viewport: the renderer draws the model's scene into a texture
-//! egui shows; drag orbits, the wheel zooms, a double-click resets; the
+//! egui shows; drag orbits, Shift+drag turns the probe (yaw and pitch),
+//! Alt+drag rolls it, the wheel zooms, a double-click resets; the
 //! surface point under the cursor feeds the equation's values; the error
 //! view gets its colour legend.
 
@@ -84,7 +85,10 @@ impl Viewport {
         let scene = &mut model.scene;
         if response.dragged() {
             let d = response.drag_delta();
-            scene.camera.orbit(d.x * 0.01, d.y * 0.01);
+            let modifiers = ui.input(|i| i.modifiers);
+            if !turn_probe_by_drag(&mut scene.probe_rotation, modifiers, d) {
+                scene.camera.orbit(d.x * 0.01, d.y * 0.01);
+            }
         }
         if response.double_clicked() {
             scene.camera = Camera::default();
@@ -119,7 +123,10 @@ impl Viewport {
             ui.painter().text(rect.center(), egui::Align2::CENTER_CENTER, "no GPU device", font, egui::Color32::RED);
             return;
         };
-        self.uploaded.sync(renderer, model.scene.effects, model.probe(), model.probe_id());
+        // A drag may have turned the probe this frame: the coefficients follow now.
+        model.refresh();
+        let turned = (model.scene.probe_rotation, model.radiance().as_slice());
+        self.uploaded.sync(renderer, model.scene.effects, model.probe(), model.probe_id(), turned);
         if self.target.as_ref().is_none_or(|v| v.size != px) {
             let usage = wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING;
             let texture = crate::render::texture_2d(renderer.device(), "viewport", px.0, px.1, TARGET_FORMAT, usage);
@@ -147,6 +154,25 @@ impl Viewport {
             error_legend(ui, rect, model.scene.error_range);
         }
     }
+}
+
+/// Shift+drag turns the probe (horizontal: yaw, vertical: pitch), Alt+drag
+/// rolls it: the lighting turns, not the camera. Returns whether it did.
+pub fn turn_probe_by_drag(
+    turn: &mut crate::scene::ProbeRotation,
+    modifiers: egui::Modifiers,
+    drag: egui::Vec2,
+) -> bool {
+    if modifiers.shift {
+        turn.yaw += drag.x * 0.01;
+        turn.pitch += drag.y * 0.01;
+    } else if modifiers.alt {
+        turn.roll += drag.x * 0.01;
+    } else {
+        return false;
+    }
+    *turn = turn.wrapped();
+    true
 }
 
 /// The error view's colour scale, drawn over the viewport's corner from
