@@ -288,3 +288,20 @@ fn a_turned_spot_lights_the_sphere_where_the_turn_sends_it() {
     let c = SIZE as f64 / 2.0;
     assert!((x - c).abs() < 3.0 && (y - c).abs() < 3.0, "background spot at ({x}, {y}), expected the centre");
 }
+
+/// Shift+drag turns the probe (yaw, pitch), Alt+drag rolls it, a plain drag
+/// leaves it to the camera; angles stay in the sliders' −π..π.
+#[test]
+fn a_drag_with_a_modifier_turns_the_probe() {
+    use eframe::egui::{Modifiers, vec2};
+    use shlab::ui::panels::viewport::turn_probe_by_drag;
+    let mut turn = ProbeRotation::default();
+    assert!(!turn_probe_by_drag(&mut turn, Modifiers::NONE, vec2(30.0, 10.0)));
+    assert!(turn.is_identity(), "a plain drag orbits the camera");
+    assert!(turn_probe_by_drag(&mut turn, Modifiers::SHIFT, vec2(30.0, 10.0)));
+    assert!((turn.yaw - 0.3).abs() < 1e-6 && (turn.pitch - 0.1).abs() < 1e-6 && turn.roll == 0.0, "{turn:?}");
+    assert!(turn_probe_by_drag(&mut turn, Modifiers::ALT, vec2(-50.0, 99.0)));
+    assert!((turn.roll + 0.5).abs() < 1e-6 && (turn.pitch - 0.1).abs() < 1e-6, "{turn:?}");
+    assert!(turn_probe_by_drag(&mut turn, Modifiers::SHIFT, vec2(400.0, 0.0)));
+    assert!(turn.yaw.abs() <= std::f32::consts::PI, "wrapped: {turn:?}");
+}

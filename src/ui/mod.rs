@@ -34,11 +34,13 @@ pub struct Prefs {
     pub all_controls: bool,
     /// The typed probe path (native).
     pub open_path: String,
+    /// The probe controls' box for another engine's SH text.
+    pub paste: figures::conventions::PasteBox,
 }
 
 impl Default for Prefs {
     fn default() -> Self {
-        Prefs { dark: true, all_controls: false, open_path: String::new() }
+        Prefs { dark: true, all_controls: false, open_path: String::new(), paste: Default::default() }
     }
 }
 

@@ -18,6 +18,8 @@ use egui_plot::{Bar, BarChart, Legend, Plot};
 
 /// Pixels across each sphere image.
 const SPHERE_PIXELS: usize = 56;
+/// Width of the paste box: the sphere rows' width, so the bands plot fits beside.
+const PASTE_WIDTH: f32 = 380.0;
 /// Bands whose coefficients are plotted as the probe turns.
 const PLOTTED_BANDS: usize = 3;
 
@@ -177,7 +179,7 @@ fn bands_ui(ui: &mut egui::Ui, model: &Model) {
     }
     let colours = [egui::Color32::GRAY, ORANGE, BLUE, egui::Color32::from_rgb(120, 200, 90)];
     Plot::new("conventions bands")
-        .width(260.0)
+        .width(230.0)
         .height(ui.available_height().clamp(120.0, 220.0))
         .legend(Legend::default())
         .x_axis_label("k = l(l+1)+m")
@@ -247,7 +249,7 @@ pub fn paste_ui(ui: &mut egui::Ui, paste: &mut PasteBox) -> Option<(String, Coef
         egui::TextEdit::multiline(&mut paste.text)
             .hint_text("paste an engine's SH text here")
             .desired_rows(3)
-            .desired_width(f32::INFINITY)
+            .desired_width(PASTE_WIDTH)
             .code_editor(),
     );
     match &paste.message {

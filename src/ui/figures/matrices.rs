@@ -59,4 +59,5 @@ pub fn matrices_ui(ui: &mut egui::Ui, model: &Model) {
             ui.ctx().copy_text(crate::export::matrices_json(&m));
         }
     });
+    super::conventions::copy_buttons_ui(ui, model);
 }

@@ -89,10 +89,19 @@ fn probe_ui(ui: &mut egui::Ui, model: &mut Model, prefs: &mut Prefs) {
     });
     #[cfg(not(target_arch = "wasm32"))]
     open_file_ui(ui, model, prefs);
-    #[cfg(target_arch = "wasm32")]
-    let _ = prefs;
     ui.label(egui::RichText::new("or drop a .exr/.hdr/.png/.jpg onto the window").small());
+    paste_coefficients_ui(ui, model, prefs);
     probe_rotation_ui(ui, model);
+}
+
+/// Another engine's SH text, pasted and read back as a coefficient-only
+/// probe (the readers of `shlab sh --from`).
+fn paste_coefficients_ui(ui: &mut egui::Ui, model: &mut Model, prefs: &mut Prefs) {
+    egui::CollapsingHeader::new("paste SH from an engine (three, filament, babylon, unity, physics)").show(ui, |ui| {
+        if let Some((name, radiance)) = crate::ui::figures::conventions::paste_ui(ui, &mut prefs.paste) {
+            model.set_probe(ProbeState::from_coefficients(&name, &radiance));
+        }
+    });
 }
 
 /// "Open probe…" (the desktop's dialog) and a typed path.
