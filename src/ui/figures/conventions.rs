@@ -164,25 +164,13 @@ fn bands_ui(ui: &mut egui::Ui, model: &Model) {
     ui.strong("each band as the probe turns");
     let norm = |c: &[[f64; 3]], l: usize| {
         let start = sh::index(l, -(l as i32));
-        c[start..start + 2 * l + 1].iter().map(|v| mean(v) * mean(v)).sum::<f64>().sqrt()
+        c.get(start..start + 2 * l + 1).map_or(0.0, |band| band.iter().map(|v| mean(v) * mean(v)).sum::<f64>().sqrt())
     };
-    for l in 0..=PLOTTED_BANDS {
-        ui.label(
-            egui::RichText::new(format!(
-                "band {l}: √Σ L² = {:.4} (unturned {:.4})",
-                norm(turned, l),
-                norm(unturned, l)
-            ))
-            .small()
-            .monospace(),
-        );
-    }
     let colours = [egui::Color32::GRAY, ORANGE, BLUE, egui::Color32::from_rgb(120, 200, 90)];
     Plot::new("conventions bands")
-        .width(230.0)
-        .height(ui.available_height().clamp(120.0, 220.0))
+        .width(220.0)
+        .height(110.0)
         .legend(Legend::default())
-        .x_axis_label("k = l(l+1)+m")
         .allow_drag(false)
         .allow_zoom(false)
         .allow_scroll(false)
@@ -191,12 +179,21 @@ fn bands_ui(ui: &mut egui::Ui, model: &Model) {
                 let bars: Vec<Bar> = (-(l as i32)..=l as i32)
                     .map(|m| {
                         let k = sh::index(l, m);
-                        Bar::new(k as f64, mean(&turned[k])).width(0.8)
+                        Bar::new(k as f64, turned.get(k).map_or(0.0, mean)).width(0.8)
                     })
                     .collect();
                 p.bar_chart(BarChart::new(format!("band {l}"), bars).color(*colour));
             }
         });
+    // The band's length: what no turn can change.
+    super::plot::table(ui, "conventions band norms", &["l", "√Σ_m L² now", "unturned"], |ui| {
+        for l in 0..=PLOTTED_BANDS {
+            ui.label(l.to_string());
+            ui.label(egui::RichText::new(format!("{:.4}", norm(turned, l))).monospace());
+            ui.label(egui::RichText::new(format!("{:.4}", norm(unturned, l))).monospace());
+            ui.end_row();
+        }
+    });
 }
 
 /// One copy button per engine format, for the shown (turned) probe at the
