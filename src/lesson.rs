@@ -17,10 +17,30 @@
 //! material = { ka = 0.15, m = 32.0 }    # k_a, k_d, k_s in 0..1, m in 1..10000
 //! controls = ["effects", "material"]    # panels this lesson shows
 //! figure = "sh-gallery"                 # a live figure beside the viewport
-//! try = ["Turn off diffuse and watch …"]
+//!
+//! [[step]]                              # what the student does, in order
+//! say = "Raise the order to 4: the magenta is gone."
+//! set = { order = 4 }                   # the controls it moves (see below)
+//! expect = ["min_irradiance >= 0", "image changes"]
+//!
+//! [[question]]                          # a prediction the app checks
+//! ask = "What nrms do you expect at order 1?"
+//! answer = "nrms"                       # a measurement name
+//! tolerance = 0.05
 //! +++
 //! Markdown text of the panel.
 //! ```
+//!
+//! A step is executable: `set` moves controls through [`Model::apply`], the
+//! same path as the controls panel (`order`, `window`, `mesh`, `effects` (exactly
+//! these), `on`/`off` (checkboxes), `probe`, `rotation` (degrees), `spin`,
+//! `exposure`, `material`, `bump`, `light = { index = 1, kind, on, color,
+//! intensity, attenuation, position }`, `add_light`, `camera`), and every
+//! `expect` is a check on a live measurement ([`crate::model::measurements`]):
+//! `NAME OP NUMBER` with `<`, `<=`, `>`, `>=`, or `~=` with its tolerance
+//! (`nrms ~= 0.02 +- 0.005`), or `NAME changes|unchanged|increases|decreases`
+//! against the step before (the lesson as it opens, for the first step).
+//! `shlab lessons --verify` performs them all ([`verify`]).
 //!
 //! Every field but id, title and slide has a default. Errors name the file,
 //! the line and the field. What is parsed is typed ([`Control`],
@@ -28,7 +48,10 @@
 //! is kept beside a parsed value. Figure ids are checked against the
 //! figures the app has (its registry hands them in as a [`Vocabulary`]).
 
-use crate::scene::{Effects, MAX_ORDER, MeshKind};
+pub mod verify;
+
+use crate::model::{LightChange, Setting, measurements};
+use crate::scene::{Effects, LightKind, MAX_ORDER, MeshKind};
 use crate::sh::WindowKind;
 use serde::Deserialize;
 use std::fmt;
@@ -158,8 +181,185 @@ struct FrontMatter {
     #[serde(default)]
     controls: Vec<String>,
     figure: Option<String>,
-    #[serde(default, rename = "try")]
-    try_this: Vec<String>,
+    #[serde(default)]
+    step: Vec<StepFile>,
+    #[serde(default)]
+    question: Vec<QuestionFile>,
+}
+
+/// `[[step]]` as written.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct StepFile {
+    say: String,
+    #[serde(default)]
+    set: SetFile,
+    #[serde(default)]
+    expect: Vec<String>,
+}
+
+/// A step's `set` table as written.
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SetFile {
+    probe: Option<String>,
+    mesh: Option<String>,
+    effects: Option<Vec<String>>,
+    #[serde(default)]
+    on: Vec<String>,
+    #[serde(default)]
+    off: Vec<String>,
+    order: Option<usize>,
+    window: Option<String>,
+    rotation: Option<f32>,
+    spin: Option<bool>,
+    exposure: Option<f32>,
+    material: Option<LessonMaterial>,
+    bump: Option<f32>,
+    #[serde(default)]
+    add_light: bool,
+    light: Option<LightFile>,
+    camera: Option<[f32; 3]>,
+}
+
+/// `light = { … }` in a step: index counts from 1 as the panel does.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct LightFile {
+    index: usize,
+    kind: Option<String>,
+    on: Option<bool>,
+    color: Option<[f32; 3]>,
+    intensity: Option<f32>,
+    attenuation: Option<[f32; 3]>,
+    position: Option<[f32; 3]>,
+}
+
+/// `[[question]]` as written.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct QuestionFile {
+    ask: String,
+    answer: String,
+    tolerance: f64,
+}
+
+/// How a check compares a measurement with a number.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Op {
+    Less,
+    LessOrEqual,
+    Greater,
+    GreaterOrEqual,
+    /// Within the tolerance given.
+    About(f64),
+}
+
+/// How a check compares a measurement with the step before.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Trend {
+    Changes,
+    Unchanged,
+    Increases,
+    Decreases,
+}
+
+/// What a check asks of its measurement.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Claim {
+    Compare(Op, f64),
+    Relative(Trend),
+}
+
+/// One `expect` entry, parsed: a measurement name and a claim about it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Check {
+    /// As written (for the report).
+    pub text: String,
+    pub name: String,
+    pub claim: Claim,
+}
+
+impl Check {
+    /// Parses `NAME OP NUMBER [+- TOL]` or `NAME changes|unchanged|increases|decreases`.
+    pub fn parse(text: &str) -> Result<Check, String> {
+        let words: Vec<&str> = text.split_whitespace().collect();
+        let name = words.first().copied().unwrap_or_default();
+        let list = measurements::kind(name)
+            .ok_or_else(|| format!("'{text}': unknown measurement '{name}' ({})", measurements::names()))?;
+        let claim = match words.as_slice() {
+            [_, "changes"] => Claim::Relative(Trend::Changes),
+            [_, "unchanged"] => Claim::Relative(Trend::Unchanged),
+            [_, "increases"] => Claim::Relative(Trend::Increases),
+            [_, "decreases"] => Claim::Relative(Trend::Decreases),
+            [_, op, number, rest @ ..] => {
+                let value = parse_number(number).ok_or_else(|| format!("'{text}': '{number}' is not a number"))?;
+                let op = match (*op, rest) {
+                    ("<", []) => Op::Less,
+                    ("<=", []) => Op::LessOrEqual,
+                    (">", []) => Op::Greater,
+                    (">=", []) => Op::GreaterOrEqual,
+                    ("~=", [pm, tol]) if *pm == "+-" || *pm == "±" => {
+                        let tol = parse_number(tol)
+                            .filter(|t| *t >= 0.0)
+                            .ok_or_else(|| format!("'{text}': tolerance '{tol}' is not a number ≥ 0"))?;
+                        Op::About(tol)
+                    }
+                    ("~=", _) => return Err(format!("'{text}': ~= needs a tolerance: '{name} ~= {number} +- TOL'")),
+                    _ => {
+                        return Err(format!(
+                            "'{text}': expected NAME <|<=|>|>= NUMBER, NAME ~= NUMBER +- TOL or NAME changes|unchanged|increases|decreases"
+                        ));
+                    }
+                };
+                Claim::Compare(op, value)
+            }
+            _ => {
+                return Err(format!("'{text}': expected NAME OP NUMBER or NAME changes|unchanged|increases|decreases"));
+            }
+        };
+        let ordered = matches!(claim, Claim::Compare(..) | Claim::Relative(Trend::Increases | Trend::Decreases));
+        if list && ordered {
+            return Err(format!("'{text}': {name} is a list: only 'changes' or 'unchanged' apply to it"));
+        }
+        Ok(Check { text: text.to_string(), name: name.to_string(), claim })
+    }
+}
+
+fn parse_number(s: &str) -> Option<f64> {
+    s.parse::<f64>().ok().filter(|v| !v.is_nan())
+}
+
+/// One thing the student does, and what must then be true.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Step {
+    /// What the panel shows.
+    pub say: String,
+    /// The control moves, in order.
+    pub set: Vec<Setting>,
+    /// The control sections those moves need.
+    pub needs: Vec<Control>,
+    pub expect: Vec<Check>,
+    /// Line of its `[[step]]` in the file.
+    pub line: usize,
+}
+
+/// A prediction the student types in, checked against a live measurement.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Question {
+    pub ask: String,
+    /// A number measurement's name.
+    pub answer: String,
+    /// Largest accepted |typed − measured|.
+    pub tolerance: f64,
+    pub line: usize,
+}
+
+impl Question {
+    /// Whether `typed` answers it, given the measured value.
+    pub fn accepts(&self, typed: f64, measured: f64) -> bool {
+        (typed - measured).abs() <= self.tolerance
+    }
 }
 
 /// One lesson panel, parsed and validated.
@@ -178,7 +378,9 @@ pub struct Lesson {
     pub controls: Vec<Control>,
     /// Drawn below the viewport.
     pub figure: Option<FigureId>,
-    pub try_this: Vec<String>,
+    /// What the student does, in order, each step checked.
+    pub steps: Vec<Step>,
+    pub questions: Vec<Question>,
 }
 
 /// A problem in a lesson file, with where it is.
@@ -209,6 +411,24 @@ fn line_of_key(text: &str, key: &str) -> usize {
         .map_or(1, |i| i + 1)
 }
 
+/// "step N: " or "question N: " when `line` lies in that table, else "".
+fn table_at(text: &str, line: usize) -> String {
+    let mut at = String::new();
+    let (mut steps, mut questions) = (0, 0);
+    for l in text.lines().take(line).map(str::trim) {
+        if l == "[[step]]" {
+            steps += 1;
+            at = format!("step {steps}: ");
+        } else if l == "[[question]]" {
+            questions += 1;
+            at = format!("question {questions}: ");
+        } else if l.starts_with('[') {
+            at.clear();
+        }
+    }
+    at
+}
+
 /// Parses and validates one lesson file against `known` probes and figures.
 pub fn parse(file: &str, text: &str, known: &Vocabulary) -> Result<Lesson, LessonError> {
     let err = |line: usize, message: String| LessonError { file: file.to_string(), line, message };
@@ -221,7 +441,7 @@ pub fn parse(file: &str, text: &str, known: &Vocabulary) -> Result<Lesson, Lesso
     let matter: FrontMatter = toml::from_str(front).map_err(|e| {
         // `front` starts with the rest of the opening +++ line, so its lines are the file's.
         let line = e.span().map_or(1, |s| line_of(front, s.start));
-        err(line, e.message().to_string())
+        err(line, format!("{}{}", table_at(text, line), e.message().trim_end()))
     })?;
     let s = matter.scene;
     let effects = Effects::parse(&s.effects.join(",")).map_err(|m| field("effects", format!("scene.effects: {m}")))?;
@@ -276,6 +496,41 @@ pub fn parse(file: &str, text: &str, known: &Vocabulary) -> Result<Lesson, Lesso
     if matter.id.is_empty() || !matter.id.chars().all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-') {
         return Err(field("id", format!("id: '{}' must be lowercase letters, digits and '-'", matter.id)));
     }
+    let lines_of = |header: &str| -> Vec<usize> {
+        text.lines().enumerate().filter(|(_, l)| l.trim() == header).map(|(i, _)| i + 1).collect()
+    };
+    let step_lines = lines_of("[[step]]");
+    let mut steps = Vec::new();
+    for (i, step) in matter.step.iter().enumerate() {
+        let line = step_lines.get(i).copied().unwrap_or(1);
+        let at = |m: String| err(line, format!("step {}: {m}", i + 1));
+        let (set, needs) = settings(&step.set, known).map_err(at)?;
+        let expect = step.expect.iter().map(|c| Check::parse(c)).collect::<Result<Vec<_>, _>>().map_err(at)?;
+        if step.say.trim().is_empty() {
+            return Err(at("say is empty".into()));
+        }
+        steps.push(Step { say: step.say.clone(), set, needs, expect, line });
+    }
+    let question_lines = lines_of("[[question]]");
+    let mut questions = Vec::new();
+    for (i, q) in matter.question.iter().enumerate() {
+        let line = question_lines.get(i).copied().unwrap_or(1);
+        if measurements::kind(&q.answer) != Some(false) {
+            return Err(err(
+                line,
+                format!(
+                    "question {}: answer '{}' is not a number measurement ({})",
+                    i + 1,
+                    q.answer,
+                    measurements::names()
+                ),
+            ));
+        }
+        if q.tolerance.is_nan() || q.tolerance < 0.0 {
+            return Err(err(line, format!("question {}: tolerance {} must be ≥ 0", i + 1, q.tolerance)));
+        }
+        questions.push(Question { ask: q.ask.clone(), answer: q.answer.clone(), tolerance: q.tolerance, line });
+    }
     if body.trim().is_empty() {
         return Err(err(line_of(text, text.len()), "the lesson has no text below the front matter".into()));
     }
@@ -297,8 +552,111 @@ pub fn parse(file: &str, text: &str, known: &Vocabulary) -> Result<Lesson, Lesso
         },
         controls,
         figure,
-        try_this: matter.try_this,
+        steps,
+        questions,
     })
+}
+
+/// A step's `set` table as control moves (in a fixed order: probe first,
+/// then what it shows), with the control sections they need.
+fn settings(s: &SetFile, known: &Vocabulary) -> Result<(Vec<Setting>, Vec<Control>), String> {
+    let mut set = Vec::new();
+    let mut needs = Vec::new();
+    let need = |c: Control, needs: &mut Vec<Control>| {
+        if !needs.contains(&c) {
+            needs.push(c);
+        }
+    };
+    if let Some(p) = &s.probe {
+        if !known.probes.contains(&p.as_str()) {
+            return Err(format!("set.probe: unknown probe '{p}' ({})", known.probes.join(", ")));
+        }
+        set.push(Setting::Probe(p.clone()));
+        need(Control::Probe, &mut needs);
+    }
+    if let Some(m) = &s.mesh {
+        let mesh =
+            MeshKind::from_name(m).ok_or_else(|| format!("set.mesh: unknown mesh '{m}' ({})", MeshKind::names()))?;
+        set.push(Setting::Mesh(mesh));
+        need(Control::Mesh, &mut needs);
+    }
+    if let Some(e) = &s.effects {
+        set.push(Setting::Effects(Effects::parse(&e.join(",")).map_err(|m| format!("set.effects: {m}"))?));
+        need(Control::Effects, &mut needs);
+    }
+    for (list, on, key) in [(&s.on, true, "on"), (&s.off, false, "off")] {
+        for name in list {
+            let e = Effects::parse(name).map_err(|m| format!("set.{key}: {m}"))?;
+            set.push(Setting::Effect(e, on));
+            need(Control::Effects, &mut needs);
+        }
+    }
+    if let Some(o) = s.order {
+        if o > MAX_ORDER {
+            return Err(format!("set.order: {o} is above {MAX_ORDER}"));
+        }
+        set.push(Setting::Order(o));
+        need(Control::Sh, &mut needs);
+    }
+    if let Some(w) = &s.window {
+        let kind = WindowKind::from_name(w)
+            .ok_or_else(|| format!("set.window: unknown window '{w}' ({})", WindowKind::names()))?;
+        set.push(Setting::Window(kind));
+        need(Control::Sh, &mut needs);
+    }
+    for (value, make) in
+        [(s.rotation, Setting::Rotation as fn(f32) -> Setting), (s.exposure, Setting::Exposure as fn(f32) -> Setting)]
+    {
+        if let Some(v) = value {
+            if !v.is_finite() {
+                return Err(format!("set: {v} is not a finite number"));
+            }
+            set.push(make(v));
+            need(Control::Sh, &mut needs);
+        }
+    }
+    if let Some(on) = s.spin {
+        set.push(Setting::Spin(on));
+        need(Control::Sh, &mut needs);
+    }
+    if let Some(m) = &s.material {
+        set.push(Setting::Material { ka: m.ka, kd: m.kd, ks: m.ks, m: m.m });
+        need(Control::Material, &mut needs);
+    }
+    if let Some(b) = s.bump {
+        set.push(Setting::Bump(b));
+        need(Control::Material, &mut needs);
+    }
+    if s.add_light {
+        set.push(Setting::AddLight);
+        need(Control::Lights, &mut needs);
+    }
+    if let Some(l) = &s.light {
+        if l.index == 0 || l.index > crate::scene::MAX_LIGHTS {
+            return Err(format!("set.light.index: {} is outside 1..{}", l.index, crate::scene::MAX_LIGHTS));
+        }
+        let kind = match l.kind.as_deref() {
+            None => None,
+            Some("point") => Some(LightKind::Point),
+            Some("directional") => Some(LightKind::Directional),
+            Some(k) => return Err(format!("set.light.kind: unknown kind '{k}' (point, directional)")),
+        };
+        set.push(Setting::Light(LightChange {
+            index: l.index - 1,
+            kind,
+            enabled: l.on,
+            color: l.color,
+            intensity: l.intensity,
+            attenuation: l.attenuation,
+            position: l.position,
+        }));
+        need(Control::Lights, &mut needs);
+    }
+    if let Some(c) = s.camera {
+        // Dragging in the viewport: no control section needed.
+        set.push(Setting::Camera(c));
+    }
+    Ok((set, needs))
 }
 
 impl Lesson {

@@ -179,3 +179,36 @@ fn the_lambert_caption_states_the_computed_values() {
         assert!(text.contains(&format!("{written} {value}")), "Â_{l} = {value} is not what the caption says: {text}");
     }
 }
+
+#[test]
+fn steps_and_questions_parse_and_their_errors_name_file_and_step() {
+    let good = "+++\nid = \"x\"\ntitle = \"X\"\nslide = \"S\"\ncontrols = [\"sh\"]\n[scene]\neffects = [\"sh\"]\n\n[[step]]\nsay = \"Look.\"\n\n[[step]]\nsay = \"Raise the order.\"\nset = { order = 4, window = \"auto\" }\nexpect = [\"nrms ~= 0.02 +- 0.005\", \"image changes\", \"order >= 4\"]\n\n[[question]]\nask = \"nrms?\"\nanswer = \"nrms\"\ntolerance = 0.05\n+++\nText.\n";
+    let l = lesson::parse("good.md", good, &vocabulary()).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(l.steps.len(), 2);
+    assert_eq!((l.steps[0].line, l.steps[1].line), (9, 12));
+    assert_eq!(
+        l.steps[1].set,
+        vec![shlab::model::Setting::Order(4), shlab::model::Setting::Window(shlab::sh::WindowKind::Auto)]
+    );
+    assert_eq!(l.steps[1].needs, vec![lesson::Control::Sh]);
+    assert_eq!(l.steps[1].expect[0].claim, lesson::Claim::Compare(lesson::Op::About(0.005), 0.02));
+    assert_eq!(l.steps[1].expect[1].claim, lesson::Claim::Relative(lesson::Trend::Changes));
+    assert_eq!((l.questions[0].answer.as_str(), l.questions[0].line), ("nrms", 17));
+    assert!(l.questions[0].accepts(0.06, 0.02) && !l.questions[0].accepts(0.08, 0.02));
+
+    let cases = [
+        ("order = 4, window", "order = 4, colour = 1, window", "step 2", 14, "colour"),
+        ("\"image changes\"", "\"glow changes\"", "step 2", 12, "unknown measurement 'glow'"),
+        ("\"order >= 4\"", "\"order >= four\"", "step 2", 12, "not a number"),
+        ("\"order >= 4\"", "\"order ~= 4\"", "step 2", 12, "tolerance"),
+        ("\"order >= 4\"", "\"order is 4\"", "step 2", 12, "expected NAME"),
+        ("\"image changes\"", "\"image > 3\"", "step 2", 12, "list"),
+        ("say = \"Look.\"", "say = \"Look.\"\nsoon = 1", "step 1", 11, "soon"),
+        ("answer = \"nrms\"", "answer = \"matrices\"", "question 1", 17, "matrices"),
+    ];
+    for (from, to, at, line, word) in cases {
+        let e = error_of(&good.replace(from, to));
+        assert_eq!(e.file, "broken.md", "{e}");
+        assert!(e.message.contains(at) && e.message.contains(word) && e.line == line, "{from} → {to}: {e}");
+    }
+}

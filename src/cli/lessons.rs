@@ -1,28 +1,94 @@
-//! `shlab lessons`: list the lessons, or validate a folder of lesson files.
+//! `shlab lessons`: list the lessons, validate a folder of lesson files, or
+//! perform and check every step of every lesson (`--verify`).
+
+use shlab::lesson::verify;
+use shlab::model::{Model, ProbeId, ProbeState};
+use shlab::render::{Renderer, upload::Uploaded};
+use shlab::scene::Scene;
+
+/// Side of the square viewport `--verify` renders for `image` checks:
+/// small, so every step of every lesson renders in seconds on lavapipe.
+pub const VERIFY_IMAGE_SIZE: u32 = 48;
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
     /// Validate the lesson files in this folder instead of listing the built-in ones.
     #[arg(long)]
     check: Option<String>,
+    /// Perform every step of every lesson (the built-in ones, or those in
+    /// this folder) headlessly and evaluate its checks: one line per step.
+    #[arg(long, num_args = 0..=1, default_missing_value = "", value_name = "DIR")]
+    verify: Option<String>,
 }
 
 pub fn run(args: Args) -> Result<(), String> {
-    let Args { check } = args;
-    let lessons = match &check {
-        Some(dir) => shlab::lesson::load_dir(std::path::Path::new(dir), &shlab::ui::figures::vocabulary()),
-        None => shlab::lesson::embedded(&shlab::ui::figures::vocabulary()),
+    let Args { check, verify } = args;
+    let known = shlab::ui::figures::vocabulary();
+    let dir = verify.as_deref().filter(|d| !d.is_empty()).or(check.as_deref());
+    let lessons = match dir {
+        Some(dir) => shlab::lesson::load_dir(std::path::Path::new(dir), &known),
+        None => shlab::lesson::embedded(&known),
     };
-    match lessons {
-        Ok(lessons) => {
-            for (i, l) in lessons.iter().enumerate() {
-                println!("{:>2}  {:<24} {}", i + 1, l.id, l.title);
-            }
-            if let Some(dir) = check {
-                eprintln!("{dir}: {} lesson(s), all valid", lessons.len());
-            }
-            Ok(())
+    let lessons = lessons.map_err(|errors| errors.iter().map(|e| e.to_string()).collect::<Vec<_>>().join("\n"))?;
+    if verify.is_some() {
+        return verify_all(&lessons);
+    }
+    for (i, l) in lessons.iter().enumerate() {
+        println!("{:>2}  {:<24} {}", i + 1, l.id, l.title);
+    }
+    if let Some(dir) = check {
+        eprintln!("{dir}: {} lesson(s), all valid", lessons.len());
+    }
+    Ok(())
+}
+
+/// The viewport offscreen: one device for the whole run, each probe uploaded once.
+struct Offscreen {
+    renderer: Option<Renderer>,
+    uploaded: Uploaded,
+}
+
+impl Offscreen {
+    fn pixels(&mut self, scene: &Scene, state: &ProbeState, id: ProbeId) -> Result<Vec<u8>, String> {
+        if self.renderer.is_none() {
+            let (device, queue, _) = shlab::render::headless_device()?;
+            self.renderer = Some(Renderer::new(device, queue));
         }
-        Err(errors) => Err(errors.iter().map(|e| e.to_string()).collect::<Vec<_>>().join("\n")),
+        let renderer = self.renderer.as_mut().ok_or("no renderer")?;
+        self.uploaded.sync(renderer, scene.effects, state, id);
+        renderer.render_to_rgba8(scene, VERIFY_IMAGE_SIZE, VERIFY_IMAGE_SIZE)
+    }
+}
+
+fn verify_all(lessons: &[shlab::lesson::Lesson]) -> Result<(), String> {
+    let start = std::time::Instant::now();
+    let state = ProbeState::new(shlab::assets::default_probe());
+    let waker = std::sync::Arc::new(|| {});
+    let mut model = Model::new(
+        state,
+        Scene::default(),
+        shlab::sh::WindowKind::None,
+        waker,
+        shlab::render::Bindings::exact_effects(),
+    );
+    let mut offscreen = Offscreen { renderer: None, uploaded: Uploaded::default() };
+    let mut pixels = |scene: &Scene, state: &ProbeState, id: ProbeId| offscreen.pixels(scene, state, id);
+    let (mut steps, mut checks, mut failed) = (0, 0, 0);
+    for lesson in lessons {
+        for r in verify::run_lesson(lesson, &mut model, &mut pixels) {
+            println!("{r}");
+            steps += 1;
+            checks += r.checked();
+            failed += usize::from(!r.passed());
+        }
+    }
+    let seconds = start.elapsed().as_secs_f64();
+    let summary =
+        format!("{} lessons, {steps} steps, {checks} checks, {failed} failed ({seconds:.1} s)", lessons.len());
+    if failed > 0 {
+        Err(summary)
+    } else {
+        eprintln!("{summary}");
+        Ok(())
     }
 }

@@ -12,11 +12,15 @@
 pub mod derived;
 pub mod jobs;
 pub mod measure;
+pub mod measurements;
+pub mod settings;
 pub mod state;
 
 pub use derived::{Derived, Memo};
 pub use jobs::{JobKind, JobResult, Jobs, Waker};
 pub use measure::{ResultRow, Timer};
+pub use measurements::{Pixels, Value};
+pub use settings::{LightChange, Setting};
 pub use state::{LoadError, ProbeState, SUN_PROBE_NAME, auto_exposure, sun_probe};
 
 use crate::reference::ErrorMetrics;
@@ -57,7 +61,14 @@ pub struct Model {
     /// The effects that read the brute-force map (the renderer's
     /// `Bindings` decide which): off for a coefficient-only preset.
     exact_effects: Effects,
+    /// Probes opened by name before, with what was computed for them
+    /// (natively, at most [`REMEMBERED_PROBES`]): returning to a lesson's
+    /// probe decodes and projects nothing again.
+    remembered: Vec<ProbeState>,
 }
+
+/// Named probes kept after they are replaced (about 7 MB each).
+pub const REMEMBERED_PROBES: usize = 8;
 
 impl std::fmt::Debug for Model {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -93,6 +104,7 @@ impl Model {
             frame_ms: 0.0,
             render_ms: 0.0,
             exact_effects,
+            remembered: Vec::new(),
         };
         model.refresh();
         model
@@ -117,6 +129,7 @@ impl Model {
         if state.coefficients_only {
             self.scene.effects.set(self.exact_effects, false);
         }
+        self.remember_probe(&state);
         self.state = state;
         self.probe_id += 1;
         self.jobs.stepping = None;
@@ -147,6 +160,8 @@ impl Model {
 
     fn take_exact(&mut self, result: state::ExactResult) {
         self.state.set_exact(result);
+        let state = self.state.clone();
+        self.remember_probe(&state);
         if let Some(row) = ResultRow::of(&self.state) {
             measure::remember(&mut self.results, row);
         }
@@ -228,6 +243,10 @@ impl Model {
         if self.state.probe.name == name || self.jobs.running(&JobKind::Load(name.to_string())) {
             return;
         }
+        if let Some(state) = self.remembered.iter().find(|s| s.probe.name == name) {
+            self.set_probe(state.clone());
+            return;
+        }
         if let Some((n, c)) = crate::assets::PAPER_PRESETS.iter().find(|(n, _)| *n == name) {
             self.set_probe(ProbeState::from_coefficients(n, c));
             return;
@@ -246,6 +265,22 @@ impl Model {
             self.probe_request = Some(name.to_string());
         } else {
             self.messages.push(format!("{name} is not a bundled probe: open the file again"));
+        }
+    }
+
+    /// Keeps a named probe (bundled, preset or generated) for when it is asked for again.
+    fn remember_probe(&mut self, state: &ProbeState) {
+        let name = state.probe.name.as_str();
+        let named = crate::assets::BUNDLED_PROBE_NAMES.contains(&name)
+            || name == SUN_PROBE_NAME
+            || crate::assets::PAPER_PRESETS.iter().any(|(n, _)| *n == name);
+        if cfg!(target_arch = "wasm32") || !named {
+            return;
+        }
+        self.remembered.retain(|s| s.probe.name != name);
+        self.remembered.push(state.clone());
+        if self.remembered.len() > REMEMBERED_PROBES {
+            self.remembered.remove(0);
         }
     }
 

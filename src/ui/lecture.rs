@@ -35,6 +35,15 @@ pub struct Lecture {
     captions: HashMap<&'static str, String>,
     #[cfg(not(target_arch = "wasm32"))]
     watched: Option<Watched>,
+    /// The student's answers to the shown lesson's questions.
+    answers: Vec<Answer>,
+}
+
+/// What was typed for a question and the verdict of its check.
+#[derive(Clone, Debug, Default)]
+pub struct Answer {
+    pub typed: String,
+    pub verdict: Option<String>,
 }
 
 impl std::fmt::Debug for Lecture {
@@ -59,6 +68,7 @@ impl Lecture {
             captions,
             #[cfg(not(target_arch = "wasm32"))]
             watched: None,
+            answers: Vec::new(),
         };
         #[cfg(not(target_arch = "wasm32"))]
         if let Some(dir) = dir {
@@ -115,6 +125,7 @@ impl Lecture {
             self.states.insert(current, (model.scene.clone(), model.window_choice));
         }
         self.current = Some(i);
+        self.answers.clear();
         let lesson = &self.lessons[i];
         if let Some((scene, window)) = self.states.get(&i) {
             model.scene = scene.clone();
@@ -126,6 +137,14 @@ impl Lecture {
         if let Some(probe) = &lesson.scene.probe {
             model.open_named_probe(probe);
         }
+    }
+
+    /// The answer typed for question `i` of the shown lesson.
+    pub fn answer_mut(&mut self, i: usize) -> &mut Answer {
+        if self.answers.len() <= i {
+            self.answers.resize(i + 1, Answer::default());
+        }
+        &mut self.answers[i]
     }
 
     /// Presenter mode: large type, controls hidden.

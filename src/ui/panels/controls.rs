@@ -1,9 +1,13 @@
 //! The controls panel: one function per [`Control`], each drawing its own
 //! section under its own title. A lesson lists the sections it shows;
 //! outside a lesson (or with "show every control") all of them show.
+//!
+//! Every control moves the scene through [`Model::apply`] with a
+//! [`Setting`]: the path a lesson's `[[step]]` takes too, so a checked
+//! step does exactly what the student's click does.
 
 use crate::lesson::Control;
-use crate::model::{Model, ProbeState};
+use crate::model::{LightChange, Model, Setting};
 use crate::render::bindings::Bindings;
 use crate::scene::{Effects, LightKind, MAX_LIGHTS, MAX_ORDER, MAX_SHININESS, MeshKind};
 use crate::sh::{self, WindowKind};
@@ -74,16 +78,16 @@ fn probe_ui(ui: &mut egui::Ui, model: &mut Model, prefs: &mut Prefs) {
     ));
     #[cfg(not(target_arch = "wasm32"))]
     ui.horizontal_wrapped(|ui| {
-        for (name, bytes) in crate::assets::BUNDLED_PROBES {
+        for (name, _) in crate::assets::BUNDLED_PROBES {
             if ui.small_button(name.trim_end_matches(".exr")).clicked() {
-                model.jobs.load(name.to_string(), bytes.to_vec());
+                model.apply(&Setting::Probe(name.to_string()));
             }
         }
     });
     ui.horizontal_wrapped(|ui| {
-        for (name, coefficients) in crate::assets::PAPER_PRESETS {
+        for (name, _) in crate::assets::PAPER_PRESETS {
             if ui.small_button(name).clicked() {
-                model.set_probe(ProbeState::from_coefficients(name, &coefficients));
+                model.apply(&Setting::Probe(name.to_string()));
             }
         }
     });
@@ -128,53 +132,78 @@ fn open_file_ui(ui: &mut egui::Ui, model: &mut Model, prefs: &mut Prefs) {
 }
 
 fn mesh_ui(ui: &mut egui::Ui, model: &mut Model) {
-    egui::ComboBox::from_label("mesh").selected_text(model.scene.mesh.name()).show_ui(ui, |ui| {
+    let mut mesh = model.scene.mesh;
+    egui::ComboBox::from_label("mesh").selected_text(mesh.name()).show_ui(ui, |ui| {
         for m in MeshKind::ALL {
-            ui.selectable_value(&mut model.scene.mesh, m, m.name());
+            ui.selectable_value(&mut mesh, m, m.name());
         }
     });
+    if mesh != model.scene.mesh {
+        model.apply(&Setting::Mesh(mesh));
+    }
 }
 
 fn effects_ui(ui: &mut egui::Ui, model: &mut Model) {
     let coefficients_only = model.probe().coefficients_only;
-    let effects = &mut model.scene.effects;
     for (e, name) in Effects::ALL {
-        let mut on = effects.contains(*e);
+        let mut on = model.scene.effects.contains(*e);
         let enabled = !(coefficients_only && Bindings::of(*e).exact);
         if ui.add_enabled(enabled, egui::Checkbox::new(&mut on, *name)).changed() {
-            effects.set(*e, on);
+            model.apply(&Setting::Effect(*e, on));
         }
     }
 }
 
 fn sh_ui(ui: &mut egui::Ui, model: &mut Model) {
-    let scene = &mut model.scene;
-    ui.add(egui::Slider::new(&mut scene.order, 0..=MAX_ORDER).text("order L"));
-    egui::ComboBox::from_label("window").selected_text(model.window_choice.label()).show_ui(ui, |ui| {
+    let mut order = model.scene.order;
+    if ui.add(egui::Slider::new(&mut order, 0..=MAX_ORDER).text("order L")).changed() {
+        model.apply(&Setting::Order(order));
+    }
+    let mut window = model.window_choice;
+    egui::ComboBox::from_label("window").selected_text(window.label()).show_ui(ui, |ui| {
         for (w, _, label) in WindowKind::ALL {
-            ui.selectable_value(&mut model.window_choice, w, label);
+            ui.selectable_value(&mut window, w, label);
         }
     });
-    ui.add(egui::Slider::new(&mut scene.exposure, 0.001..=100.0).logarithmic(true).text("exposure"));
-    let pi = std::f32::consts::PI;
-    ui.add(egui::Slider::new(&mut scene.environment_rotation, -pi..=pi).text("probe rotation"));
-    ui.checkbox(&mut model.spin, "turn the probe");
+    if window != model.window_choice {
+        model.apply(&Setting::Window(window));
+    }
+    let mut exposure = model.scene.exposure;
+    if ui.add(egui::Slider::new(&mut exposure, 0.001..=100.0).logarithmic(true).text("exposure")).changed() {
+        model.apply(&Setting::Exposure(exposure));
+    }
+    let mut degrees = model.scene.environment_rotation.to_degrees();
+    if ui.add(egui::Slider::new(&mut degrees, -180.0..=180.0).text("probe rotation °")).changed() {
+        model.apply(&Setting::Rotation(degrees));
+    }
+    let mut spin = model.spin;
+    if ui.checkbox(&mut spin, "turn the probe").changed() {
+        model.apply(&Setting::Spin(spin));
+    }
+    let scene = &mut model.scene;
     ui.add(egui::Slider::new(&mut scene.error_range, 0.01..=2.0).logarithmic(true).text("error scale top"));
 }
 
 fn material_ui(ui: &mut egui::Ui, model: &mut Model) {
-    let m = &mut model.scene.material;
-    ui.add(egui::Slider::new(&mut m.ka, 0.0..=1.0).text("k_a"));
-    ui.add(egui::Slider::new(&mut m.kd, 0.0..=1.0).text("k_d"));
-    ui.add(egui::Slider::new(&mut m.ks, 0.0..=1.0).text("k_s"));
-    ui.add(egui::Slider::new(&mut m.shininess, 1.0..=MAX_SHININESS).logarithmic(true).text("m"));
-    ui.add(egui::Slider::new(&mut model.scene.bump_strength, 0.0..=2.0).text("bump strength"));
+    let mut m = model.scene.material;
+    let mut moved = ui.add(egui::Slider::new(&mut m.ka, 0.0..=1.0).text("k_a")).changed();
+    moved |= ui.add(egui::Slider::new(&mut m.kd, 0.0..=1.0).text("k_d")).changed();
+    moved |= ui.add(egui::Slider::new(&mut m.ks, 0.0..=1.0).text("k_s")).changed();
+    moved |= ui.add(egui::Slider::new(&mut m.shininess, 1.0..=MAX_SHININESS).logarithmic(true).text("m")).changed();
+    if moved {
+        model.apply(&Setting::Material { ka: Some(m.ka), kd: Some(m.kd), ks: Some(m.ks), m: Some(m.shininess) });
+    }
+    let mut bump = model.scene.bump_strength;
+    if ui.add(egui::Slider::new(&mut bump, 0.0..=2.0).text("bump strength")).changed() {
+        model.apply(&Setting::Bump(bump));
+    }
 }
 
 fn lights_ui(ui: &mut egui::Ui, model: &mut Model) {
-    let lights = &mut model.scene.lights;
     let mut remove = None;
-    for (i, light) in lights.iter_mut().enumerate() {
+    let mut changes = Vec::new();
+    for (i, old) in model.scene.lights.iter().enumerate() {
+        let mut light = *old;
         ui.push_id(i, |ui| {
             ui.horizontal(|ui| {
                 ui.checkbox(&mut light.enabled, format!("light {}", i + 1));
@@ -203,12 +232,26 @@ fn lights_ui(ui: &mut egui::Ui, model: &mut Model) {
                 });
             }
         });
+        if light != *old {
+            changes.push(LightChange {
+                index: i,
+                kind: Some(light.kind),
+                enabled: Some(light.enabled),
+                color: Some(light.color),
+                intensity: Some(light.intensity),
+                attenuation: Some(light.attenuation),
+                position: Some(light.position),
+            });
+        }
+    }
+    for change in changes {
+        model.apply(&Setting::Light(change));
     }
     if let Some(i) = remove {
-        lights.remove(i);
+        model.scene.lights.remove(i);
     }
-    if lights.len() < MAX_LIGHTS && ui.button("add light").clicked() {
-        lights.push(crate::scene::Light::point([-2.0, 1.0, 2.0], 0.8));
+    if model.scene.lights.len() < MAX_LIGHTS && ui.button("add light").clicked() {
+        model.apply(&Setting::AddLight);
     }
 }
 

@@ -37,21 +37,64 @@ pub fn panel_ui(ui: &mut egui::Ui, lecture: &mut Lecture, model: &mut Model) {
         lecture.go_to(i, model);
     }
     ui.separator();
-    let (lesson, markdown) = lecture.current_with_markdown();
-    let Some(lesson) = lesson else {
+    let Some(lesson) = lecture.current().cloned() else {
         ui.label("Step through the lecture with the Left and Right arrow keys (or PgUp/PgDn); F for presenter mode.");
         return;
     };
     ui.heading(&lesson.title);
     ui.label(egui::RichText::new(format!("slide: {}", lesson.slide)).italics().small());
+    let (steps, questions) = (&lesson.steps, &lesson.questions);
     egui::ScrollArea::vertical().show(ui, |ui| {
+        let (_, markdown) = lecture.current_with_markdown();
         egui_commonmark::CommonMarkViewer::new().show(ui, markdown, &lesson.text);
-        if !lesson.try_this.is_empty() {
+        if !steps.is_empty() {
             ui.add_space(8.0);
             ui.strong("Try this");
-            for t in &lesson.try_this {
-                ui.label(format!("• {t}"));
+            for (i, step) in steps.iter().enumerate() {
+                ui.horizontal_wrapped(|ui| {
+                    // A step that moves nothing is something to look at.
+                    if !step.set.is_empty() && ui.small_button(format!("{}", i + 1)).on_hover_text("do it").clicked() {
+                        for setting in &step.set {
+                            model.apply(setting);
+                        }
+                    } else if step.set.is_empty() {
+                        ui.label(format!("{}.", i + 1));
+                    }
+                    ui.label(&step.say);
+                });
             }
         }
+        for (i, q) in questions.iter().enumerate() {
+            ui.add_space(8.0);
+            ui.strong("Predict, then look");
+            ui.label(&q.ask);
+            question_ui(ui, lecture, model, i, q);
+        }
     });
+}
+
+/// A number field and a check against the live measurement.
+fn question_ui(ui: &mut egui::Ui, lecture: &mut Lecture, model: &mut Model, i: usize, q: &crate::lesson::Question) {
+    let answer = lecture.answer_mut(i);
+    ui.horizontal(|ui| {
+        ui.add(egui::TextEdit::singleline(&mut answer.typed).desired_width(80.0).hint_text("your answer"));
+        if ui.button("check").clicked() {
+            let typed = answer.typed.trim().trim_end_matches('%').parse::<f64>();
+            let percent = answer.typed.trim().ends_with('%');
+            answer.verdict =
+                Some(match (typed, model.measure(&q.answer, &mut |_, _, _| Err("no pixels here".into()))) {
+                    (Err(_), _) => "type a number".to_string(),
+                    (_, Err(e)) => e,
+                    (Ok(t), Ok(crate::model::Value::Number(v))) => {
+                        let t = if percent { t / 100.0 } else { t };
+                        let verdict = if q.accepts(t, v) { "right" } else { "not quite" };
+                        format!("{verdict}: {} is {v:.4} (you said {t:.4}, within ±{} counts)", q.answer, q.tolerance)
+                    }
+                    (_, Ok(_)) => format!("{} is not a number", q.answer),
+                });
+        }
+    });
+    if let Some(v) = &answer.verdict {
+        ui.label(v);
+    }
 }

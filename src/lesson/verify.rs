@@ -1,0 +1,262 @@
+//! `shlab lessons --verify`: performs every step of every lesson in order,
+//! as a student would, and evaluates its checks on the live measurements.
+//! A sentence a lesson states and the app does not bear out fails here,
+//! and so in CI.
+//!
+//! Each lesson opens as the app opens it for a first visit (a fresh scene,
+//! then the lesson's own `[scene]`); each step moves its controls through
+//! [`Model::apply`] and then measures. `changes` and its kin compare with
+//! the state before the step. A step that moves a control its lesson hides
+//! fails: the student could not do it.
+
+use super::{Claim, Control, Lesson, Op, Trend};
+use crate::model::{Model, Pixels, Value};
+use std::collections::HashMap;
+use std::fmt;
+
+/// A pixel channel (0..255) that moved by more than this many levels makes
+/// the image count as changed: lavapipe renders one scene bit-identically,
+/// and a highlight a few pixels wide in the small verify image must count.
+pub const IMAGE_LEVELS: f64 = 2.0;
+/// Relative difference above which a number or a list of numbers counts
+/// as changed (rounding in f64 stays orders of magnitude below it).
+pub const NUMBER_CHANGE: f64 = 1e-9;
+
+/// One check of one step, evaluated.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CheckResult {
+    /// The check as written.
+    pub check: String,
+    /// What was measured (or why nothing could be).
+    pub measured: String,
+    pub pass: bool,
+}
+
+/// One step (or question) of one lesson, performed and checked.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StepResult {
+    pub lesson: String,
+    pub file: String,
+    /// 1-based; questions are numbered after the steps as "question N".
+    pub label: String,
+    pub line: usize,
+    pub checks: Vec<CheckResult>,
+    /// Controls the step moves that its lesson hides.
+    pub hidden: Vec<Control>,
+    /// Why the step could not be performed (a probe that did not load).
+    pub error: Option<String>,
+}
+
+impl StepResult {
+    pub fn passed(&self) -> bool {
+        self.hidden.is_empty() && self.error.is_none() && self.checks.iter().all(|c| c.pass)
+    }
+
+    /// How many checks it evaluated.
+    pub fn checked(&self) -> usize {
+        self.checks.len()
+    }
+}
+
+impl fmt::Display for StepResult {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let verdict = if self.passed() { "PASS" } else { "FAIL" };
+        write!(f, "{verdict} {} {} ({}:{})", self.lesson, self.label, self.file, self.line)?;
+        for c in &self.checks {
+            write!(f, " | {} [{}] {}", c.check, c.measured, if c.pass { "ok" } else { "FAIL" })?;
+        }
+        if !self.hidden.is_empty() {
+            let names: Vec<&str> = self.hidden.iter().map(|c| c.name()).collect();
+            write!(f, " | needs the hidden control(s) {}", names.join(", "))?;
+        }
+        if let Some(e) = &self.error {
+            write!(f, " | {e}")?;
+        }
+        if self.checks.is_empty() && self.hidden.is_empty() && self.error.is_none() {
+            write!(f, " | (no checks)")?;
+        }
+        Ok(())
+    }
+}
+
+fn show(value: &Value) -> String {
+    match value {
+        Value::Number(v) => format!("{v:.6}"),
+        Value::List(v) => format!("{} values", v.len()),
+    }
+}
+
+/// How much `after` differs from `before`, and whether that counts as a change.
+fn difference(name: &str, before: &Value, after: &Value) -> (f64, bool) {
+    match (before, after) {
+        (Value::Number(a), Value::Number(b)) => {
+            let d = b - a;
+            let scale = a.abs().max(b.abs()).max(1.0);
+            (d, d.is_nan() || d.abs() > NUMBER_CHANGE * scale)
+        }
+        (Value::List(a), Value::List(b)) if a.len() == b.len() => {
+            if name == "image" {
+                let moved = a.iter().zip(b).filter(|(x, y)| (*x - *y).abs() > IMAGE_LEVELS).count();
+                (moved as f64, moved > 0)
+            } else {
+                let max = a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+                let scale = a.iter().chain(b).map(|x| x.abs()).fold(1.0, f64::max);
+                (max, max > NUMBER_CHANGE * scale)
+            }
+        }
+        _ => (f64::INFINITY, true),
+    }
+}
+
+/// Waits for the model's loads (natively: a probe is decoded on a worker).
+fn settle(model: &mut Model) {
+    model.poll_jobs();
+    #[cfg(not(target_arch = "wasm32"))]
+    while model.busy() {
+        std::thread::sleep(std::time::Duration::from_millis(5));
+        model.poll_jobs();
+    }
+    model.refresh();
+}
+
+/// Opens `lesson` as a first visit does: a fresh scene, the lesson's own
+/// set-up, its probe loaded, an exposure that suits the probe.
+pub fn open(lesson: &Lesson, model: &mut Model) -> Result<(), String> {
+    let seen = model.messages.len();
+    model.scene = crate::scene::Scene {
+        material: crate::scene::Material { ka: 0.0, ..Default::default() },
+        ..Default::default()
+    };
+    model.window_choice = lesson.apply(&mut model.scene);
+    model.spin = lesson.scene.spin;
+    model.scene.exposure = crate::model::auto_exposure(&model.probe().radiance);
+    if let Some(probe) = &lesson.scene.probe {
+        model.open_named_probe(probe);
+        settle(model);
+        if model.probe().probe.name != *probe {
+            let why = model.messages.get(seen..).map(|m| m.join("; ")).unwrap_or_default();
+            return Err(format!("probe '{probe}' did not load: {why}"));
+        }
+    }
+    model.refresh();
+    Ok(())
+}
+
+/// Performs every step of `lesson` from its opening state, then measures
+/// each question's answer.
+pub fn run_lesson(lesson: &Lesson, model: &mut Model, pixels: &mut Pixels<'_>) -> Vec<StepResult> {
+    let result = |label: String, line: usize| StepResult {
+        lesson: lesson.id.clone(),
+        file: lesson.file.clone(),
+        label,
+        line,
+        checks: Vec::new(),
+        hidden: Vec::new(),
+        error: None,
+    };
+    if let Err(e) = open(lesson, model) {
+        let mut r = result("opening".into(), 1);
+        r.error = Some(e);
+        return vec![r];
+    }
+    let mut results = Vec::new();
+    // Values measured in the state as it is now (cleared when a step acts).
+    let mut now: HashMap<String, Value> = HashMap::new();
+    for (i, step) in lesson.steps.iter().enumerate() {
+        let mut r = result(format!("step {}", i + 1), step.line);
+        r.hidden = step.needs.iter().copied().filter(|c| !lesson.shows(*c)).collect();
+        let mut before = HashMap::new();
+        for check in step.expect.iter().filter(|c| matches!(c.claim, Claim::Relative(_))) {
+            if before.contains_key(&check.name) {
+                continue;
+            }
+            let value = match now.get(&check.name) {
+                Some(v) => Ok(v.clone()),
+                None => model.measure(&check.name, pixels),
+            };
+            before.insert(check.name.clone(), value);
+        }
+        let seen = model.messages.len();
+        for setting in &step.set {
+            model.apply(setting);
+            settle(model);
+            if let crate::model::Setting::Probe(name) = setting
+                && model.probe().probe.name != *name
+            {
+                let why = model.messages.get(seen..).map(|m| m.join("; ")).unwrap_or_default();
+                r.error = Some(format!("probe '{name}' did not load: {why}"));
+            }
+        }
+        now.clear();
+        for check in &step.expect {
+            let after = match now.get(&check.name) {
+                Some(v) => Ok(v.clone()),
+                None => model.measure(&check.name, pixels),
+            };
+            if let Ok(v) = &after {
+                now.insert(check.name.clone(), v.clone());
+            }
+            r.checks.push(evaluate(check, before.get(&check.name), after));
+        }
+        results.push(r);
+    }
+    for (i, q) in lesson.questions.iter().enumerate() {
+        let mut r = result(format!("question {}", i + 1), q.line);
+        let (measured, pass) = match model.measure(&q.answer, pixels) {
+            Ok(Value::Number(v)) if v.is_finite() => (format!("{v:.6}, accepted ±{}", q.tolerance), true),
+            Ok(v) => (format!("{} is not a finite number", show(&v)), false),
+            Err(e) => (e, false),
+        };
+        r.checks.push(CheckResult { check: format!("{} is measurable", q.answer), measured, pass });
+        results.push(r);
+    }
+    results
+}
+
+/// Evaluates one check on what was measured before and after its step.
+fn evaluate(check: &super::Check, before: Option<&Result<Value, String>>, after: Result<Value, String>) -> CheckResult {
+    let fail = |measured: String| CheckResult { check: check.text.clone(), measured, pass: false };
+    let after = match after {
+        Ok(v) => v,
+        Err(e) => return fail(e),
+    };
+    let (measured, pass) = match check.claim {
+        Claim::Compare(op, target) => {
+            let Value::Number(v) = after else { return fail("a list, not a number".into()) };
+            let pass = match op {
+                Op::Less => v < target,
+                Op::LessOrEqual => v <= target,
+                Op::Greater => v > target,
+                Op::GreaterOrEqual => v >= target,
+                Op::About(tol) => (v - target).abs() <= tol,
+            };
+            (format!("{v:.6}"), pass)
+        }
+        Claim::Relative(trend) => {
+            let before = match before {
+                Some(Ok(b)) => b,
+                Some(Err(e)) => return fail(format!("before the step: {e}")),
+                None => return fail("nothing measured before the step".into()),
+            };
+            let (d, changed) = difference(&check.name, before, &after);
+            let pass = match trend {
+                Trend::Changes => changed,
+                Trend::Unchanged => !changed,
+                Trend::Increases => changed && d > 0.0,
+                Trend::Decreases => changed && d < 0.0,
+            };
+            let shown = match (&before, &after) {
+                (Value::Number(a), Value::Number(b)) => format!("{a:.6} → {b:.6}"),
+                _ if check.name == "image" => format!("{d} channel values moved > {IMAGE_LEVELS} levels"),
+                _ => format!("max |Δ| {d:.3e}"),
+            };
+            (shown, pass)
+        }
+    };
+    CheckResult { check: check.text.clone(), measured, pass }
+}
+
+/// Every step of every lesson, in order.
+pub fn run(lessons: &[Lesson], model: &mut Model, pixels: &mut Pixels<'_>) -> Vec<StepResult> {
+    lessons.iter().flat_map(|l| run_lesson(l, model, pixels)).collect()
+}
