@@ -69,7 +69,17 @@ impl Job {
 
 /// Decodes bytes into a probe and projects it: the loading job's work.
 pub fn load(name: &str, bytes: &[u8], progress: Progress) -> Result<ProbeState, LoadError> {
-    let probe = super::state::decode(name, bytes)?;
+    load_as(name, bytes, crate::probe::LayoutChoice::Auto, progress)
+}
+
+/// [`load`] read as the layout chosen.
+pub fn load_as(
+    name: &str,
+    bytes: &[u8],
+    choice: crate::probe::LayoutChoice,
+    progress: Progress,
+) -> Result<ProbeState, LoadError> {
+    let probe = super::state::decode_as(name, bytes, choice)?;
     progress(0.5);
     Ok(ProbeState::new(probe))
 }
@@ -120,6 +130,8 @@ pub struct Jobs {
     waker: Waker,
     /// The browser's brute force, a few rows per frame.
     pub stepping: Option<SteppedExact>,
+    /// The layout probe files are read as (the probe panel's menu).
+    pub layout: crate::probe::LayoutChoice,
 }
 
 impl std::fmt::Debug for Jobs {
@@ -130,7 +142,7 @@ impl std::fmt::Debug for Jobs {
 
 impl Jobs {
     pub fn new(waker: Waker) -> Jobs {
-        Jobs { running: Vec::new(), waker, stepping: None }
+        Jobs { running: Vec::new(), waker, stepping: None, layout: crate::probe::LayoutChoice::Auto }
     }
 
     /// The UI's repaint request, for measurements that run on their own.
@@ -159,7 +171,10 @@ impl Jobs {
 
     /// Loads a probe from file bytes in the background.
     pub fn load(&mut self, name: String, bytes: Vec<u8>) {
-        self.spawn(JobKind::Load(name.clone()), move |progress| JobResult::Probe(load(&name, &bytes, progress)));
+        let choice = self.layout;
+        self.spawn(JobKind::Load(name.clone()), move |progress| {
+            JobResult::Probe(load_as(&name, &bytes, choice, progress))
+        });
     }
 
     /// The results of the jobs that finished since the last call.

@@ -19,6 +19,9 @@ pub enum Value {
 /// Renders the scene as the viewport shows it and returns RGBA8 pixels.
 pub type Pixels<'a> = dyn FnMut(&Scene, &ProbeState, ProbeId) -> Result<Vec<u8>, String> + 'a;
 
+/// Texels of the copy the projection figure sums row by row (128×64).
+pub const COPY_TEXELS: usize = 128 * 64;
+
 /// Grid of normals on which max E and the brightest direction are sampled.
 pub const SAMPLE_GRID: (usize, usize) = (64, 32);
 
@@ -40,6 +43,11 @@ pub const MEASUREMENTS: &[(&str, bool, &str)] = &[
     ("lights", false, "number of lights switched on"),
     ("probe_texels", false, "texels of the loaded probe"),
     ("coefficients_only", false, "1 for a coefficient-only preset (no image, no exact view), else 0"),
+    (
+        "copy_projection_gap",
+        false,
+        "largest |L_lm| difference (l ≤ 2) between the projection of the 128×64 copy the projection figure sums and the full probe, over |L_00|",
+    ),
     ("image_mean", false, "mean of the viewport's RGB pixels, 0..1"),
     ("image", true, "the viewport's pixels"),
     ("matrices", true, "the three 4×4 irradiance matrices M (E = nᵀMn) at the window as used"),
@@ -197,6 +205,14 @@ impl Model {
                 let single: Vec<[f64; 3]> = basis.eval_vec(s).into_iter().map(|y| [y; 3]).collect();
                 let e = sh::irradiance_coefficients(&single, order, &window);
                 Number(sh::evaluate(&e, [0.0, 0.0, -1.0])[0])
+            }
+            "copy_projection_gap" => {
+                let copy = self.state.small.downsampled_to(COPY_TEXELS);
+                let from_copy = crate::project::project(&copy, 2);
+                let mean = |c: &[f64; 3]| channel_mean(*c);
+                let l00 = mean(&radiance[0]).abs().max(1e-300);
+                let gap = from_copy.iter().zip(&radiance).map(|(a, b)| (mean(a) - mean(b)).abs()).fold(0.0, f64::max);
+                Number(gap / l00)
             }
             "rotation" => Number(f64::from(self.scene.environment_rotation).to_degrees()),
             "lights" => Number(self.scene.lights.iter().filter(|l| l.enabled).count() as f64),

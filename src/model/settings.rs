@@ -54,9 +54,34 @@ pub enum Setting {
     AddLight,
     /// Orbit and zoom in the viewport: yaw°, pitch°, distance.
     Camera([f32; 3]),
+    /// The probe's layout menu: the shown probe file is read again as this
+    /// layout (natively), and so is every probe opened after.
+    Layout(crate::probe::LayoutChoice),
 }
 
 impl Model {
+    /// Reads the shown probe file again with the chosen layout (a bundled
+    /// probe or a file path; nothing to read for presets, the generated sun
+    /// or, in the browser, a dropped file).
+    fn reread_probe(&mut self) {
+        let state = &self.state;
+        if state.coefficients_only || state.probe.name == super::SUN_PROBE_NAME {
+            return;
+        }
+        let name = state.probe.name.clone();
+        self.remembered.retain(|s| s.probe.name != name);
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            let bytes = crate::assets::bundled_probe(&name).map(<[u8]>::to_vec).or_else(|| std::fs::read(&name).ok());
+            match bytes {
+                Some(bytes) => self.jobs.load(name, bytes),
+                None => self.messages.push(format!("{name}: cannot read it again: open it with the layout chosen")),
+            }
+        }
+        #[cfg(target_arch = "wasm32")]
+        self.messages.push(format!("{name}: open the probe again to read it with the layout chosen"));
+    }
+
     /// Performs one control move: the one path the panel and lesson steps share.
     pub fn apply(&mut self, setting: &Setting) {
         let scene = &mut self.scene;
@@ -107,6 +132,10 @@ impl Model {
                     scene.lights.push(crate::scene::Light::point([-2.0, 1.0, 2.0], 0.8));
                 }
             }
+            Setting::Layout(choice) => {
+                self.jobs.layout = *choice;
+                self.reread_probe();
+            }
             Setting::Camera([yaw, pitch, distance]) => {
                 let mut camera = crate::scene::Camera { yaw: yaw.to_radians(), ..Default::default() };
                 camera.orbit(0.0, pitch.to_radians());
@@ -115,5 +144,92 @@ impl Model {
             }
         }
         self.refresh();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::ProbeState;
+    use crate::probe::{Layout, LayoutChoice};
+
+    fn model() -> Model {
+        let state = ProbeState::from_coefficients("Grace Cathedral (paper)", &crate::assets::PAPER_PRESETS[0].1);
+        let scene = crate::scene::Scene::default();
+        Model::new(state, scene, WindowKind::None, std::sync::Arc::new(|| {}), Effects::EXACT_IRRADIANCE)
+    }
+
+    #[test]
+    fn each_setting_moves_what_its_control_moves() {
+        let mut m = model();
+        m.apply(&Setting::Order(40));
+        assert_eq!(m.scene.order, MAX_ORDER, "the slider's range");
+        m.apply(&Setting::Window(WindowKind::Hann));
+        assert_eq!(m.window(), crate::sh::Window::Hann((MAX_ORDER + 1) as f64), "resolved at once");
+        m.apply(&Setting::Effects(Effects::SH_IRRADIANCE | Effects::EXACT_IRRADIANCE));
+        assert_eq!(m.scene.effects, Effects::SH_IRRADIANCE, "a coefficient table has no exact view");
+        m.apply(&Setting::Effect(Effects::BACKGROUND, true));
+        assert!(m.scene.effects.contains(Effects::BACKGROUND));
+        m.apply(&Setting::Rotation(270.0));
+        assert!((m.scene.environment_rotation.to_degrees() + 90.0).abs() < 1e-3, "wrapped into −180..180");
+        m.apply(&Setting::Material { ka: Some(2.0), kd: None, ks: None, m: Some(0.0) });
+        assert_eq!((m.scene.material.ka, m.scene.material.shininess), (1.0, 1.0), "clamped to the sliders");
+        m.apply(&Setting::AddLight);
+        let change = LightChange { index: 1, kind: Some(LightKind::Directional), ..Default::default() };
+        m.apply(&Setting::Light(change));
+        assert_eq!((m.scene.lights.len(), m.scene.lights[1].kind), (2, LightKind::Directional));
+        m.apply(&Setting::Layout(LayoutChoice::Forced(Layout::MirrorBall)));
+        assert_eq!(m.jobs.layout, LayoutChoice::Forced(Layout::MirrorBall));
+    }
+
+    #[test]
+    fn a_square_image_is_a_mirror_ball_only_when_chosen() {
+        let mut png = Vec::new();
+        let img = image::RgbImage::from_pixel(16, 16, image::Rgb([200, 100, 50]));
+        img.write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png).expect("encode a PNG");
+        let auto = crate::model::state::decode("ball.png", &png).expect("decodes");
+        let chosen = crate::model::state::decode_as("ball.png", &png, LayoutChoice::Forced(Layout::MirrorBall))
+            .expect("decodes");
+        assert_eq!((auto.layout(), chosen.layout()), (Layout::Angular, Layout::MirrorBall));
+    }
+
+    /// The controls panel moves the scene only through [`Model::apply`]:
+    /// no slider or checkbox writes the fields a [`Setting`] owns.
+    #[test]
+    fn the_controls_panel_moves_the_scene_through_apply() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src/ui/panels/controls.rs");
+        let text = std::fs::read_to_string(&path).expect("controls.rs");
+        for direct in [
+            "&mut scene.order",
+            "&mut model.scene.order",
+            "&mut model.window_choice",
+            "&mut model.scene.mesh",
+            "effects.set(",
+            "&mut scene.environment_rotation",
+            "&mut model.spin",
+            "&mut model.scene.material",
+            "&mut model.scene.bump_strength",
+            "lights.push(",
+            "set_probe(",
+        ] {
+            assert!(!text.contains(direct), "controls.rs writes `{direct}` itself instead of calling Model::apply");
+        }
+        for used in [
+            "Setting::Order",
+            "Setting::Window",
+            "Setting::Mesh",
+            "Setting::Effect(",
+            "Setting::Probe",
+            "Setting::Rotation",
+            "Setting::Spin",
+            "Setting::Exposure",
+            "Setting::Material",
+            "Setting::Bump",
+            "Setting::Light(",
+            "Setting::AddLight",
+            "Setting::Layout",
+        ] {
+            assert!(text.contains(used), "controls.rs never applies {used}");
+        }
     }
 }

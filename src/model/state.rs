@@ -24,7 +24,12 @@ pub const SUN_PROBE_NAME: &str = "generated-sun";
 /// Decodes file bytes as the app loads a probe: any layout, area-averaged
 /// to [`MAX_PROBE_TEXELS`] (the report says so). The error names the file.
 pub fn decode(name: &str, bytes: &[u8]) -> Result<Probe, crate::probe::ProbeError> {
-    let probe = Probe::decode(name, bytes, LayoutChoice::Auto)?;
+    decode_as(name, bytes, LayoutChoice::Auto)
+}
+
+/// [`decode`] read as `choice` (a square mirror-ball photo is never auto-detected).
+pub fn decode_as(name: &str, bytes: &[u8], choice: LayoutChoice) -> Result<Probe, crate::probe::ProbeError> {
+    let probe = Probe::decode(name, bytes, choice)?;
     Ok(probe.downsampled_to(MAX_PROBE_TEXELS))
 }
 

@@ -366,7 +366,8 @@ pub fn band_energies(coefficients: &[[f64; 3]]) -> Vec<[f64; 3]> {
 /// and the basis normalisation (not typed in):
 /// c1 = Â_2 · sqrt(15/16π), c2 = Â_1 · sqrt(3/4π) / 2, c3 = 3 Â_2 · sqrt(5/16π),
 /// c4 = Â_0 · sqrt(1/4π), c5 = Â_2 · sqrt(5/16π).
-/// They evaluate to the paper's 0.429043, 0.511664, 0.743125, 0.886227, 0.247708.
+/// They evaluate to 0.429043, 0.5116634, 0.7431239, 0.886227, 0.247708: the
+/// paper prints c2 = 0.511664 and c3 = 0.743125, one unit high in the sixth decimal.
 pub fn polynomial_constants() -> [f64; 5] {
     let y22 = (15.0 / (16.0 * PI)).sqrt();
     let y1 = (3.0 / (4.0 * PI)).sqrt();

@@ -1,7 +1,7 @@
 //! Two figures of irradiance maps, indexed by the surface normal (equirect,
 //! up at the top, shown as E/π):
 //! - `irradiance-maps`: a directional source and its max(0, n·s) beside the
-//!   probe and its irradiance;
+//!   probe and its irradiance by brute force;
 //! - `precomputed-map`: the probe, the exact irradiance map (brute force)
 //!   and the SH map at the current order.
 
@@ -41,7 +41,9 @@ impl Figure for Maps {
     }
 
     fn needs(&self) -> Needs {
-        Needs { exact: !self.directional }
+        // Both show the brute force: "irradiance has almost no detail" must
+        // not be shown with an SH map, which has none by construction.
+        Needs { exact: true }
     }
 
     fn caption(&self) -> &'static str {
@@ -109,7 +111,13 @@ fn images(ctx: &egui::Context, model: &Model, directional: bool) -> Vec<(String,
         let label = "irradiance E (brute force)";
         images.push((label.to_string(), irradiance_texture(ctx, label, exact, exposure)));
     }
-    if !directional || state.exact.is_none() {
+    if directional && state.exact.is_none() {
+        images.push((
+            "irradiance E (brute force): computing…".to_string(),
+            probe_texture(ctx, "nat-wait", &radiance, 0.0),
+        ));
+    }
+    if !directional {
         let order = model.scene.order;
         let e = sh::irradiance_coefficients(&state.radiance, order, &model.window());
         let map = crate::reference::sh_irradiance(&e, w, h);

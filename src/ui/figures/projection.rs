@@ -11,7 +11,7 @@ use egui_plot::{HLine, Legend, Line, Plot, PlotPoints};
 
 /// The figure works on the probe area-downsampled to this many texels:
 /// enough to see the weights, quick to redo when l or m changes.
-const TEXELS: usize = 128 * 64;
+const TEXELS: usize = crate::model::measurements::COPY_TEXELS;
 /// Highest band the sliders reach.
 const MAX_BAND: usize = 4;
 /// Seconds the row-by-row sum takes to play.

@@ -91,6 +91,7 @@ fn probe_ui(ui: &mut egui::Ui, model: &mut Model, prefs: &mut Prefs) {
             }
         }
     });
+    layout_ui(ui, model);
     #[cfg(not(target_arch = "wasm32"))]
     open_file_ui(ui, model, prefs);
     #[cfg(target_arch = "wasm32")]
@@ -98,13 +99,38 @@ fn probe_ui(ui: &mut egui::Ui, model: &mut Model, prefs: &mut Prefs) {
     ui.label(egui::RichText::new("or drop a .exr/.hdr/.png/.jpg onto the window").small());
 }
 
+/// The layout probe files are read as: auto guesses from the aspect ratio,
+/// and a square is an angular map unless "mirror ball" is chosen.
+fn layout_ui(ui: &mut egui::Ui, model: &mut Model) {
+    use crate::probe::{Layout, LayoutChoice};
+    let label = |c: LayoutChoice| match c {
+        LayoutChoice::Auto => "auto (from the aspect ratio)",
+        LayoutChoice::Forced(Layout::Equirect) => "equirect (2:1)",
+        LayoutChoice::Forced(Layout::Angular) => "angular map (1:1)",
+        LayoutChoice::Forced(Layout::MirrorBall) => "mirror ball (1:1)",
+        LayoutChoice::Forced(Layout::HCross) => "horizontal cross (4:3)",
+        LayoutChoice::Forced(Layout::VCross) => "vertical cross (3:4)",
+    };
+    let mut choice = model.jobs.layout;
+    egui::ComboBox::from_label("layout").selected_text(label(choice)).show_ui(ui, |ui| {
+        ui.selectable_value(&mut choice, LayoutChoice::Auto, label(LayoutChoice::Auto));
+        for l in Layout::ALL {
+            ui.selectable_value(&mut choice, LayoutChoice::Forced(l), label(LayoutChoice::Forced(l)));
+        }
+    });
+    if choice != model.jobs.layout {
+        model.apply(&Setting::Layout(choice));
+    }
+}
+
 /// "Open probe…" (the desktop's dialog) and a typed path.
 #[cfg(not(target_arch = "wasm32"))]
 fn open_file_ui(ui: &mut egui::Ui, model: &mut Model, prefs: &mut Prefs) {
     use crate::model::{JobKind, JobResult, LoadError, jobs};
     if ui.button("Open probe…").clicked() {
+        let choice = model.jobs.layout;
         // The dialog blocks, so it runs on the worker with the decoding.
-        model.jobs.spawn(JobKind::Choose, |progress| {
+        model.jobs.spawn(JobKind::Choose, move |progress| {
             let picked =
                 rfd::FileDialog::new().add_filter("light probes", &["exr", "hdr", "png", "jpg", "jpeg"]).pick_file();
             match picked {
@@ -112,7 +138,7 @@ fn open_file_ui(ui: &mut egui::Ui, model: &mut Model, prefs: &mut Prefs) {
                 Some(path) => {
                     let name = path.display().to_string();
                     JobResult::Probe(match std::fs::read(&path) {
-                        Ok(bytes) => jobs::load(&name, &bytes, progress),
+                        Ok(bytes) => jobs::load_as(&name, &bytes, choice, progress),
                         Err(e) => Err(LoadError::Read { path: name, reason: e.to_string() }),
                     })
                 }
