@@ -38,7 +38,7 @@ const PENDING: &[(&str, &str, &str)] = &[(
 fn every_step_of_every_bundled_lesson_holds() {
     let (ok, out, err) = shlab(&["lessons", "--verify"]);
     let lines: Vec<&str> = out.lines().filter(|l| l.starts_with("PASS ") || l.starts_with("FAIL ")).collect();
-    let checked = lines.iter().filter(|l| l.contains(" [")).count();
+    let checked = lines.iter().filter(|l| l.contains(" step ") && l.contains(" [")).count();
     assert!(checked >= MIN_CHECKED_STEPS, "{checked} checked steps, want ≥ {MIN_CHECKED_STEPS}:\n{out}");
     let mut unexpected = Vec::new();
     for (lesson, step, why) in PENDING {
