@@ -44,6 +44,11 @@ pub const MEASUREMENTS: &[(&str, bool, &str)] = &[
     ("probe_texels", false, "texels of the loaded probe"),
     ("coefficients_only", false, "1 for a coefficient-only preset (no image, no exact view), else 0"),
     (
+        "kernel_error",
+        false,
+        "largest |K_L(θ) − max(0, cos θ)| of the clamped cosine rebuilt from bands l ≤ L, windowed",
+    ),
+    (
         "copy_projection_gap",
         false,
         "largest |L_lm| difference (l ≤ 2) between the projection of the 128×64 copy the projection figure sums and the full probe, over |L_00|",
@@ -99,6 +104,22 @@ fn parse_pattern(name: &str) -> Option<Pattern> {
     (1..=5).contains(&c).then_some(Pattern::Constant(c))
 }
 
+/// Angles from 0 to π at which the kernel's reconstruction is compared.
+pub const KERNEL_SAMPLES: usize = 360;
+
+/// A_l, the SH coefficient (m = 0) of max(0, cos θ) about the normal:
+/// Â_l = √(4π/(2l+1))·A_l, so A_0 = √π/2.
+pub fn cosine_lobe(l: usize) -> f64 {
+    sh::clamped_cosine(l) / (4.0 * std::f64::consts::PI / (2 * l + 1) as f64).sqrt()
+}
+
+/// The clamped cosine rebuilt from its bands up to `order`, each weighted by
+/// the window: K_L(θ) = Σ_l w_l A_l Y_l0(θ), the kernel SH irradiance uses.
+pub fn cosine_kernel(order: usize, window: &sh::Window, theta: f64) -> f64 {
+    let d = sh::direction(theta, 0.0);
+    (0..=order).map(|l| window.weight(l) * cosine_lobe(l) * sh::y_lm(l, 0, d)).sum()
+}
+
 fn channel_mean(v: [f64; 3]) -> f64 {
     (v[0] + v[1] + v[2]) / 3.0
 }
@@ -149,9 +170,7 @@ impl Model {
         if let Some(p) = parse_pattern(name) {
             return Ok(Number(match p {
                 Pattern::AHat(l) => sh::clamped_cosine(l),
-                Pattern::CosineLobe(l) => {
-                    sh::clamped_cosine(l) / (4.0 * std::f64::consts::PI / (2 * l + 1) as f64).sqrt()
-                }
+                Pattern::CosineLobe(l) => cosine_lobe(l),
                 Pattern::NrmsAt(l) => {
                     let w = self.window_choice.resolve(&radiance, l, None);
                     self.exact_now()?;
@@ -206,6 +225,12 @@ impl Model {
                 let e = sh::irradiance_coefficients(&single, order, &window);
                 Number(sh::evaluate(&e, [0.0, 0.0, -1.0])[0])
             }
+            "kernel_error" => Number(
+                (0..=KERNEL_SAMPLES)
+                    .map(|i| std::f64::consts::PI * i as f64 / KERNEL_SAMPLES as f64)
+                    .map(|t| (cosine_kernel(order, &window, t) - t.cos().max(0.0)).abs())
+                    .fold(0.0, f64::max),
+            ),
             "copy_projection_gap" => {
                 let copy = self.state.small.downsampled_to(COPY_TEXELS);
                 let from_copy = crate::project::project(&copy, 2);
