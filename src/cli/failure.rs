@@ -44,6 +44,8 @@ pub enum CliError {
     Missing(&'static str),
     /// `shlab bench` could not run a measurement (the message says which and why).
     Bench(String),
+    /// `shlab lessons --verify`: a check failed or a step could not run (the summary).
+    Verify(String),
 }
 
 impl fmt::Display for CliError {
@@ -79,6 +81,7 @@ impl fmt::Display for CliError {
             }
             CliError::Missing(what) => f.write_str(what),
             CliError::Bench(why) => write!(f, "bench: {why}"),
+            CliError::Verify(summary) => f.write_str(summary),
         }
     }
 }

@@ -71,7 +71,17 @@ impl Job {
 
 /// Decodes bytes into a probe and projects it: the loading job's work.
 pub fn load(name: &str, bytes: &[u8], progress: Progress) -> Result<ProbeState, LoadError> {
-    let probe = super::state::decode(name, bytes)?;
+    load_as(name, bytes, crate::probe::LayoutChoice::Auto, progress)
+}
+
+/// [`load`] read as the layout chosen.
+pub fn load_as(
+    name: &str,
+    bytes: &[u8],
+    choice: crate::probe::LayoutChoice,
+    progress: Progress,
+) -> Result<ProbeState, LoadError> {
+    let probe = super::state::decode_as(name, bytes, choice)?;
     progress(0.5);
     Ok(ProbeState::new(probe))
 }
@@ -132,6 +142,8 @@ pub struct Jobs {
     started: u64,
     /// Probes from jobs started at or before this one are stale.
     superseded: u64,
+    /// The layout probe files are read as (the probe panel's menu).
+    pub layout: crate::probe::LayoutChoice,
 }
 
 impl std::fmt::Debug for Jobs {
@@ -142,7 +154,14 @@ impl std::fmt::Debug for Jobs {
 
 impl Jobs {
     pub fn new(waker: Waker) -> Jobs {
-        Jobs { running: Vec::new(), waker, stepping: None, started: 0, superseded: 0 }
+        Jobs {
+            running: Vec::new(),
+            waker,
+            stepping: None,
+            started: 0,
+            superseded: 0,
+            layout: crate::probe::LayoutChoice::Auto,
+        }
     }
 
     /// The UI's repaint request, for measurements that run on their own.
@@ -179,7 +198,10 @@ impl Jobs {
 
     /// Loads a probe from file bytes in the background.
     pub fn load(&mut self, name: String, bytes: Vec<u8>) {
-        self.spawn(JobKind::Load(name.clone()), move |progress| JobResult::Probe(load(&name, &bytes, progress)));
+        let choice = self.layout;
+        self.spawn(JobKind::Load(name.clone()), move |progress| {
+            JobResult::Probe(load_as(&name, &bytes, choice, progress))
+        });
     }
 
     /// The results of the jobs that finished since the last call, in the

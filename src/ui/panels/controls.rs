@@ -1,9 +1,13 @@
 //! The controls panel: one function per [`Control`], each drawing its own
 //! section under its own title. A lesson lists the sections it shows;
 //! outside a lesson (or with "show every control") all of them show.
+//!
+//! Every control moves the scene through [`Model::apply`] with a
+//! [`Setting`]: the path a lesson's `[[step]]` takes too, so a checked
+//! step does exactly what the student's click does.
 
 use crate::lesson::Control;
-use crate::model::{Model, ProbeState};
+use crate::model::{LightChange, Model, Setting};
 use crate::render::bindings::Bindings;
 use crate::scene::{Effects, LightKind, MAX_LIGHTS, MAX_ORDER, MAX_SHININESS, MeshKind};
 use crate::sh::{self, WindowKind};
@@ -74,19 +78,20 @@ fn probe_ui(ui: &mut egui::Ui, model: &mut Model, prefs: &mut Prefs) {
     ));
     #[cfg(not(target_arch = "wasm32"))]
     ui.horizontal_wrapped(|ui| {
-        for (name, bytes) in crate::assets::BUNDLED_PROBES {
+        for (name, _) in crate::assets::BUNDLED_PROBES {
             if ui.small_button(name.trim_end_matches(".exr")).clicked() {
-                model.jobs.load(name.to_string(), bytes.to_vec());
+                model.apply(&Setting::Probe(name.to_string()));
             }
         }
     });
     ui.horizontal_wrapped(|ui| {
-        for (name, coefficients) in crate::assets::PAPER_PRESETS {
+        for (name, _) in crate::assets::PAPER_PRESETS {
             if ui.small_button(name).clicked() {
-                model.set_probe(ProbeState::from_coefficients(name, &coefficients));
+                model.apply(&Setting::Probe(name.to_string()));
             }
         }
     });
+    layout_ui(ui, model);
     #[cfg(not(target_arch = "wasm32"))]
     open_file_ui(ui, model, prefs);
     ui.label(egui::RichText::new("or drop a .exr/.hdr/.png/.jpg onto the window").small());
@@ -104,13 +109,38 @@ fn paste_coefficients_ui(ui: &mut egui::Ui, model: &mut Model, prefs: &mut Prefs
     });
 }
 
+/// The layout probe files are read as: auto guesses from the aspect ratio,
+/// and a square is an angular map unless "mirror ball" is chosen.
+fn layout_ui(ui: &mut egui::Ui, model: &mut Model) {
+    use crate::probe::{Layout, LayoutChoice};
+    let label = |c: LayoutChoice| match c {
+        LayoutChoice::Auto => "auto (from the aspect ratio)",
+        LayoutChoice::Forced(Layout::Equirect) => "equirect (2:1)",
+        LayoutChoice::Forced(Layout::Angular) => "angular map (1:1)",
+        LayoutChoice::Forced(Layout::MirrorBall) => "mirror ball (1:1)",
+        LayoutChoice::Forced(Layout::HCross) => "horizontal cross (4:3)",
+        LayoutChoice::Forced(Layout::VCross) => "vertical cross (3:4)",
+    };
+    let mut choice = model.jobs.layout;
+    egui::ComboBox::from_label("layout").selected_text(label(choice)).show_ui(ui, |ui| {
+        ui.selectable_value(&mut choice, LayoutChoice::Auto, label(LayoutChoice::Auto));
+        for l in Layout::ALL {
+            ui.selectable_value(&mut choice, LayoutChoice::Forced(l), label(LayoutChoice::Forced(l)));
+        }
+    });
+    if choice != model.jobs.layout {
+        model.apply(&Setting::Layout(choice));
+    }
+}
+
 /// "Open probe…" (the desktop's dialog) and a typed path.
 #[cfg(not(target_arch = "wasm32"))]
 fn open_file_ui(ui: &mut egui::Ui, model: &mut Model, prefs: &mut Prefs) {
     use crate::model::{JobKind, JobResult, LoadError, jobs};
     if ui.button("Open probe…").clicked() {
+        let choice = model.jobs.layout;
         // The dialog blocks, so it runs on the worker with the decoding.
-        model.jobs.spawn(JobKind::Choose, |progress| {
+        model.jobs.spawn(JobKind::Choose, move |progress| {
             let picked =
                 rfd::FileDialog::new().add_filter("light probes", &["exr", "hdr", "png", "jpg", "jpeg"]).pick_file();
             match picked {
@@ -118,7 +148,7 @@ fn open_file_ui(ui: &mut egui::Ui, model: &mut Model, prefs: &mut Prefs) {
                 Some(path) => {
                     let name = path.display().to_string();
                     JobResult::Probe(match std::fs::read(&path) {
-                        Ok(bytes) => jobs::load(&name, &bytes, progress),
+                        Ok(bytes) => jobs::load_as(&name, &bytes, choice, progress),
                         Err(e) => Err(LoadError::Read { path: name, reason: e.to_string() }),
                     })
                 }
@@ -138,34 +168,47 @@ fn open_file_ui(ui: &mut egui::Ui, model: &mut Model, prefs: &mut Prefs) {
 }
 
 fn mesh_ui(ui: &mut egui::Ui, model: &mut Model) {
-    egui::ComboBox::from_label("mesh").selected_text(model.scene.mesh.name()).show_ui(ui, |ui| {
+    let mut mesh = model.scene.mesh;
+    egui::ComboBox::from_label("mesh").selected_text(mesh.name()).show_ui(ui, |ui| {
         for m in MeshKind::ALL {
-            ui.selectable_value(&mut model.scene.mesh, m, m.name());
+            ui.selectable_value(&mut mesh, m, m.name());
         }
     });
+    if mesh != model.scene.mesh {
+        model.apply(&Setting::Mesh(mesh));
+    }
 }
 
 fn effects_ui(ui: &mut egui::Ui, model: &mut Model) {
     let coefficients_only = model.probe().coefficients_only;
-    let effects = &mut model.scene.effects;
     for (e, name) in Effects::ALL {
-        let mut on = effects.contains(*e);
+        let mut on = model.scene.effects.contains(*e);
         let enabled = !(coefficients_only && Bindings::of(*e).exact);
         if ui.add_enabled(enabled, egui::Checkbox::new(&mut on, *name)).changed() {
-            effects.set(*e, on);
+            model.apply(&Setting::Effect(*e, on));
         }
     }
 }
 
 fn sh_ui(ui: &mut egui::Ui, model: &mut Model) {
-    let scene = &mut model.scene;
-    ui.add(egui::Slider::new(&mut scene.order, 0..=MAX_ORDER).text("order L"));
-    egui::ComboBox::from_label("window").selected_text(model.window_choice.label()).show_ui(ui, |ui| {
+    let mut order = model.scene.order;
+    if ui.add(egui::Slider::new(&mut order, 0..=MAX_ORDER).text("order L")).changed() {
+        model.apply(&Setting::Order(order));
+    }
+    let mut window = model.window_choice;
+    egui::ComboBox::from_label("window").selected_text(window.label()).show_ui(ui, |ui| {
         for (w, _, label) in WindowKind::ALL {
-            ui.selectable_value(&mut model.window_choice, w, label);
+            ui.selectable_value(&mut window, w, label);
         }
     });
-    ui.add(egui::Slider::new(&mut scene.exposure, 0.001..=100.0).logarithmic(true).text("exposure"));
+    if window != model.window_choice {
+        model.apply(&Setting::Window(window));
+    }
+    let mut exposure = model.scene.exposure;
+    if ui.add(egui::Slider::new(&mut exposure, 0.001..=100.0).logarithmic(true).text("exposure")).changed() {
+        model.apply(&Setting::Exposure(exposure));
+    }
+    let scene = &mut model.scene;
     ui.add(egui::Slider::new(&mut scene.error_range, 0.01..=2.0).logarithmic(true).text("error scale top"));
 }
 
@@ -174,32 +217,46 @@ fn sh_ui(ui: &mut egui::Ui, model: &mut Model) {
 /// lighting's coefficients; Shift+drag and Alt+drag in the viewport do too.
 fn probe_rotation_ui(ui: &mut egui::Ui, model: &mut Model) {
     let pi = std::f32::consts::PI;
-    let turn = &mut model.scene.probe_rotation;
-    ui.add(egui::Slider::new(&mut turn.yaw, -pi..=pi).text("probe yaw"));
-    ui.add(egui::Slider::new(&mut turn.pitch, -pi..=pi).text("probe pitch"));
-    ui.add(egui::Slider::new(&mut turn.roll, -pi..=pi).text("probe roll"));
+    let mut turn = model.scene.probe_rotation;
+    let mut moved = ui.add(egui::Slider::new(&mut turn.yaw, -pi..=pi).text("probe yaw")).changed();
+    moved |= ui.add(egui::Slider::new(&mut turn.pitch, -pi..=pi).text("probe pitch")).changed();
+    moved |= ui.add(egui::Slider::new(&mut turn.roll, -pi..=pi).text("probe roll")).changed();
     ui.horizontal(|ui| {
-        ui.checkbox(&mut model.spin, "turn the probe");
+        let mut spin = model.spin;
+        if ui.checkbox(&mut spin, "turn the probe").changed() {
+            model.apply(&Setting::Spin(spin));
+        }
         if ui.small_button("reset turn").clicked() {
-            model.scene.probe_rotation = crate::scene::ProbeRotation::default();
+            turn = crate::scene::ProbeRotation::default();
+            moved = true;
         }
     });
+    if moved {
+        model.apply(&Setting::Turn(turn));
+    }
     ui.label(egui::RichText::new("turns the coefficients (Shift+drag, Alt+drag to roll)").small());
 }
 
 fn material_ui(ui: &mut egui::Ui, model: &mut Model) {
-    let m = &mut model.scene.material;
-    ui.add(egui::Slider::new(&mut m.ka, 0.0..=1.0).text("k_a"));
-    ui.add(egui::Slider::new(&mut m.kd, 0.0..=1.0).text("k_d"));
-    ui.add(egui::Slider::new(&mut m.ks, 0.0..=1.0).text("k_s"));
-    ui.add(egui::Slider::new(&mut m.shininess, 1.0..=MAX_SHININESS).logarithmic(true).text("m"));
-    ui.add(egui::Slider::new(&mut model.scene.bump_strength, 0.0..=2.0).text("bump strength"));
+    let mut m = model.scene.material;
+    let mut moved = ui.add(egui::Slider::new(&mut m.ka, 0.0..=1.0).text("k_a")).changed();
+    moved |= ui.add(egui::Slider::new(&mut m.kd, 0.0..=1.0).text("k_d")).changed();
+    moved |= ui.add(egui::Slider::new(&mut m.ks, 0.0..=1.0).text("k_s")).changed();
+    moved |= ui.add(egui::Slider::new(&mut m.shininess, 1.0..=MAX_SHININESS).logarithmic(true).text("m")).changed();
+    if moved {
+        model.apply(&Setting::Material { ka: Some(m.ka), kd: Some(m.kd), ks: Some(m.ks), m: Some(m.shininess) });
+    }
+    let mut bump = model.scene.bump_strength;
+    if ui.add(egui::Slider::new(&mut bump, 0.0..=2.0).text("bump strength")).changed() {
+        model.apply(&Setting::Bump(bump));
+    }
 }
 
 fn lights_ui(ui: &mut egui::Ui, model: &mut Model) {
-    let lights = &mut model.scene.lights;
     let mut remove = None;
-    for (i, light) in lights.iter_mut().enumerate() {
+    let mut changes = Vec::new();
+    for (i, old) in model.scene.lights.iter().enumerate() {
+        let mut light = *old;
         ui.push_id(i, |ui| {
             ui.horizontal(|ui| {
                 ui.checkbox(&mut light.enabled, format!("light {}", i + 1));
@@ -228,12 +285,26 @@ fn lights_ui(ui: &mut egui::Ui, model: &mut Model) {
                 });
             }
         });
+        if light != *old {
+            changes.push(LightChange {
+                index: i,
+                kind: Some(light.kind),
+                enabled: Some(light.enabled),
+                color: Some(light.color),
+                intensity: Some(light.intensity),
+                attenuation: Some(light.attenuation),
+                position: Some(light.position),
+            });
+        }
+    }
+    for change in changes {
+        model.apply(&Setting::Light(change));
     }
     if let Some(i) = remove {
-        lights.remove(i);
+        model.scene.lights.remove(i);
     }
-    if lights.len() < MAX_LIGHTS && ui.button("add light").clicked() {
-        lights.push(crate::scene::Light::point([-2.0, 1.0, 2.0], 0.8));
+    if model.scene.lights.len() < MAX_LIGHTS && ui.button("add light").clicked() {
+        model.apply(&Setting::AddLight);
     }
 }
 
