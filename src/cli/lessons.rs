@@ -49,13 +49,13 @@ struct Offscreen {
 }
 
 impl Offscreen {
-    fn pixels(&mut self, scene: &Scene, state: &ProbeState, id: ProbeId) -> Result<Vec<u8>, String> {
+    fn pixels(&mut self, scene: &Scene, state: &ProbeState, id: ProbeId, turned: &[[f64; 3]]) -> Result<Vec<u8>, String> {
         if self.renderer.is_none() {
             let (device, queue, _) = shlab::render::headless_device().map_err(|e| e.to_string())?;
             self.renderer = Some(Renderer::new(device, queue));
         }
         let renderer = self.renderer.as_mut().ok_or("no renderer")?;
-        self.uploaded.sync(renderer, scene.effects, state, id);
+        self.uploaded.sync(renderer, scene.effects, state, id, (scene.probe_rotation, turned));
         renderer.render_to_rgba8(scene, VERIFY_IMAGE_SIZE, VERIFY_IMAGE_SIZE).map_err(|e| e.to_string())
     }
 }
@@ -72,7 +72,9 @@ fn verify_all(lessons: &[shlab::lesson::Lesson]) -> Result<(), String> {
         shlab::render::Bindings::exact_effects(),
     );
     let mut offscreen = Offscreen { renderer: None, uploaded: Uploaded::default() };
-    let mut pixels = |scene: &Scene, state: &ProbeState, id: ProbeId| offscreen.pixels(scene, state, id);
+    let mut pixels = |scene: &Scene, state: &ProbeState, id: ProbeId, turned: &[[f64; 3]]| {
+        offscreen.pixels(scene, state, id, turned)
+    };
     let (mut steps, mut checks, mut failed) = (0, 0, 0);
     for lesson in lessons {
         for r in verify::run_lesson(lesson, &mut model, &mut pixels) {

@@ -17,7 +17,7 @@ pub enum Value {
 }
 
 /// Renders the scene as the viewport shows it and returns RGBA8 pixels.
-pub type Pixels<'a> = dyn FnMut(&Scene, &ProbeState, ProbeId) -> Result<Vec<u8>, String> + 'a;
+pub type Pixels<'a> = dyn FnMut(&Scene, &ProbeState, ProbeId, &[[f64; 3]]) -> Result<Vec<u8>, String> + 'a;
 
 /// Texels of the copy the projection figure sums row by row (128×64).
 pub const COPY_TEXELS: usize = 128 * 64;
@@ -247,7 +247,7 @@ impl Model {
                 if self.scene.effects.intersects(self.exact_effects) {
                     self.exact_now()?;
                 }
-                let rgba = pixels(&self.scene, &self.state, self.probe_id)?;
+                let rgba = pixels(&self.scene, &self.state, self.probe_id, self.radiance())?;
                 if name == "image" {
                     Value::List(rgba.iter().map(|&b| f64::from(b)).collect())
                 } else {

@@ -325,6 +325,12 @@ impl Model {
         }
     }
 
+    /// Shows a coefficient table read from another engine's format (the
+    /// paste box): a coefficient-only probe named `name`.
+    pub fn open_coefficients(&mut self, name: &str, radiance: &[[f64; 3]]) {
+        self.set_probe(ProbeState::from_coefficients(name, radiance));
+    }
+
     /// The bundled probe the page should fetch, taken once.
     pub fn take_probe_request(&mut self) -> Option<String> {
         self.probe_request.take()

@@ -104,7 +104,7 @@ fn probe_ui(ui: &mut egui::Ui, model: &mut Model, prefs: &mut Prefs) {
 fn paste_coefficients_ui(ui: &mut egui::Ui, model: &mut Model, prefs: &mut Prefs) {
     egui::CollapsingHeader::new("paste SH from an engine (three, filament, babylon, unity, physics)").show(ui, |ui| {
         if let Some((name, radiance)) = crate::ui::figures::conventions::paste_ui(ui, &mut prefs.paste) {
-            model.set_probe(ProbeState::from_coefficients(&name, &radiance));
+            model.open_coefficients(&name, &radiance);
         }
     });
 }

@@ -82,7 +82,7 @@ fn question_ui(ui: &mut egui::Ui, lecture: &mut Lecture, model: &mut Model, i: u
             let typed = answer.typed.trim().trim_end_matches('%').parse::<f64>();
             let percent = answer.typed.trim().ends_with('%');
             answer.verdict =
-                Some(match (typed, model.measure(&q.answer, &mut |_, _, _| Err("no pixels here".into()))) {
+                Some(match (typed, model.measure(&q.answer, &mut |_, _, _, _| Err("no pixels here".into()))) {
                     (Err(_), _) => "type a number".to_string(),
                     (_, Err(e)) => e,
                     (Ok(t), Ok(crate::model::Value::Number(v))) => {
