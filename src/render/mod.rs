@@ -10,13 +10,16 @@
 pub mod bindings;
 pub mod error;
 pub mod pipelines;
+pub mod reload;
 pub mod shader;
 pub mod upload;
 
 pub use bindings::Bindings;
 pub use error::{RenderError, ShaderError};
 pub use pipelines::Variant;
+pub use reload::Rebuild;
 pub use shader::ERROR_RAMP;
+pub use shader::{ShaderFile, ShaderSources};
 
 use crate::probe::{Layout, Probe};
 use crate::reference::IrradianceMap;
@@ -121,6 +124,11 @@ pub struct Renderer {
     depth: Option<(wgpu::Texture, wgpu::TextureView, (u32, u32))>,
     /// The multisampled colour target the scene pass resolves from.
     multisampled: Option<(wgpu::Texture, wgpu::TextureView, (u32, u32))>,
+    /// The shader texts the pipelines are built from ([`reload`]).
+    sources: ShaderSources,
+    /// Natively: the `shaders/` folder reread when it changes (debug builds).
+    #[cfg(not(target_arch = "wasm32"))]
+    watch: Option<reload::ShaderWatch>,
 }
 
 impl std::fmt::Debug for Renderer {
@@ -183,6 +191,12 @@ impl Renderer {
             irradiance_map: None,
             depth: None,
             multisampled: None,
+            sources: ShaderSources::embedded(),
+            // Debug builds edit shaders live; release keeps the embedded texts.
+            #[cfg(all(not(target_arch = "wasm32"), debug_assertions))]
+            watch: reload::ShaderWatch::repository(),
+            #[cfg(all(not(target_arch = "wasm32"), not(debug_assertions)))]
+            watch: None,
         }
     }
 
@@ -249,7 +263,7 @@ impl Renderer {
         use std::collections::hash_map::Entry;
         match self.variants.entry(effects) {
             Entry::Occupied(built) => Ok(built.into_mut()),
-            Entry::Vacant(slot) => Ok(slot.insert(pipelines::build_variant(&self.device, effects)?)),
+            Entry::Vacant(slot) => Ok(slot.insert(pipelines::build_variant(&self.device, &self.sources, effects)?)),
         }
     }
 
@@ -374,6 +388,8 @@ impl Renderer {
         height: u32,
     ) -> Result<(), RenderError> {
         let effects = scene.effects;
+        // A shader file edited (debug builds): rebuild what reads it, or say once where it is broken.
+        self.poll_shader_files()?;
         self.variant(effects)?;
         if Bindings::of(effects).sh {
             self.upload_sh(scene.order, scene.window);
@@ -449,7 +465,7 @@ impl Renderer {
         height: u32,
     ) -> Result<Vec<[f32; 4]>, RenderError> {
         if self.irradiance_map.is_none() {
-            self.irradiance_map = Some(pipelines::build_irradiance_map(&self.device)?);
+            self.irradiance_map = Some(pipelines::build_irradiance_map(&self.device, &self.sources)?);
         }
         self.upload_sh(order, window);
         self.write_globals(&Scene::default(), 1.0, (width, height));

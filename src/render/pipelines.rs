@@ -4,7 +4,7 @@
 
 use super::bindings::Bindings;
 use super::error::ShaderError;
-use super::shader::{self, ShaderStats};
+use super::shader::{self, ShaderSources, ShaderStats};
 use super::{DEPTH_FORMAT, FLOAT_FORMAT, SAMPLE_COUNT, TARGET_FORMAT};
 use crate::scene::{Effects, Vertex};
 
@@ -94,8 +94,8 @@ fn pipeline(
 }
 
 /// Composes, validates and compiles the pipelines of one key.
-pub fn build_variant(device: &wgpu::Device, effects: Effects) -> Result<Variant, ShaderError> {
-    let composed = shader::scene_module(effects)?;
+pub fn build_variant(device: &wgpu::Device, sources: &ShaderSources, effects: Effects) -> Result<Variant, ShaderError> {
+    let composed = shader::scene_module_from(sources, effects)?;
     let (_, stats) = composed.validate()?;
     let module = module(device, &format!("scene {effects}"), composed.source);
     let (group, pipeline_layout) = layout(device, "scene", Bindings::of(effects));
@@ -147,8 +147,9 @@ pub fn build_variant(device: &wgpu::Device, effects: Effects) -> Result<Variant,
 /// the normal of each texel into a float target.
 pub fn build_irradiance_map(
     device: &wgpu::Device,
+    sources: &ShaderSources,
 ) -> Result<(wgpu::BindGroupLayout, wgpu::RenderPipeline), ShaderError> {
-    let composed = shader::irradiance_map_module()?;
+    let composed = shader::irradiance_map_module_from(sources)?;
     composed.validate()?;
     let module = module(device, "irradiance map", composed.source);
     let (group, pipeline_layout) = layout(device, "irradiance map", Bindings::of(Effects::SH_IRRADIANCE));

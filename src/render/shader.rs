@@ -1,6 +1,8 @@
 //! Shader composition: one WGSL module per [`Effects`] key.
 //!
-//! The sources in `shaders/` are embedded at build time. A small
+//! The sources in `shaders/` are embedded at build time ([`ShaderSources`];
+//! natively in debug builds the renderer rereads them from disk when one
+//! changes, see [`super::reload`]). A small
 //! preprocessor keeps the lines between `#ifdef A || B` … `#else` …
 //! `#endif` whose condition holds for the key's defines (`EFFECT_SH`,
 //! `EFFECT_BUMP`, …) and drops the rest, so a variant holds only the code
@@ -36,10 +38,94 @@ pub fn prelude() -> String {
     )
 }
 
-const COMMON: &str = include_str!("../../shaders/common.wgsl");
-const SH: &str = include_str!("../../shaders/sh.wgsl");
-const SCENE: &str = include_str!("../../shaders/scene.wgsl");
-const IRRADIANCE_MAP: &str = include_str!("../../shaders/irradiance_map.wgsl");
+/// One file of `shaders/`: the unit a change is tracked in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum ShaderFile {
+    /// Frames, uniforms and texture helpers every module starts with.
+    Common,
+    /// The SH irradiance evaluation (only in keys that bind the SH uniform).
+    Sh,
+    /// The scene's mesh and background passes.
+    Scene,
+    /// The SH irradiance-map pass (GPU vs CPU test, `sh_irradiance_map`).
+    IrradianceMap,
+}
+
+impl ShaderFile {
+    pub const ALL: [ShaderFile; 4] = [ShaderFile::Common, ShaderFile::Sh, ShaderFile::Scene, ShaderFile::IrradianceMap];
+
+    /// Its path from the repository root, as errors name it.
+    pub fn path(self) -> &'static str {
+        match self {
+            ShaderFile::Common => "shaders/common.wgsl",
+            ShaderFile::Sh => "shaders/sh.wgsl",
+            ShaderFile::Scene => "shaders/scene.wgsl",
+            ShaderFile::IrradianceMap => "shaders/irradiance_map.wgsl",
+        }
+    }
+
+    /// Its text as embedded at build time.
+    pub fn embedded(self) -> &'static str {
+        match self {
+            ShaderFile::Common => include_str!("../../shaders/common.wgsl"),
+            ShaderFile::Sh => include_str!("../../shaders/sh.wgsl"),
+            ShaderFile::Scene => include_str!("../../shaders/scene.wgsl"),
+            ShaderFile::IrradianceMap => include_str!("../../shaders/irradiance_map.wgsl"),
+        }
+    }
+}
+
+/// The text of every [`ShaderFile`] the modules are composed from: the
+/// embedded one, or one read from disk (hot reload, tests).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ShaderSources {
+    texts: [std::borrow::Cow<'static, str>; 4],
+}
+
+impl Default for ShaderSources {
+    fn default() -> Self {
+        ShaderSources::embedded()
+    }
+}
+
+impl ShaderSources {
+    /// The texts built into the binary (release, wasm, and the fallback).
+    pub fn embedded() -> ShaderSources {
+        ShaderSources { texts: ShaderFile::ALL.map(|f| std::borrow::Cow::Borrowed(f.embedded())) }
+    }
+
+    /// The text of `file`.
+    pub fn get(&self, file: ShaderFile) -> &str {
+        &self.texts[file as usize]
+    }
+
+    /// Replaces the text of `file`.
+    pub fn set(&mut self, file: ShaderFile, text: String) {
+        self.texts[file as usize] = std::borrow::Cow::Owned(text);
+    }
+
+    /// The files whose text differs from `other`'s.
+    pub fn changed_from(&self, other: &ShaderSources) -> Vec<ShaderFile> {
+        ShaderFile::ALL.into_iter().filter(|&f| self.get(f) != other.get(f)).collect()
+    }
+
+    /// Reads every file from `dir` (the `shaders/` folder); an unreadable
+    /// file is an error naming it.
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn read_dir(dir: &std::path::Path) -> Result<ShaderSources, ShaderError> {
+        let mut sources = ShaderSources::embedded();
+        for file in ShaderFile::ALL {
+            let name = file.path().trim_start_matches("shaders/");
+            let text = std::fs::read_to_string(dir.join(name)).map_err(|e| ShaderError {
+                file: Some(file.path().to_string()),
+                line: None,
+                message: format!("cannot read: {e}"),
+            })?;
+            sources.set(file, text);
+        }
+        Ok(sources)
+    }
+}
 
 /// Keeps or drops `#ifdef`/`#ifndef`/`#else`/`#endif` blocks. A condition
 /// is one name or several joined by `||`. Whole-line comments are dropped,
@@ -120,18 +206,36 @@ fn compose(parts: &[(&'static str, &str)], defines: &[String]) -> Result<Compose
     Ok(composed)
 }
 
+/// The files the scene module of `effects` is composed from, in order.
+pub fn scene_files(effects: Effects) -> Vec<ShaderFile> {
+    if Bindings::of(effects).sh {
+        vec![ShaderFile::Common, ShaderFile::Sh, ShaderFile::Scene]
+    } else {
+        vec![ShaderFile::Common, ShaderFile::Scene]
+    }
+}
+
+/// The files of the SH irradiance-map module, in order.
+pub const IRRADIANCE_MAP_FILES: [ShaderFile; 3] = [ShaderFile::Common, ShaderFile::Sh, ShaderFile::IrradianceMap];
+
+/// The prelude, then `files` from `sources`, composed with `defines`.
+fn compose_files(sources: &ShaderSources, files: &[ShaderFile], defines: &[String]) -> Result<Composed, ShaderError> {
+    let prelude = prelude();
+    let mut parts = vec![("prelude (src/render/shader.rs)", prelude.as_str())];
+    parts.extend(files.iter().map(|&f| (f.path(), sources.get(f))));
+    compose(&parts, defines)
+}
+
 /// The scene shader (mesh and background) of one key, with its origins.
 pub fn scene_module(effects: Effects) -> Result<Composed, ShaderError> {
-    let bindings = Bindings::of(effects);
+    scene_module_from(&ShaderSources::embedded(), effects)
+}
+
+/// [`scene_module`] composed from `sources`.
+pub fn scene_module_from(sources: &ShaderSources, effects: Effects) -> Result<Composed, ShaderError> {
     let mut defines = effects.defines();
-    defines.extend(bindings.defines());
-    let prelude = prelude();
-    let mut parts = vec![("prelude (src/render/shader.rs)", prelude.as_str()), ("shaders/common.wgsl", COMMON)];
-    if bindings.sh {
-        parts.push(("shaders/sh.wgsl", SH));
-    }
-    parts.push(("shaders/scene.wgsl", SCENE));
-    compose(&parts, &defines)
+    defines.extend(Bindings::of(effects).defines());
+    compose_files(sources, &scene_files(effects), &defines)
 }
 
 /// The WGSL of the scene shader (mesh and background) for one key.
@@ -141,16 +245,14 @@ pub fn scene_source(effects: Effects) -> Result<String, ShaderError> {
 
 /// The SH irradiance-map pass, with its origins.
 pub fn irradiance_map_module() -> Result<Composed, ShaderError> {
+    irradiance_map_module_from(&ShaderSources::embedded())
+}
+
+/// [`irradiance_map_module`] composed from `sources`.
+pub fn irradiance_map_module_from(sources: &ShaderSources) -> Result<Composed, ShaderError> {
     let mut defines = vec!["EFFECT_SH".to_string()];
     defines.extend(Bindings::of(Effects::SH_IRRADIANCE).defines());
-    let prelude = prelude();
-    let parts = [
-        ("prelude (src/render/shader.rs)", prelude.as_str()),
-        ("shaders/common.wgsl", COMMON),
-        ("shaders/sh.wgsl", SH),
-        ("shaders/irradiance_map.wgsl", IRRADIANCE_MAP),
-    ];
-    compose(&parts, &defines)
+    compose_files(sources, &IRRADIANCE_MAP_FILES, &defines)
 }
 
 /// The WGSL of the SH irradiance-map pass.

@@ -140,6 +140,10 @@ impl Viewport {
         if let Err(e) = renderer.render(&model.scene, &target.view, px.0, px.1) {
             model.messages.push(format!("render: {e}"));
         }
+        if renderer.watching_shaders() {
+            // Debug builds: look at shaders/ again in a second (hot reload).
+            ui.ctx().request_repaint_after(std::time::Duration::from_secs(1));
+        }
         model.render_ms = (timer.seconds() * 1e3) as f32;
         let uv = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
         ui.painter().image(target.id, rect, uv, egui::Color32::WHITE);
