@@ -103,6 +103,14 @@ impl WebHandle {
     }
 }
 
+/// The bundled probes' file names, one a line, for the page's menu and
+/// its `#probe=` check: `assets::BUNDLED_PROBE_NAMES`, so the page keeps no
+/// list of its own.
+#[wasm_bindgen]
+pub fn bundled_probe_names() -> String {
+    crate::assets::BUNDLED_PROBE_NAMES.join("\n")
+}
+
 /// A probe decoded in the worker, ready to cross to the page as plain
 /// arrays (pixels as RGB f32, coefficients as RGB f64 up to order 16).
 /// Decoding and projecting are two calls so the worker can report progress

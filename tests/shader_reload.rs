@@ -133,3 +133,39 @@ fn on_lavapipe_a_modified_shader_rebuilds_and_a_broken_one_keeps_the_old_pipelin
     assert_eq!(r.shader_sources(), &doubled, "the previous texts stay");
     assert_eq!(r.render_to_rgba8(&scene, SIZE, SIZE).expect("render"), after, "the previous pipelines stay");
 }
+
+/// Longer than the watch's poll interval (about a second).
+const WATCH_WAIT: std::time::Duration = std::time::Duration::from_millis(1200);
+
+/// The path the app takes: `render` polls the watched folder, picks up an
+/// edit, and reports a broken one once while the previous pipelines stay.
+#[test]
+fn on_lavapipe_render_picks_up_an_edit_in_the_watched_folder() {
+    let dir = shader_copy("render-watch");
+    let mut r = renderer();
+    r.watch_shaders(dir.clone());
+    assert!(r.watching_shaders());
+    let mut state = shlab::model::ProbeState::new(shlab::model::sun_probe());
+    let exposure = shlab::model::auto_exposure(&state.radiance) * 0.25;
+    let scene = Scene { effects: Effects::SH_IRRADIANCE, order: 2, exposure, ..Default::default() };
+    prepare(&mut r, &scene, &mut state, &|_| {});
+    let before = r.render_to_rgba8(&scene, SIZE, SIZE).expect("the copy reads back as the embedded texts");
+    assert_eq!(r.shader_sources(), &ShaderSources::embedded());
+
+    let doubled = ShaderFile::Sh.embedded().replace(SH_RETURN, "    return 2.0 * result;\n}\n");
+    edit(&dir, ShaderFile::Sh, &doubled, 10);
+    std::thread::sleep(WATCH_WAIT);
+    let after = r.render_to_rgba8(&scene, SIZE, SIZE).expect("the edit validates");
+    assert_eq!(r.shader_sources().get(ShaderFile::Sh), doubled);
+    assert!(mean_red(&after) > mean_red(&before) + 1.0, "{} → {}", mean_red(&before), mean_red(&after));
+
+    edit(&dir, ShaderFile::Sh, &doubled.replace("2.0 * result", "2.0 * undefined_name"), 20);
+    std::thread::sleep(WATCH_WAIT);
+    match r.render_to_rgba8(&scene, SIZE, SIZE) {
+        Err(shlab::render::RenderError::Shader(e)) => assert_eq!(e.file.as_deref(), Some("shaders/sh.wgsl"), "{e}"),
+        other => panic!("a broken edit is reported as a shader error, got {:?}", other.map(|v| v.len())),
+    }
+    std::thread::sleep(WATCH_WAIT);
+    let next = r.render_to_rgba8(&scene, SIZE, SIZE).expect("reported once; the previous pipelines draw");
+    assert_eq!(next, after, "the doubled pipelines stay");
+}

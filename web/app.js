@@ -137,8 +137,14 @@ function loadProbe(handle, name, buffer) {
   worker.postMessage({ id, name, bytes: buffer }, [buffer]);
 }
 
-function wireProbeInputs(handle) {
+function wireProbeInputs(handle, bundled) {
   const bar = document.getElementById("probe_bar");
+  const menu = document.getElementById("bundled_probe");
+  for (const name of bundled) {
+    const option = document.createElement("option");
+    option.textContent = name;
+    menu.appendChild(option);
+  }
   bar.style.display = "flex";
   startWorker(handle);
   const load = async (name, buffer) => loadProbe(handle, name, buffer);
@@ -191,11 +197,13 @@ try {
     window.shlabBackend = backend;
     await handle.start(document.getElementById("sh_lab_canvas"), backend);
     status.style.display = "none";
-    wireProbeInputs(handle);
+    // The bundled probes' names come from the wasm (assets.rs names each once).
+    const bundled = wasm.bundled_probe_names().split("\n").filter((name) => name);
+    wireProbeInputs(handle, bundled);
     // #probe=forest.exr names a bundled probe to open.
     const linked = new URLSearchParams(location.hash.slice(1)).get("probe");
     if (linked) {
-      if (/^[a-z]+\.exr$/.test(linked)) {
+      if (bundled.includes(linked)) {
         const response = await fetch("probes/" + linked);
         if (response.ok) loadProbe(handle, linked, await response.arrayBuffer());
         else console.warn("ignoring probe=" + linked + " in the URL hash: " + response.status);

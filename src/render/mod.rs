@@ -1,8 +1,9 @@
 //! wgpu only: the device, one pipeline per [`Effects`] key (built lazily,
 //! cached, [`pipelines`]), its bind group layout binding only what the key
 //! reads ([`bindings`]: the one place that says which effect binds what),
-//! the passes, uploads from the model ([`upload`]), and offscreen render +
-//! readback.
+//! the passes, uploads from the model ([`upload`]), offscreen render and
+//! readback (`readback.rs`), typed errors ([`error`]) and shader hot reload
+//! ([`reload`]).
 //!
 //! Float textures are read with `textureLoad` and filtered in the shader,
 //! so the same code runs where float32 filtering is missing (WebGL2).
@@ -10,6 +11,7 @@
 pub mod bindings;
 pub mod error;
 pub mod pipelines;
+mod readback;
 pub mod reload;
 pub mod shader;
 pub mod upload;
@@ -438,127 +440,6 @@ impl Renderer {
         }
         self.queue.submit([encoder.finish()]);
         Ok(())
-    }
-
-    /// Renders offscreen and reads back RGBA8 (sRGB-encoded) rows.
-    pub fn render_to_rgba8(&mut self, scene: &Scene, width: u32, height: u32) -> Result<Vec<u8>, RenderError> {
-        let texture = texture_2d(
-            &self.device,
-            "offscreen",
-            width,
-            height,
-            TARGET_FORMAT,
-            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-        );
-        let view = texture.create_view(&Default::default());
-        self.render(scene, &view, width, height)?;
-        self.read_texture(&texture, width, height, 4)
-    }
-
-    /// SH irradiance of the uploaded coefficients evaluated by the GPU on a
-    /// `width`×`height` equirect grid of normals (probe frame), read back.
-    pub fn sh_irradiance_map(
-        &mut self,
-        order: usize,
-        window: Window,
-        width: u32,
-        height: u32,
-    ) -> Result<Vec<[f32; 4]>, RenderError> {
-        if self.irradiance_map.is_none() {
-            self.irradiance_map = Some(pipelines::build_irradiance_map(&self.device, &self.sources)?);
-        }
-        self.upload_sh(order, window);
-        self.write_globals(&Scene::default(), 1.0, (width, height));
-        let (layout, pipeline) = self.irradiance_map.as_ref().expect("built above");
-        let bind_group = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("irradiance map"),
-            layout,
-            entries: &[
-                wgpu::BindGroupEntry { binding: bindings::GLOBALS_BINDING, resource: self.globals.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: bindings::SH_BINDING, resource: self.sh_buffer.as_entire_binding() },
-            ],
-        });
-        let texture = texture_2d(
-            &self.device,
-            "irradiance map",
-            width,
-            height,
-            FLOAT_FORMAT,
-            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-        );
-        let view = texture.create_view(&Default::default());
-        let mut encoder = self.device.create_command_encoder(&Default::default());
-        {
-            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("irradiance map"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &view,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-                        store: wgpu::StoreOp::Store,
-                    },
-                })],
-                depth_stencil_attachment: None,
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
-            pass.set_pipeline(pipeline);
-            pass.set_bind_group(0, &bind_group, &[]);
-            pass.draw(0..3, 0..1);
-        }
-        self.queue.submit([encoder.finish()]);
-        let bytes = self.read_texture(&texture, width, height, 16)?;
-        Ok(bytemuck::cast_slice::<u8, [f32; 4]>(&bytes).to_vec())
-    }
-
-    fn read_texture(
-        &self,
-        texture: &wgpu::Texture,
-        width: u32,
-        height: u32,
-        texel_bytes: u32,
-    ) -> Result<Vec<u8>, RenderError> {
-        let row = width * texel_bytes;
-        let padded = row.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-        let buffer = self.device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("readback"),
-            size: (padded * height) as u64,
-            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-            mapped_at_creation: false,
-        });
-        let mut encoder = self.device.create_command_encoder(&Default::default());
-        encoder.copy_texture_to_buffer(
-            texture.as_image_copy(),
-            wgpu::TexelCopyBufferInfo {
-                buffer: &buffer,
-                layout: wgpu::TexelCopyBufferLayout {
-                    offset: 0,
-                    bytes_per_row: Some(padded),
-                    rows_per_image: Some(height),
-                },
-            },
-            wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
-        );
-        self.queue.submit([encoder.finish()]);
-        let (sender, receiver) = std::sync::mpsc::channel();
-        buffer.map_async(wgpu::MapMode::Read, .., move |r| {
-            let _ = sender.send(r);
-        });
-        let failed = |reason: String| RenderError::Readback { reason };
-        self.device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| failed(format!("GPU poll: {e}")))?;
-        receiver.recv().map_err(|e| failed(e.to_string()))?.map_err(|e| failed(e.to_string()))?;
-        let data = buffer.get_mapped_range(..).map_err(|e| failed(format!("mapping: {e}")))?;
-        let mut out = Vec::with_capacity((row * height) as usize);
-        for r in 0..height {
-            let start = (r * padded) as usize;
-            out.extend_from_slice(&data[start..start + row as usize]);
-        }
-        drop(data);
-        buffer.unmap();
-        Ok(out)
     }
 }
 
