@@ -15,6 +15,7 @@ mod readback;
 pub mod reload;
 pub mod shader;
 pub mod upload;
+pub mod watch;
 
 pub use bindings::Bindings;
 pub use error::{RenderError, ShaderError};
