@@ -158,6 +158,10 @@ impl Viewport {
             Ok(()) => self.frames_drawn += 1,
             Err(e) => model.note(format!("render: {e}")),
         }
+        if renderer.watching_shaders() {
+            // Debug builds: look at shaders/ again in a second (hot reload).
+            ui.ctx().request_repaint_after(std::time::Duration::from_secs(1));
+        }
         model.render_ms = (timer.seconds() * 1e3) as f32;
         let uv = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
         ui.painter().image(target.id, rect, uv, egui::Color32::WHITE);
