@@ -77,6 +77,11 @@ pub struct Args {
     irradiance: bool,
     #[arg(long, value_enum, default_value = "text")]
     format: Format,
+    /// How a probe is projected: fast (the fastest exact path: f32 SIMD rows
+    /// with f64 sums for equirect maps, within 1e-6 of f64) or f64 (the f64
+    /// separable or per-texel sum). JSON `seconds` times the projection alone.
+    #[arg(long, default_value = "fast", value_parser = ["fast", "f64"])]
+    sum: String,
 }
 
 /// Where the coefficients came from, for the printout.
@@ -99,7 +104,8 @@ pub fn run(args: Args) -> Result<(), String> {
             args.format.engine().map_or("", Engine::name)
         ));
     }
-    let start = Instant::now();
+    // The projection alone (0 for a preset or a file of coefficients).
+    let mut seconds = 0.0;
     let (source, radiance, order) = if let Some(id) = &args.preset {
         let preset = assets::preset(id).ok_or_else(|| {
             let ids: Vec<&str> = assets::presets().iter().map(|p| p.id).collect();
@@ -123,7 +129,9 @@ pub fn run(args: Args) -> Result<(), String> {
         let order = args.order.ok_or("--order L is required for a probe")?;
         check_order(order)?;
         let p: Probe = load(&ProbeArgs { probe: path.clone(), layout: args.layout })?;
-        let radiance = project::project(&p, order);
+        let start = Instant::now();
+        let radiance = if args.sum == "f64" { project::project(&p, order) } else { project::project_fast(&p, order) };
+        seconds = start.elapsed().as_secs_f64();
         let image = Some((p.layout().name().to_string(), p.width(), p.height()));
         (Source { name: path, image }, radiance, order)
     };
@@ -135,7 +143,6 @@ pub fn run(args: Args) -> Result<(), String> {
         }
         None => radiance,
     };
-    let seconds = start.elapsed().as_secs_f64();
     let w = window_for(&args.window, &radiance, order)?;
     let windowed = sh::windowed(&radiance, order, &w);
     if let Some(engine) = args.format.engine() {

@@ -39,6 +39,16 @@ pub fn project(probe: &Probe, order: usize) -> Coefficients {
     }
 }
 
+/// Projects with the fastest exact path: the f32 SIMD separable sums with
+/// f64 accumulation for equirect maps (within 1e-6 of [`project`], see
+/// `tests/fast_projection.rs`), [`project`] otherwise.
+pub fn project_fast(probe: &Probe, order: usize) -> Coefficients {
+    match probe.layout() {
+        Layout::Equirect => project_separable_f32(probe, order),
+        _ => project(probe, order),
+    }
+}
+
 /// The SIMD instruction set the projection's loops run with on this CPU
 /// (chosen at run time natively, at build time in wasm).
 pub fn simd_level() -> &'static str {
