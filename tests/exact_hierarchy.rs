@@ -170,3 +170,77 @@ fn the_stepping_job_equals_the_parallel_map() {
     let parallel = reference::brute_force_irradiance(&probe, 16, 8, &|_| {});
     assert_eq!(brute.finish().values, parallel.values);
 }
+
+#[test]
+fn the_apps_exact_map_sums_the_full_probe_on_at_least_256_by_128_normals() {
+    use shlab::model::state::{self, EXACT_GRID, SMALL_MAX_TEXELS};
+    let probe = random_probe(Layout::Equirect, 512, 5);
+    assert!(probe.width() * probe.height() > SMALL_MAX_TEXELS, "bigger than the figures' copy");
+    let (w, h) = EXACT_GRID;
+    assert!(w >= 256 && h >= 128, "{w}×{h} normals");
+    let fractions = std::sync::Mutex::new(Vec::new());
+    let result = state::compute_exact(&probe, &|f| fractions.lock().expect("lock").push(f));
+    assert_eq!((result.map.width, result.map.height), EXACT_GRID);
+    assert_eq!(result.texels, 1024 * 512, "every texel of the full probe, none downsampled");
+    let fractions = fractions.into_inner().expect("lock");
+    assert!(fractions.iter().all(|f| (0.0..=1.0).contains(f)), "progress within 0..1");
+    assert_eq!(fractions.iter().copied().fold(0.0f64, f64::max), 1.0, "progress ends at 1");
+    // The values are the full-resolution brute force's, at a spread of normals.
+    let cells: Vec<usize> = (0..w * h).step_by(w * h / 61).collect();
+    let normals: Vec<[f64; 3]> = cells.iter().map(|&k| reference::grid_normal(w, h, k / w, k % w)).collect();
+    let brute = reference::brute_force_at(&probe, &normals);
+    for (&k, b) in cells.iter().zip(&brute) {
+        for ch in 0..3 {
+            let got = result.map.values[k][ch];
+            assert!((got - b[ch]).abs() <= HIERARCHY_VS_BRUTE_RELATIVE * b[ch], "cell {k} ch {ch}: {got} vs {}", b[ch]);
+        }
+    }
+}
+
+#[test]
+fn the_model_exposes_the_exact_jobs_progress_until_the_map_arrives() {
+    use shlab::model::{Model, Needs, ProbeState};
+    let state = ProbeState::new(random_probe(Layout::Equirect, 128, 9));
+    let effects = shlab::render::Bindings::exact_effects();
+    let mut model = Model::new(
+        state,
+        shlab::scene::Scene::default(),
+        shlab::sh::WindowKind::None,
+        std::sync::Arc::new(|| {}),
+        effects,
+    );
+    assert_eq!(model.exact_progress(), None, "nothing asked for it yet");
+    model.ensure(Needs { exact: true });
+    let first = model.exact_progress().expect("computing: the overlay can say so");
+    assert!((0.0..=1.0).contains(&first), "{first}");
+    let start = std::time::Instant::now();
+    while model.probe().exact.is_none() {
+        assert!(start.elapsed().as_secs_f64() < EXACT_JOB_TIMEOUT_SECONDS, "the exact job did not finish");
+        let p = model.exact_progress().expect("still computing");
+        assert!((0.0..=1.0).contains(&p), "{p}");
+        std::thread::sleep(std::time::Duration::from_millis(5));
+        model.poll_jobs();
+    }
+    assert_eq!(model.exact_progress(), None, "the map is there");
+    assert_eq!((model.probe().exact.as_ref().map(|m| (m.width, m.height))), Some(shlab::model::state::EXACT_GRID));
+}
+
+/// A 256×128 probe's exact map takes well under a second; a loaded shared
+/// machine gets a wide margin.
+const EXACT_JOB_TIMEOUT_SECONDS: f64 = 60.0;
+
+#[test]
+fn the_cost_figures_exponent_is_the_slope_of_a_power_law() {
+    use shlab::model::measure::fitted_exponent;
+    // Known answers: t = c·S^a gives a, whatever c; noise-free, so only
+    // round-off of the logarithms separates them.
+    const SLOPE_ROUND_OFF: f64 = 1e-12;
+    for a in [0.5, 1.0, 1.25] {
+        let points: Vec<(f64, f64)> =
+            [512.0, 2048.0, 8192.0, 32768.0].iter().map(|&s: &f64| (s, 3e-7 * s.powf(a))).collect();
+        let fitted = fitted_exponent(&points).expect("four points");
+        assert!((fitted - a).abs() < SLOPE_ROUND_OFF, "{fitted} vs {a}");
+    }
+    assert_eq!(fitted_exponent(&[(512.0, 1.0)]), None, "one point has no slope");
+    assert_eq!(fitted_exponent(&[(512.0, 1.0), (1024.0, 0.0)]), None, "a zero time has no logarithm");
+}

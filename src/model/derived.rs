@@ -70,7 +70,7 @@ pub struct Derived {
     /// (order, window choice, probe) → the window as used: the auto window
     /// bisects, so it is resolved once per change.
     pub window: Memo<(usize, WindowKind, ProbeId), Window>,
-    /// (probe, order, window, exact known) → error against the brute force.
+    /// (probe, order, window, exact known) → error against the exact map.
     pub error: Memo<(ProbeId, usize, Window, bool), Option<ErrorMetrics>>,
     /// (probe, order, window) → the lowest E_L per channel (ringing).
     pub min_irradiance: Memo<(ProbeId, usize, Window), [f64; 3]>,

@@ -1,9 +1,9 @@
 //! Background work with a typed kind: loading a probe, choosing a file,
-//! the brute force, and measurements split into steps.
+//! the exact irradiance map, and measurements split into steps.
 //!
 //! Natively each job runs on its own thread and reports progress through
 //! an atomic; the UI keeps drawing meanwhile and polls for the result. The
-//! browser has no threads here: a job runs inline, the brute force runs a
+//! browser has no threads here: a job runs inline, the exact map runs a
 //! few rows per frame ([`SteppedExact`]), and a [`Stepped`] measurement
 //! runs one step per frame. A [`Waker`] (the UI's repaint request) is
 //! called when there is something new to show; this module knows no UI.
@@ -27,7 +27,7 @@ pub enum JobKind {
     Load(String),
     /// The desktop's file dialog is open (it blocks, so it runs on the worker).
     Choose,
-    /// The brute force for one probe.
+    /// The exact irradiance map (tile hierarchy) for one probe.
     Exact(ProbeId),
 }
 
@@ -37,7 +37,7 @@ impl JobKind {
         match self {
             JobKind::Load(name) => format!("loading {name}"),
             JobKind::Choose => "choosing a probe".to_string(),
-            JobKind::Exact(_) => "exact irradiance (brute force)".to_string(),
+            JobKind::Exact(_) => "exact irradiance (tile hierarchy)".to_string(),
         }
     }
 }
@@ -48,7 +48,7 @@ pub enum JobResult {
     Probe(Result<ProbeState, LoadError>),
     /// The file dialog was closed without a choice.
     Cancelled,
-    /// The brute-force map, and the probe it belongs to.
+    /// The exact irradiance map, and the probe it belongs to.
     Exact(ExactResult, ProbeId),
 }
 
@@ -74,7 +74,9 @@ pub fn load(name: &str, bytes: &[u8], progress: Progress) -> Result<ProbeState, 
     Ok(ProbeState::new(probe))
 }
 
-/// The brute force one frame at a time (the browser's way), for one probe.
+/// The exact map one frame at a time (the browser's way), for one probe:
+/// the hierarchy over the full probe is built when it starts (one long
+/// frame), then rows are summed a few per frame.
 #[derive(Debug)]
 pub struct SteppedExact {
     job: crate::reference::ExactIrradianceJob,
@@ -86,11 +88,11 @@ pub struct SteppedExact {
 impl SteppedExact {
     pub fn new(state: &ProbeState, probe: ProbeId) -> SteppedExact {
         let (w, h) = super::state::EXACT_GRID;
-        let small = &state.small;
+        let full = &state.probe;
         SteppedExact {
-            job: crate::reference::ExactIrradianceJob::new(small, w, h),
+            job: crate::reference::ExactIrradianceJob::new(full, w, h),
             probe,
-            texels: small.width() * small.height(),
+            texels: full.width() * full.height(),
             started: super::measure::Timer::start(),
         }
     }
@@ -118,7 +120,7 @@ impl SteppedExact {
 pub struct Jobs {
     running: Vec<Job>,
     waker: Waker,
-    /// The browser's brute force, a few rows per frame.
+    /// The browser's exact map, a few rows per frame.
     pub stepping: Option<SteppedExact>,
 }
 
@@ -179,6 +181,15 @@ impl Jobs {
     /// Whether a job of this kind is running.
     pub fn running(&self, kind: &JobKind) -> bool {
         self.running.iter().any(|j| j.kind == *kind)
+    }
+
+    /// How far the job of this kind is (0 to 1), the browser's stepped
+    /// exact map included; None when none is running.
+    pub fn fraction(&self, kind: &JobKind) -> Option<f32> {
+        let stepped = self.stepping.as_ref().filter(|s| JobKind::Exact(s.probe) == *kind);
+        stepped
+            .map(|s| s.progress() as f32)
+            .or_else(|| self.running.iter().find(|j| j.kind == *kind).map(Job::fraction))
     }
 
     /// Whether any job is running or stepping: timings taken now would

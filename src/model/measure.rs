@@ -1,6 +1,6 @@
 //! Measurements the lessons show, taken on the device the app runs on:
 //! what one SH order costs and how accurate it is, the O(S·T) brute force
-//! against SH as the probe grows, every window at one order, and the error
+//! against the exact tile hierarchy and SH as the probe grows, every window at one order, and the error
 //! row of each probe measured so far. Timings are plain numbers here; the
 //! figures draw them.
 
@@ -88,16 +88,30 @@ pub const SCALING_GRID: (usize, usize) = (32, 16);
 /// per point even in a browser).
 pub const SCALING_MAX_TEXELS: usize = 256 * 128;
 
-/// One point of the O(S·T) plot: brute force against SH on the same input.
+/// One point of the cost plot: the three ways to an irradiance map timed
+/// on the same input, T normals fixed, S texels.
 #[derive(Clone, Copy, Debug)]
 pub struct BruteForcePoint {
     /// S: texels of the downsampled probe.
     pub texels: usize,
     /// T: normals of the map.
     pub normals: usize,
+    /// The plain brute force, every texel for every normal: O(S·T).
     pub brute_seconds: f64,
+    /// The tile hierarchy's one-off build over the S texels: O(S log S).
+    pub hierarchy_build_seconds: f64,
+    /// The hierarchy's map of T normals once built: about O(T·√S), and the
+    /// same values as the brute force to round-off.
+    pub hierarchy_map_seconds: f64,
     /// Projection to order 2 plus evaluation of the T normals.
     pub sh_seconds: f64,
+}
+
+impl BruteForcePoint {
+    /// The hierarchy from scratch: build plus map.
+    pub fn hierarchy_seconds(&self) -> f64 {
+        self.hierarchy_build_seconds + self.hierarchy_map_seconds
+    }
 }
 
 /// Downsampling factors of the O(S·T) plot, largest S last: S from about
@@ -116,19 +130,49 @@ pub fn scaling_factors(probe: &Probe) -> Vec<usize> {
     factors
 }
 
-/// Times the brute force and SH on `probe` downsampled by `factor`.
+/// Times the brute force, the tile hierarchy and SH on `probe`
+/// downsampled by `factor`.
 pub fn measure_brute_force(probe: &Probe, factor: usize) -> BruteForcePoint {
     let small = probe.downsample(factor);
     let (w, h) = SCALING_GRID;
     let brute_seconds = seconds_per_call(0.05, || {
-        std::hint::black_box(reference::exact_irradiance(&small, w, h, &|_| {}));
+        std::hint::black_box(reference::brute_force_irradiance(&small, w, h, &|_| {}));
+    });
+    let hierarchy_build_seconds = seconds_per_call(0.02, || {
+        std::hint::black_box(reference::IrradianceHierarchy::new(&small));
+    });
+    let hierarchy = reference::IrradianceHierarchy::new(&small);
+    let hierarchy_map_seconds = seconds_per_call(0.02, || {
+        std::hint::black_box(reference::hierarchy_irradiance(&hierarchy, w, h, &|_| {}));
     });
     let sh_seconds = seconds_per_call(0.01, || {
         let l = project::project(&small, 2);
         let e = sh::irradiance_coefficients(&l, 2, &sh::Window::None);
         std::hint::black_box(reference::sh_irradiance(&e, w, h));
     });
-    BruteForcePoint { texels: small.width() * small.height(), normals: w * h, brute_seconds, sh_seconds }
+    BruteForcePoint {
+        texels: small.width() * small.height(),
+        normals: w * h,
+        brute_seconds,
+        hierarchy_build_seconds,
+        hierarchy_map_seconds,
+        sh_seconds,
+    }
+}
+
+/// The measured exponent a of time ∝ S^a: the least-squares slope of
+/// log(seconds) against log(S) over `points` (S, seconds). None with fewer
+/// than two distinct S or a time that is not positive.
+pub fn fitted_exponent(points: &[(f64, f64)]) -> Option<f64> {
+    if points.iter().any(|&(s, t)| s <= 0.0 || t <= 0.0 || !t.is_finite()) {
+        return None;
+    }
+    let logs: Vec<(f64, f64)> = points.iter().map(|&(s, t)| (s.ln(), t.ln())).collect();
+    let n = logs.len() as f64;
+    let (mx, my) = (logs.iter().map(|p| p.0).sum::<f64>() / n, logs.iter().map(|p| p.1).sum::<f64>() / n);
+    let sxx: f64 = logs.iter().map(|p| (p.0 - mx) * (p.0 - mx)).sum();
+    let sxy: f64 = logs.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
+    (sxx > 0.0).then(|| sxy / sxx)
 }
 
 /// One row of the hard-cases table: a window at an order and what it does.
@@ -165,18 +209,20 @@ pub struct ResultRow {
     pub probe: String,
     /// nrms (channel mean) at [`RESULT_ORDERS`].
     pub nrms: [f64; 4],
-    pub brute_seconds: f64,
+    /// Seconds the exact map took (hierarchy build and map).
+    pub exact_seconds: f64,
+    /// Texels the exact map summed over.
     pub texels: usize,
 }
 
 impl ResultRow {
-    /// The row of `state`, once its brute force is known.
+    /// The row of `state`, once its exact map is known.
     pub fn of(state: &ProbeState) -> Option<ResultRow> {
         let nrms = RESULT_ORDERS.map(|o| state.error(o, &sh::Window::None).map_or(f64::NAN, |e| e.nrms[3]));
         state.exact.is_some().then(|| ResultRow {
             probe: state.probe.name.clone(),
             nrms,
-            brute_seconds: state.exact_seconds,
+            exact_seconds: state.exact_seconds,
             texels: state.exact_texels,
         })
     }

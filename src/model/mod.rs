@@ -6,7 +6,7 @@
 //!
 //! A probe gets a new [`ProbeId`] whenever it is replaced. Every memoised
 //! value ([`derived`]) and every background result carries the id it was
-//! made for: a brute force that finishes for a probe replaced meanwhile is
+//! made for: an exact map that finishes for a probe replaced meanwhile is
 //! dropped, and at most one runs per probe.
 
 pub mod derived;
@@ -29,7 +29,7 @@ pub type ProbeId = u64;
 /// What the scene and the lesson figure need computed this frame.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Needs {
-    /// The brute-force irradiance map (exact and error views, figures that
+    /// The exact irradiance map (exact and error views, figures that
     /// compare with it).
     pub exact: bool,
 }
@@ -47,14 +47,14 @@ pub struct Model {
     pub jobs: Jobs,
     /// Errors and warnings for the user, oldest first.
     pub messages: Vec<String>,
-    /// The error row of every probe whose brute force has run, by name.
+    /// The error row of every probe whose exact map has been computed, by name.
     pub results: Vec<ResultRow>,
     /// A bundled probe the page should fetch (the browser embeds only the default).
     probe_request: Option<String>,
     /// Milliseconds of the last frame and of its render pass.
     pub frame_ms: f32,
     pub render_ms: f32,
-    /// The effects that read the brute-force map (the renderer's
+    /// The effects that read the exact map (the renderer's
     /// `Bindings` decide which): off for a coefficient-only preset.
     exact_effects: Effects,
 }
@@ -71,7 +71,7 @@ impl std::fmt::Debug for Model {
 
 impl Model {
     /// A model showing `state` in `scene`; `waker` asks the UI for a frame;
-    /// `exact_effects` read the brute force (none exists for a coefficient table).
+    /// `exact_effects` read the exact map (none exists for a coefficient table).
     pub fn new(
         state: ProbeState,
         scene: Scene,
@@ -110,7 +110,7 @@ impl Model {
 
     /// Shows `state` from now on: a new id, its warnings, an exposure that
     /// suits it. A coefficient table has no exact view, so the effects that
-    /// read the brute force are turned off for it.
+    /// read the exact map are turned off for it.
     pub fn set_probe(&mut self, state: ProbeState) {
         self.messages.extend(state.probe.report.warnings(&state.probe.name));
         self.scene.exposure = auto_exposure(&state.radiance);
@@ -132,7 +132,7 @@ impl Model {
     }
 
     /// Takes the results of finished jobs: a probe replaces the shown one,
-    /// a brute force is kept only for the probe it was computed for.
+    /// an exact map is kept only for the probe it was computed for.
     pub fn poll_jobs(&mut self) {
         for result in self.jobs.poll() {
             match result {
@@ -153,7 +153,7 @@ impl Model {
         self.refresh();
     }
 
-    /// Starts the brute force when `needs` asks for it and it is not there:
+    /// Starts the exact map when `needs` asks for it and it is not there:
     /// on a worker thread natively (one per probe), a few rows per frame in
     /// the browser ([`Model::step`]).
     pub fn ensure(&mut self, needs: Needs) {
@@ -167,14 +167,25 @@ impl Model {
                 (self.jobs.waker())();
             }
         } else if !self.jobs.running(&JobKind::Exact(id)) {
-            let small = self.state.small.clone();
+            let probe = self.state.probe.clone();
             self.jobs.spawn(JobKind::Exact(id), move |progress| {
-                JobResult::Exact(state::compute_exact(&small, progress), id)
+                JobResult::Exact(state::compute_exact(&probe, progress), id)
             });
         }
     }
 
-    /// Advances the browser's brute force by about `budget_seconds` of rows.
+    /// How far the exact irradiance map of the shown probe is (0 to 1) while
+    /// it is being computed; None when it is there, not needed, or cannot
+    /// exist (a coefficient table). The exact and error views read it to say
+    /// "computing…" instead of drawing a map that is not there yet.
+    pub fn exact_progress(&self) -> Option<f32> {
+        if self.state.exact.is_some() {
+            return None;
+        }
+        self.jobs.fraction(&JobKind::Exact(self.probe_id))
+    }
+
+    /// Advances the browser's exact map by about `budget_seconds` of rows.
     pub fn step(&mut self, budget_seconds: f64) {
         let Some(stepping) = self.jobs.stepping.as_mut() else { return };
         if stepping.probe != self.probe_id {
@@ -207,7 +218,7 @@ impl Model {
         self.scene.window
     }
 
-    /// Error of the shown order against the brute force, once it is known.
+    /// Error of the shown order against the exact map, once it is known.
     pub fn error(&self) -> Option<&ErrorMetrics> {
         self.derived.error.last().and_then(Option::as_ref)
     }

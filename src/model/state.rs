@@ -1,7 +1,10 @@
 //! One loaded probe and what has been computed from it: SH radiance
 //! coefficients once at the maximum order (the order slider truncates, so
-//! moving it projects nothing), and the brute-force irradiance map only
-//! when something shows it.
+//! moving it projects nothing), and the exact irradiance map only when
+//! something shows it: [`EXACT_GRID`] normals over every texel of the
+//! full-resolution probe, summed by the tile hierarchy
+//! ([`reference::IrradianceHierarchy`]), which is the brute force's sum
+//! regrouped (exact to round-off) at about O(T·√S) instead of O(S·T).
 
 use super::measure::Timer;
 use crate::probe::{Geometry, Layout, LayoutChoice, Probe};
@@ -11,11 +14,13 @@ use crate::sh::{self, Coefficients};
 use crate::{project, sh::Window};
 use std::sync::Arc;
 
-/// Grid of normals of the exact irradiance map the renderer looks up.
-pub const EXACT_GRID: (usize, usize) = (64, 32);
-/// The brute force runs on the probe area-downsampled to at most this many
-/// texels (stated in the UI): 512×256 keeps it near a second on 2 cores.
-pub const EXACT_MAX_TEXELS: usize = 512 * 256;
+/// Grid of normals of the exact irradiance map the renderer looks up and
+/// every error is measured on: 1.4° cells, fine enough that the error view's
+/// bilinear lookup of it stays well below the SH error it shows.
+pub const EXACT_GRID: (usize, usize) = (256, 128);
+/// Figures draw the probe area-averaged to at most this many texels
+/// ([`ProbeState::small`]); the exact irradiance always sums the full probe.
+pub const SMALL_MAX_TEXELS: usize = 512 * 256;
 /// Probes above this many texels are area-averaged down when they load.
 pub const MAX_PROBE_TEXELS: usize = 4096 * 2048;
 /// Name of the generated hard case (a lesson may name it as its probe).
@@ -42,8 +47,8 @@ pub fn auto_exposure(radiance: &[[f64; 3]]) -> f32 {
     if mean > 0.0 { (0.6 / mean) as f32 } else { 1.0 }
 }
 
-/// A finished brute force: the map on [`EXACT_GRID`], its time, and the
-/// texel count of the (downsampled) probe it summed over.
+/// A finished exact irradiance map on [`EXACT_GRID`], its time (hierarchy
+/// build and map), and the texel count of the probe it summed over.
 #[derive(Debug)]
 pub struct ExactResult {
     pub map: IrradianceMap,
@@ -51,12 +56,22 @@ pub struct ExactResult {
     pub texels: usize,
 }
 
-/// The brute force as every caller runs it (parallel natively), over
-/// `small`: a state's [`ProbeState::small`] copy.
-pub fn compute_exact(small: &Probe, progress: &(dyn Fn(f64) + Sync)) -> ExactResult {
+/// Share of the exact job's progress bar given to building the hierarchy
+/// (measured: about a sixth of the time on the bundled probes).
+const BUILD_SHARE: f64 = 0.15;
+
+/// The exact irradiance as every caller runs it (rows in parallel
+/// natively), over every texel of `probe` (a state's full-resolution
+/// [`ProbeState::probe`], not the figures' small copy).
+pub fn compute_exact(probe: &Probe, progress: &(dyn Fn(f64) + Sync)) -> ExactResult {
     let timer = Timer::start();
-    let map = reference::exact_irradiance(small, EXACT_GRID.0, EXACT_GRID.1, progress);
-    ExactResult { map, seconds: timer.seconds(), texels: small.width() * small.height() }
+    progress(0.0);
+    let hierarchy = reference::IrradianceHierarchy::new(probe);
+    progress(BUILD_SHARE);
+    let map = reference::hierarchy_irradiance(&hierarchy, EXACT_GRID.0, EXACT_GRID.1, &|f| {
+        progress(BUILD_SHARE + (1.0 - BUILD_SHARE) * f)
+    });
+    ExactResult { map, seconds: timer.seconds(), texels: probe.width() * probe.height() }
 }
 
 /// A probe and what has been computed from it.
@@ -64,15 +79,16 @@ pub fn compute_exact(small: &Probe, progress: &(dyn Fn(f64) + Sync)) -> ExactRes
 pub struct ProbeState {
     /// Shared, not copied, with worker threads and measurements.
     pub probe: Arc<Probe>,
-    /// The probe area-averaged to at most [`EXACT_MAX_TEXELS`], made once
-    /// when it loads: what the brute force sums over and figures draw.
+    /// The probe area-averaged to at most [`SMALL_MAX_TEXELS`], made once
+    /// when it loads: what figures draw (the exact map sums `probe`).
     pub small: Arc<Probe>,
     /// L_lm up to [`MAX_ORDER`].
     pub radiance: Coefficients,
     pub project_seconds: f64,
+    /// The exact irradiance on [`EXACT_GRID`], once computed.
     pub exact: Option<IrradianceMap>,
     pub exact_seconds: f64,
-    /// Texels the brute force summed over (after downsampling).
+    /// Texels the exact map summed over (the full probe).
     pub exact_texels: usize,
     /// A published coefficient table with no probe image: `probe` is the
     /// reconstruction from those coefficients, and there is no exact view.
@@ -90,7 +106,7 @@ impl ProbeState {
 
     /// A probe whose projection was done elsewhere.
     pub fn from_projection(probe: Probe, radiance: Coefficients, project_seconds: f64) -> ProbeState {
-        let small = probe.downsampled_to(EXACT_MAX_TEXELS);
+        let small = probe.downsampled_to(SMALL_MAX_TEXELS);
         ProbeState::from_parts(probe, small, radiance, project_seconds)
     }
 
@@ -139,15 +155,15 @@ impl ProbeState {
         }
     }
 
-    /// The brute-force irradiance map, computed on first need.
+    /// The exact irradiance map, computed on first need.
     pub fn ensure_exact(&mut self, progress: &(dyn Fn(f64) + Sync)) -> &IrradianceMap {
         if self.exact.is_none() {
-            self.set_exact(compute_exact(&self.small, progress));
+            self.set_exact(compute_exact(&self.probe, progress));
         }
         self.exact.as_ref().expect("just computed")
     }
 
-    /// Takes a finished brute force (from [`compute_exact`] or a stepped job).
+    /// Takes a finished exact map (from [`compute_exact`] or a stepped job).
     pub fn set_exact(&mut self, result: ExactResult) {
         self.exact = Some(result.map);
         self.exact_seconds = result.seconds;

@@ -1,7 +1,10 @@
-//! `brute-force-cost`: the brute force and SH timed live as S grows, T
-//! fixed (table, log-log plot, the ratio of the two largest sizes).
+//! `brute-force-cost`: three ways to the same irradiance map timed live as
+//! S grows, T fixed: the O(S·T) brute force, the exact tile hierarchy
+//! ([`crate::reference::IrradianceHierarchy`]: the same sum regrouped, about
+//! O(T·√S) once built) and SH (project to 9 numbers, evaluate T normals);
+//! a table, a log-log plot and the exponent of each fitted over the points.
 
-use super::plot::{BLUE, ORANGE, measurement, ms, table};
+use super::plot::{BLUE, GREEN, ORANGE, measurement, ms, table};
 use super::{Action, Figure};
 use crate::lesson::FigureId;
 use crate::model::jobs::{Step, Stepped};
@@ -9,6 +12,9 @@ use crate::model::measure::{self, BruteForcePoint};
 use crate::model::{Model, ProbeId};
 use eframe::egui;
 use egui_plot::{Legend, Line, Plot, PlotPoints, Points};
+
+/// One plotted cost: its legend, its seconds per point, its colour.
+type Series = (&'static str, fn(&BruteForcePoint) -> f64, egui::Color32);
 
 #[derive(Default)]
 pub struct BruteForceCost {
@@ -41,43 +47,62 @@ impl Figure for BruteForceCost {
                 })
                 .collect()
         })?;
-        // The two largest S, where fixed per-call costs matter least.
-        if let [.., a, b] = points.as_slice() {
+        // Exponents over every point; ratios at the largest S, where fixed
+        // per-call costs matter least.
+        let exponent = |f: fn(&BruteForcePoint) -> f64| {
+            let pts: Vec<(f64, f64)> = points.iter().map(|p| (p.texels as f64, f(p))).collect();
+            measure::fitted_exponent(&pts).map_or("—".to_string(), |a| format!("{a:.2}"))
+        };
+        if let Some(b) = points.last() {
             ui.label(format!(
-                "From S = {} to {} (×{:.0}) the brute force took ×{:.1} the time (O(S·T) predicts ×{:.0}); at \
-                 S = {}, SH is {:.0}× faster.",
-                a.texels,
+                "Measured time ∝ S^a: brute force a = {}, hierarchy map a = {} (its one-off build a = {}), SH a = {}. \
+                 At S = {} the hierarchy is {:.0}× faster than the brute force and gives the same E to round-off; \
+                 SH is {:.0}× faster still, but approximate.",
+                exponent(|p| p.brute_seconds),
+                exponent(|p| p.hierarchy_map_seconds),
+                exponent(|p| p.hierarchy_build_seconds),
+                exponent(|p| p.sh_seconds),
                 b.texels,
-                b.texels as f64 / a.texels as f64,
-                b.brute_seconds / a.brute_seconds.max(1e-12),
-                b.texels as f64 / a.texels as f64,
-                b.texels,
-                b.brute_seconds / b.sh_seconds.max(1e-12)
+                b.brute_seconds / b.hierarchy_seconds().max(1e-12),
+                b.hierarchy_seconds() / b.sh_seconds.max(1e-12),
             ));
         }
-        table(ui, "brute table", &["S (texels)", "S·T", "brute force", "SH (order 2)", "ratio"], |ui| {
+        let header =
+            ["S (texels)", "S·T", "brute force", "hierarchy (build + map)", "SH (order 2)", "brute ÷ hierarchy"];
+        table(ui, "brute table", &header, |ui| {
             for p in &points {
                 ui.label(p.texels.to_string());
                 ui.label(format!("{:.2e}", (p.texels * p.normals) as f64));
                 ui.label(ms(p.brute_seconds));
+                ui.label(format!(
+                    "{} ({} + {})",
+                    ms(p.hierarchy_seconds()),
+                    ms(p.hierarchy_build_seconds),
+                    ms(p.hierarchy_map_seconds)
+                ));
                 ui.label(ms(p.sh_seconds));
-                ui.label(format!("{:.0}×", p.brute_seconds / p.sh_seconds.max(1e-12)));
+                ui.label(format!("{:.1}×", p.brute_seconds / p.hierarchy_seconds().max(1e-12)));
                 ui.end_row();
             }
         });
         let line = |f: fn(&BruteForcePoint) -> f64| -> PlotPoints {
-            points.iter().map(|p| [((p.texels * p.normals) as f64).log10(), (f(p) * 1e3).max(1e-6).log10()]).collect()
+            points.iter().map(|p| [(p.texels as f64).log10(), (f(p) * 1e3).max(1e-6).log10()]).collect()
         };
+        let series: [Series; 3] = [
+            ("brute force O(S·T)", |p| p.brute_seconds, ORANGE),
+            ("hierarchy ≈ O(S log S + T·√S), exact", BruteForcePoint::hierarchy_seconds, GREEN),
+            ("SH O(9·S + 9·T)", |p| p.sh_seconds, BLUE),
+        ];
         Plot::new("brute plot")
             .height(ui.available_height().max(160.0))
             .legend(Legend::default())
-            .x_axis_label("log10 S·T")
+            .x_axis_label("log10 S (T fixed)")
             .y_axis_label("log10 ms")
-            .show(ui, |p| {
-                p.line(Line::new("brute force", line(|p| p.brute_seconds)).color(ORANGE));
-                p.points(Points::new("brute force", line(|p| p.brute_seconds)).color(ORANGE).radius(3.0));
-                p.line(Line::new("SH", line(|p| p.sh_seconds)).color(BLUE));
-                p.points(Points::new("SH", line(|p| p.sh_seconds)).color(BLUE).radius(3.0));
+            .show(ui, |plot| {
+                for (name, f, colour) in series {
+                    plot.line(Line::new(name, line(f)).color(colour));
+                    plot.points(Points::new(name, line(f)).color(colour).radius(3.0));
+                }
             });
         None
     }

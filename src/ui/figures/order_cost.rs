@@ -36,13 +36,13 @@ impl Figure for OrderCostFigure {
     fn ui(&mut self, ui: &mut egui::Ui, model: &Model) -> Option<Action> {
         let state = model.probe();
         if state.exact.is_none() && !state.coefficients_only {
-            ui.label("Computing the brute force first (the truth each order is measured against)…");
+            ui.label("Computing the exact irradiance first (the truth each order is measured against)…");
             return None;
         }
         let window = model.window_choice;
         let key = (model.probe_id(), window, state.exact.is_some());
         let caption = format!(
-            "{} with window {}; the brute force took {} over {} texels for {} normals.",
+            "{} with window {}; the exact map (tile hierarchy) took {} over {} texels for {} normals.",
             state.probe.name,
             window.label(),
             ms(state.exact_seconds),

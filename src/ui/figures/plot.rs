@@ -9,6 +9,7 @@ use eframe::egui;
 
 pub const ORANGE: egui::Color32 = egui::Color32::from_rgb(240, 150, 40);
 pub const BLUE: egui::Color32 = egui::Color32::from_rgb(60, 140, 255);
+pub const GREEN: egui::Color32 = egui::Color32::from_rgb(70, 180, 90);
 pub const LINEAR: egui::TextureOptions = egui::TextureOptions::LINEAR;
 
 /// A time in s, ms or µs, whichever reads best.

@@ -105,14 +105,14 @@ impl Figure for Results {
             }
             rows
         });
-        let header = ["probe", "order 0", "order 1", "order 2", "order 4", "brute force", "open"];
+        let header = ["probe", "order 0", "order 1", "order 2", "order 4", "exact map", "open"];
         table(ui, "results table", &header, |ui| {
             for r in rows {
                 ui.label(&r.probe);
                 for v in r.nrms {
                     ui.label(format!("{:.2}%", 100.0 * v));
                 }
-                ui.label(format!("{} ({} texels)", ms(r.brute_seconds), r.texels));
+                ui.label(format!("{} ({} texels)", ms(r.exact_seconds), r.texels));
                 if ui.small_button("show").clicked() {
                     action = Some(Action::OpenProbe(r.probe.clone()));
                 }
@@ -133,7 +133,7 @@ fn bundled_steps() -> Vec<crate::model::jobs::Step<Result<ResultRow, String>>> {
                 let probe = crate::model::state::decode(name, bytes).map_err(|e| e.to_string())?;
                 let mut s = crate::model::ProbeState::new(probe);
                 s.ensure_exact(&|_| {});
-                ResultRow::of(&s).ok_or_else(|| format!("{name}: no brute force"))
+                ResultRow::of(&s).ok_or_else(|| format!("{name}: no exact map"))
             }) as crate::model::jobs::Step<Result<ResultRow, String>>
         })
         .collect()

@@ -248,7 +248,7 @@ pub fn numbers_ui(ui: &mut egui::Ui, model: &Model) {
         let state = model.probe();
         ui.label(format!("projection (L = {MAX_ORDER}) {:.1} ms", state.project_seconds * 1e3));
         if state.exact.is_some() {
-            ui.label(format!("· brute force {:.2} s over {} texels", state.exact_seconds, state.exact_texels));
+            ui.label(format!("· exact map {:.2} s over {} texels", state.exact_seconds, state.exact_texels));
         }
         ui.separator();
         ui.label(format!("frame {:.1} ms · render {:.1} ms", model.frame_ms, model.render_ms));
