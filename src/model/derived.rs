@@ -76,11 +76,11 @@ pub struct Derived {
     /// rotation, at the maximum order: what M, the renderer and every
     /// export read.
     pub radiance: Memo<(ProbeId, ProbeRotation), Coefficients>,
-    /// (probe, exact known, rotation) → the brute-force map looked up at
+    /// (probe, exact known, rotation) → the exact map looked up at
     /// R⁻¹·n, as the shader does (None while it is not computed).
     pub exact: Memo<(ProbeId, bool, ProbeRotation), Option<IrradianceMap>>,
     /// (probe, order, window, exact known, rotation) → error of the turned
-    /// SH against the turned brute force.
+    /// SH against the turned exact map.
     pub error: Memo<(ProbeId, usize, Window, bool, ProbeRotation), Option<ErrorMetrics>>,
     /// (probe, order, window) → the lowest E_L per channel (ringing).
     pub min_irradiance: Memo<(ProbeId, usize, Window), [f64; 3]>,
