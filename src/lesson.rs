@@ -51,11 +51,11 @@
 mod step;
 pub mod verify;
 
-pub use step::{Check, Claim, Op, Question, Step, Trend};
 use step::settings;
+pub use step::{Check, Claim, Op, Question, Step, Trend};
 
-use crate::model::{LightChange, Setting, measurements};
-use crate::scene::{Effects, LightKind, MAX_ORDER, MeshKind};
+use crate::model::measurements;
+use crate::scene::{Effects, MAX_ORDER, MeshKind};
 use crate::sh::WindowKind;
 use serde::Deserialize;
 use std::fmt;

@@ -49,7 +49,13 @@ struct Offscreen {
 }
 
 impl Offscreen {
-    fn pixels(&mut self, scene: &Scene, state: &ProbeState, id: ProbeId, turned: &[[f64; 3]]) -> Result<Vec<u8>, String> {
+    fn pixels(
+        &mut self,
+        scene: &Scene,
+        state: &ProbeState,
+        id: ProbeId,
+        turned: &[[f64; 3]],
+    ) -> Result<Vec<u8>, String> {
         if self.renderer.is_none() {
             let (device, queue, _) = shlab::render::headless_device().map_err(|e| e.to_string())?;
             self.renderer = Some(Renderer::new(device, queue));

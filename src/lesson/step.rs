@@ -2,7 +2,7 @@
 //! [`Setting`]s the controls apply) and what it checks on the live
 //! measurements, parsed from the `[[step]]` and `[[question]]` tables.
 
-use super::{Control, LightFile, SetFile, Vocabulary};
+use super::{Control, SetFile, Vocabulary};
 use crate::model::{LightChange, Setting, measurements};
 use crate::scene::{Effects, LightKind, MAX_ORDER, MeshKind};
 use crate::sh::WindowKind;
@@ -226,4 +226,3 @@ pub(super) fn settings(s: &SetFile, known: &Vocabulary) -> Result<(Vec<Setting>,
     }
     Ok((set, needs))
 }
-
