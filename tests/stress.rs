@@ -19,9 +19,9 @@ static ALLOCATOR: cap::Cap<std::alloc::System> = cap::Cap::new(std::alloc::Syste
 
 /// Jobs on a loaded 2-core machine: ten projections and a few brute forces.
 const SETTLE_TIMEOUT: Duration = Duration::from_secs(300);
-/// Memory after the storm may exceed the level before it by this share:
-/// the result rows and messages of the probes seen meanwhile (a few KiB),
-/// and allocator slack. A leaked probe (megabytes) or map is far more.
+/// Memory after a third storm may exceed the level after the second by
+/// this share: the messages and result rows it adds (a few KiB), and
+/// allocator slack. A leaked probe (megabytes) or map is far more.
 const MEMORY_SLACK: f64 = 0.05;
 
 fn new_model() -> Model {
@@ -57,15 +57,11 @@ fn bytes(name: &str) -> Vec<u8> {
     assets::bundled_probe(name).unwrap_or_else(|| panic!("{name} is bundled")).to_vec()
 }
 
-#[test]
-fn ten_probes_in_a_row_while_the_order_and_window_change_every_frame() {
-    let mut model = new_model();
-    settle(&mut model);
-    let level = ALLOCATOR.allocated();
-
-    // The storm: the brute force of the first probe starts, then ten files
-    // are dropped a few frames apart, a broken one and a preset among them.
-    frame(&mut model, Needs { exact: true });
+/// Ten probes dropped a few frames apart while the brute force of the one
+/// shown runs, a broken file and a preset among them, the order and the
+/// window changed every frame; then settled. Returns the probe dropped last.
+fn storm(model: &mut Model) -> String {
+    frame(model, Needs { exact: true });
     let names = assets::BUNDLED_PROBE_NAMES;
     let mut dropped = Vec::new();
     for i in 0..10 {
@@ -84,16 +80,35 @@ fn ten_probes_in_a_row_while_the_order_and_window_change_every_frame() {
         for f in 0..3 {
             model.scene.order = (i * 3 + f) % 17;
             model.window_choice = WindowKind::ALL[(i + f) % WindowKind::ALL.len()].0;
-            frame(&mut model, Needs { exact: true });
+            frame(model, Needs { exact: true });
         }
     }
-    let last = dropped.last().cloned().unwrap_or_default();
     model.scene.order = 2;
     model.window_choice = WindowKind::None;
+    settle(model);
+    dropped.last().cloned().unwrap_or_default()
+}
+
+/// Back to the default probe, settled: the memory level to compare.
+fn back_to_default(model: &mut Model) -> usize {
+    model.jobs.load(assets::DEFAULT_PROBE_NAME.to_string(), assets::DEFAULT_PROBE.to_vec());
+    settle(model);
+    assert_eq!(model.probe().probe.name, assets::DEFAULT_PROBE_NAME);
+    ALLOCATOR.allocated()
+}
+
+#[test]
+fn ten_probes_in_a_row_while_the_order_and_window_change_every_frame() {
+    let mut model = new_model();
     settle(&mut model);
+    let last = storm(&mut model);
 
     assert_eq!(model.probe().probe.name, last, "the probe dropped last is the one shown");
-    assert!(model.messages.iter().any(|m| m.contains("broken.exr")), "the broken file is named: {:?}", model.messages);
+    assert!(
+        model.messages.iter().any(|m| m.contains("broken.exr")),
+        "the broken file is named: {:?}",
+        model.messages
+    );
     // The exact map shown is the one of the shown probe, not of one it replaced.
     let mut fresh = new_model();
     fresh.jobs.load(last.clone(), bytes(&last));
@@ -106,15 +121,23 @@ fn ten_probes_in_a_row_while_the_order_and_window_change_every_frame() {
     );
     drop(fresh);
 
-    // Back to the first probe: memory returns to its level.
-    model.jobs.load(assets::DEFAULT_PROBE_NAME.to_string(), assets::DEFAULT_PROBE.to_vec());
-    settle(&mut model);
-    assert_eq!(model.probe().probe.name, assets::DEFAULT_PROBE_NAME);
-    let after = ALLOCATOR.allocated();
-    println!("memory: {} KiB before the storm, {} KiB after it", level >> 10, after >> 10);
+    // Memory returns to its level: the model remembers a bounded set of
+    // recent probes (filled by the first two storms), so a third storm of
+    // the same kind ends where the second did.
+    let first = back_to_default(&mut model);
+    storm(&mut model);
+    let level = back_to_default(&mut model);
+    storm(&mut model);
+    let after = back_to_default(&mut model);
+    println!(
+        "memory: {} KiB after the first storm, {} KiB after the second, {} KiB after the third",
+        first >> 10,
+        level >> 10,
+        after >> 10
+    );
     assert!(
         after as f64 <= level as f64 * (1.0 + MEMORY_SLACK),
-        "memory grew from {level} to {after} bytes over the storm"
+        "memory grew from {level} to {after} bytes over a third storm"
     );
 }
 
@@ -134,4 +157,55 @@ fn a_preset_chosen_while_a_file_decodes_stays() {
         std::thread::sleep(Duration::from_millis(5));
     }
     assert_eq!(model.probe().probe.name, preset, "the file that finished after the preset replaced it");
+}
+
+/// A lesson folder (`--lessons DIR`) read while a probe loads and the brute
+/// force runs, with one broken file among good ones, then the broken file
+/// fixed: the broken one is named, the app keeps lessons to show, and the
+/// fixed folder is picked up on the next check, jobs or not.
+#[test]
+fn a_lesson_folder_with_a_broken_file_is_reloaded_while_jobs_run() {
+    let dir = std::env::temp_dir().join(format!("shlab-stress-lessons-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let bundled = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("lessons");
+    let good: Vec<std::path::PathBuf> = std::fs::read_dir(&bundled)
+        .expect("lessons/")
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|x| x == "md"))
+        .take(2)
+        .collect();
+    for path in &good {
+        std::fs::copy(path, dir.join(path.file_name().expect("name"))).expect("copy lesson");
+    }
+    let broken = dir.join("99-broken.md");
+    std::fs::write(&broken, "+++\nid = \"broken\"\ntitle = \n+++\nno title").expect("write");
+
+    let mut model = new_model();
+    let name = assets::BUNDLED_PROBE_NAMES[0];
+    model.jobs.load(name.to_string(), bytes(name));
+    frame(&mut model, Needs { exact: true });
+    let mut lecture = shlab::ui::lecture::Lecture::new(Some(dir.clone()), &mut model);
+    assert!(
+        model.messages.iter().any(|m| m.contains("99-broken.md")),
+        "the broken lesson file is named: {:?}",
+        model.messages
+    );
+    assert!(!lecture.lessons().is_empty(), "the app still has lessons to show");
+
+    // Fixed while the jobs still run: picked up at the next check.
+    std::thread::sleep(Duration::from_millis(1100));
+    let text = std::fs::read_to_string(&good[0]).expect("lesson").replacen("id = \"", "id = \"copy-", 1);
+    std::fs::write(&broken, text).expect("fix the broken file");
+    let start = Instant::now();
+    while lecture.lessons().len() != good.len() + 1 {
+        frame(&mut model, Needs { exact: true });
+        lecture.poll_folder(&mut model);
+        assert!(start.elapsed() < SETTLE_TIMEOUT, "the fixed folder was never read again");
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    settle(&mut model);
+    assert_eq!(model.probe().probe.name, name, "the probe loading meanwhile arrived");
+    let _ = std::fs::remove_dir_all(&dir);
 }
