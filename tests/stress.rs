@@ -104,11 +104,7 @@ fn ten_probes_in_a_row_while_the_order_and_window_change_every_frame() {
     let last = storm(&mut model);
 
     assert_eq!(model.probe().probe.name, last, "the probe dropped last is the one shown");
-    assert!(
-        model.messages.iter().any(|m| m.contains("broken.exr")),
-        "the broken file is named: {:?}",
-        model.messages
-    );
+    assert!(model.messages.iter().any(|m| m.contains("broken.exr")), "the broken file is named: {:?}", model.messages);
     // The exact map shown is the one of the shown probe, not of one it replaced.
     let mut fresh = new_model();
     fresh.jobs.load(last.clone(), bytes(&last));
