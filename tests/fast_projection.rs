@@ -24,17 +24,7 @@ fn noise(seed: u64) -> impl FnMut() -> f32 {
 
 /// A sky, a 5000× sun and noise (what the benchmark projects).
 fn seeded_probe(width: usize, height: usize) -> Probe {
-    let mut rand = noise(0x9e37_79b9_7f4a_7c15);
-    let mut pixels = Vec::with_capacity(width * height);
-    for row in 0..height {
-        for col in 0..width {
-            let sky = 1.0 - row as f32 / height as f32;
-            let sun = if row * 8 / height == 2 && col * 64 / width == 10 { 5000.0 } else { 0.0 };
-            let n = rand();
-            pixels.push([sky + sun + 0.1 * n, 0.8 * sky + sun, 0.5 + sun * 0.9 + 0.05 * n]);
-        }
-    }
-    Probe::from_pixels("seeded", Layout::Equirect, width, height, pixels).expect("valid probe")
+    Probe::seeded_sky(width, height)
 }
 
 fn max_relative(a: &[[f64; 3]], b: &[[f64; 3]]) -> f64 {

@@ -7,7 +7,7 @@
 //! machines fairly. `--quick` runs the same code on small inputs in seconds.
 
 use shlab::model::{ProbeState, Timer};
-use shlab::probe::{Layout, LayoutChoice, Probe, write_image};
+use shlab::probe::{LayoutChoice, Probe, write_image};
 use shlab::project::{self, RowTransform};
 use shlab::reference::{self, IrradianceHierarchy};
 use shlab::render::upload::prepare;
@@ -97,28 +97,6 @@ fn on_threads<T: Send>(threads: Option<usize>, f: impl FnOnce() -> T + Send) -> 
     }
 }
 
-/// A deterministic HDR-like equirect probe: a smooth sky, a bright sun and
-/// per-texel noise from a fixed seed (the benches' input).
-fn seeded_probe(width: usize, height: usize) -> Result<Probe, String> {
-    let mut state = 0x9e37_79b9_7f4a_7c15u64;
-    let mut noise = move || {
-        state ^= state >> 12;
-        state ^= state << 25;
-        state ^= state >> 27;
-        (state.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 40) as f32 / (1u64 << 24) as f32
-    };
-    let mut pixels = Vec::with_capacity(width * height);
-    for row in 0..height {
-        for col in 0..width {
-            let sky = 1.0 - row as f32 / height as f32;
-            let sun = if row * 8 / height == 2 && col * 64 / width == 10 { 5000.0 } else { 0.0 };
-            let n = noise();
-            pixels.push([sky + sun + 0.1 * n, 0.8 * sky + sun, 0.5 + sun * 0.9 + 0.05 * n]);
-        }
-    }
-    Probe::from_pixels("seeded", Layout::Equirect, width, height, pixels).map_err(|e| e.to_string())
-}
-
 /// Largest |a − b| over all coefficients, relative to the largest |b|.
 fn coefficient_difference(a: &[[f64; 3]], b: &[[f64; 3]]) -> f64 {
     let scale = b.iter().flat_map(|v| v.iter()).fold(0.0f64, |m, x| m.max(x.abs())).max(1e-300);
@@ -187,7 +165,7 @@ fn projection(
     let mut rows = Vec::new();
     let thread_counts: Vec<Option<usize>> = if all_threads > 1 { vec![Some(1), None] } else { vec![Some(1)] };
     for &(w, h) in &plan.sizes {
-        let probe = seeded_probe(w, h)?;
+        let probe = Probe::seeded_sky(w, h);
         for &order in &plan.orders {
             let reference = project::project_separable(&probe, order);
             let f32_result = project::project_separable_f32(&probe, order);
@@ -247,7 +225,7 @@ fn row_transforms(
     let &(w, _) = plan.sizes.iter().max_by_key(|(w, _)| *w).ok_or("no sizes")?;
     let w = w.min(2048);
     let h = w / 2;
-    let probe = seeded_probe(w, h)?;
+    let probe = Probe::seeded_sky(w, h);
     let orders: Vec<usize> = if plan.orders.len() > 3 { vec![8, 16, 32, 48, 64, 96, 128] } else { vec![8, 32] };
     let _ = writeln!(
         md,
@@ -279,7 +257,7 @@ fn row_transforms(
 fn exact(plan: &Plan, md: &mut String, json: &mut serde_json::Map<String, serde_json::Value>) -> Result<(), String> {
     let (pw, ph) = plan.exact_probe;
     let (gw, gh) = plan.exact_grid;
-    let probe = seeded_probe(pw, ph)?;
+    let probe = Probe::seeded_sky(pw, ph);
     let build = Timer::start();
     let hierarchy = IrradianceHierarchy::new(&probe);
     let build_seconds = build.seconds();
@@ -382,7 +360,7 @@ fn frame_times(plan: &Plan) -> Result<(String, Vec<(String, f64)>), String> {
 /// Radiance `.hdr` decode.
 fn decode(plan: &Plan, md: &mut String, json: &mut serde_json::Map<String, serde_json::Value>) -> Result<(), String> {
     let (w, h) = plan.decode_size;
-    let probe = seeded_probe(w, h)?;
+    let probe = Probe::seeded_sky(w, h);
     let dir = std::env::temp_dir().join(format!("shlab-bench-{}", std::process::id()));
     std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let mut rows = Vec::new();

@@ -383,4 +383,30 @@ impl Probe {
             .collect();
         Probe { name: name.into(), geometry, pixels, report: LoadReport::default() }
     }
+
+    /// A deterministic HDR-like equirect probe (`width`×`height`, at least
+    /// 1×1): a smooth sky, a 5000× sun and per-texel noise from a fixed seed.
+    /// The input of the benchmarks and `shlab bench`, so their figures are
+    /// comparable run to run.
+    pub fn seeded_sky(width: usize, height: usize) -> Probe {
+        let (width, height) = (width.max(1), height.max(1));
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut noise = move || {
+            state ^= state >> 12;
+            state ^= state << 25;
+            state ^= state >> 27;
+            (state.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 40) as f32 / (1u64 << 24) as f32
+        };
+        let mut pixels = Vec::with_capacity(width * height);
+        for row in 0..height {
+            for col in 0..width {
+                let sky = 1.0 - row as f32 / height as f32;
+                let sun = if row * 8 / height == 2 && col * 64 / width == 10 { 5000.0 } else { 0.0 };
+                let n = noise();
+                pixels.push([sky + sun + 0.1 * n, 0.8 * sky + sun, 0.5 + sun * 0.9 + 0.05 * n]);
+            }
+        }
+        let geometry = Geometry::new(Layout::Equirect, width, height);
+        Probe { name: "seeded".into(), geometry, pixels, report: LoadReport::default() }
+    }
 }

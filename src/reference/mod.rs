@@ -138,108 +138,49 @@ pub fn brute_force_at(probe: &Probe, normals: &[[f64; 3]]) -> Vec<[f64; 3]> {
     parallel::map(normals.len(), |i| job.irradiance(normals[i]))
 }
 
-/// The exact irradiance a few rows at a time, for a UI thread that must
-/// keep drawing (the browser build): `step` until `done`, then `finish`.
-/// Builds the hierarchy when created; [`exact_irradiance`] runs the same
-/// rows in parallel and gives the same values bit for bit.
+/// What a [`RowJob`] evaluates at each normal of its grid.
+pub trait Irradiance {
+    /// E(n) for a unit normal `n` in the probe frame.
+    fn irradiance(&self, n: [f64; 3]) -> [f64; 3];
+}
+
+impl Irradiance for IrradianceHierarchy {
+    fn irradiance(&self, n: [f64; 3]) -> [f64; 3] {
+        IrradianceHierarchy::irradiance(self, n)
+    }
+}
+
+/// An irradiance map a few rows at a time, for a UI thread that must keep
+/// drawing (the browser build): `step` until `done`, then `finish`. The
+/// parallel functions ([`exact_irradiance`], [`brute_force_irradiance`])
+/// run the same rows and give the same values bit for bit.
 #[derive(Debug)]
-pub struct ExactIrradianceJob {
-    hierarchy: IrradianceHierarchy,
+pub struct RowJob<E> {
+    eval: E,
     width: usize,
     height: usize,
     values: Vec<[f64; 3]>,
     next_row: usize,
 }
 
-impl ExactIrradianceJob {
-    pub fn new(probe: &Probe, width: usize, height: usize) -> Self {
-        let hierarchy = IrradianceHierarchy::new(probe);
-        ExactIrradianceJob { hierarchy, width, height, values: Vec::with_capacity(width * height), next_row: 0 }
+/// The exact irradiance by the tile hierarchy, built when the job is created.
+pub type ExactIrradianceJob = RowJob<IrradianceHierarchy>;
+/// The plain brute force: every texel for every normal.
+pub type BruteForceJob = RowJob<BruteForceSum>;
+
+impl<E: Irradiance> RowJob<E> {
+    fn with(eval: E, width: usize, height: usize) -> Self {
+        RowJob { eval, width, height, values: Vec::with_capacity(width * height), next_row: 0 }
     }
 
-    /// Computes up to `rows` more rows; true when all are done.
-    pub fn step(&mut self, rows: usize) -> bool {
-        for _ in 0..rows {
-            if self.next_row >= self.height {
-                break;
-            }
-            let row = self.next_row;
-            for col in 0..self.width {
-                self.values.push(self.hierarchy.irradiance(grid_normal(self.width, self.height, row, col)));
-            }
-            self.next_row += 1;
-        }
-        self.done()
-    }
-
-    pub fn done(&self) -> bool {
-        self.next_row >= self.height
-    }
-
-    pub fn progress(&self) -> f64 {
-        self.next_row as f64 / self.height.max(1) as f64
-    }
-
-    pub fn finish(self) -> IrradianceMap {
-        IrradianceMap { width: self.width, height: self.height, values: self.values }
-    }
-}
-
-/// The plain brute force a few rows at a time (same stepping API as
-/// [`ExactIrradianceJob`]); [`brute_force_irradiance`] runs it in parallel.
-#[derive(Debug)]
-pub struct BruteForceJob {
-    /// Texel directions and L·Δω, structure of arrays, black texels dropped.
-    x: Vec<f64>,
-    y: Vec<f64>,
-    z: Vec<f64>,
-    power: [Vec<f64>; 3],
-    width: usize,
-    height: usize,
-    values: Vec<[f64; 3]>,
-    next_row: usize,
-}
-
-impl BruteForceJob {
-    pub fn new(probe: &Probe, width: usize, height: usize) -> Self {
-        let g = probe.geometry;
-        let (mut x, mut y, mut z) = (Vec::new(), Vec::new(), Vec::new());
-        let mut power = [Vec::new(), Vec::new(), Vec::new()];
-        for row in 0..g.height {
-            for col in 0..g.width {
-                let p = probe.texel(row, col);
-                if p == [0.0; 3] {
-                    continue;
-                }
-                let Some(d) = g.texel_direction(row, col) else { continue };
-                let w = g.texel_solid_angle(row, col);
-                x.push(d[0]);
-                y.push(d[1]);
-                z.push(d[2]);
-                for ch in 0..3 {
-                    power[ch].push(p[ch] as f64 * w);
-                }
-            }
-        }
-        BruteForceJob { x, y, z, power, width, height, values: Vec::with_capacity(width * height), next_row: 0 }
-    }
-
-    /// E(n) = Σ L Δω max(0, n·ω) over every texel.
+    /// E(n) at one normal.
     pub fn irradiance(&self, n: [f64; 3]) -> [f64; 3] {
-        let [r, g, b] = &self.power;
-        let mut sum = [0.0f64; 3];
-        for i in 0..self.x.len() {
-            let c = (n[0] * self.x[i] + n[1] * self.y[i] + n[2] * self.z[i]).max(0.0);
-            sum[0] += c * r[i];
-            sum[1] += c * g[i];
-            sum[2] += c * b[i];
-        }
-        sum
+        self.eval.irradiance(n)
     }
 
     /// E for every normal of one grid row.
     fn row(&self, row: usize) -> Vec<[f64; 3]> {
-        (0..self.width).map(|col| self.irradiance(grid_normal(self.width, self.height, row, col))).collect()
+        (0..self.width).map(|col| self.eval.irradiance(grid_normal(self.width, self.height, row, col))).collect()
     }
 
     /// Computes up to `rows` more rows; true when all are done.
@@ -265,6 +206,62 @@ impl BruteForceJob {
 
     pub fn finish(self) -> IrradianceMap {
         IrradianceMap { width: self.width, height: self.height, values: self.values }
+    }
+}
+
+impl ExactIrradianceJob {
+    pub fn new(probe: &Probe, width: usize, height: usize) -> Self {
+        RowJob::with(IrradianceHierarchy::new(probe), width, height)
+    }
+}
+
+/// Every non-black texel's direction and L·Δω, structure of arrays: the
+/// brute force's sum Σ L Δω max(0, n·ω).
+#[derive(Debug)]
+pub struct BruteForceSum {
+    x: Vec<f64>,
+    y: Vec<f64>,
+    z: Vec<f64>,
+    power: [Vec<f64>; 3],
+}
+
+impl Irradiance for BruteForceSum {
+    /// E(n) = Σ L Δω max(0, n·ω) over every texel.
+    fn irradiance(&self, n: [f64; 3]) -> [f64; 3] {
+        let [r, g, b] = &self.power;
+        let mut sum = [0.0f64; 3];
+        for i in 0..self.x.len() {
+            let c = (n[0] * self.x[i] + n[1] * self.y[i] + n[2] * self.z[i]).max(0.0);
+            sum[0] += c * r[i];
+            sum[1] += c * g[i];
+            sum[2] += c * b[i];
+        }
+        sum
+    }
+}
+
+impl BruteForceJob {
+    pub fn new(probe: &Probe, width: usize, height: usize) -> Self {
+        let g = probe.geometry;
+        let (mut x, mut y, mut z) = (Vec::new(), Vec::new(), Vec::new());
+        let mut power = [Vec::new(), Vec::new(), Vec::new()];
+        for row in 0..g.height {
+            for col in 0..g.width {
+                let p = probe.texel(row, col);
+                if p == [0.0; 3] {
+                    continue;
+                }
+                let Some(d) = g.texel_direction(row, col) else { continue };
+                let w = g.texel_solid_angle(row, col);
+                x.push(d[0]);
+                y.push(d[1]);
+                z.push(d[2]);
+                for ch in 0..3 {
+                    power[ch].push(p[ch] as f64 * w);
+                }
+            }
+        }
+        RowJob::with(BruteForceSum { x, y, z, power }, width, height)
     }
 }
 
