@@ -48,7 +48,7 @@ fn error_colour(approx: vec3<f32>, truth: vec3<f32>) -> vec3<f32> {
     let a = (approx.r + approx.g + approx.b) / 3.0;
     let e = (truth.r + truth.g + truth.b) / 3.0;
     let t = clamp(abs(a - e) / max(e, 1e-6) / max(globals.params.w, 1e-6), 0.0, 1.0);
-    // The ramp the legend draws too (ERROR_RAMP, from Rust).
+    // The ramp the legend draws too (ERROR_RAMP from Rust, as linear stops).
     let stops = ERROR_RAMP;
     let segments = ERROR_RAMP_STOPS - 1u;
     let f = t * f32(segments);
@@ -136,20 +136,23 @@ fn fs_mesh(in: VertexOut) -> @location(0) vec4<f32> {
 #ifdef EFFECT_SH || EFFECT_EXACT || EFFECT_ERROR
     let n_probe = to_probe(n);
 #endif
+    // The terms lit by the probe: the exposure (chosen for the probe's
+    // brightness) scales these only, never the point and directional lights.
+    var image_based = vec3<f32>(0.0);
 #ifdef EFFECT_SH
     // Lambertian: radiance out = k_d E / π.
-    colour = colour + kd * albedo * sh_irradiance(n_probe) / PI;
+    image_based = image_based + kd * albedo * sh_irradiance(n_probe) / PI;
 #endif
 #ifdef EFFECT_EXACT
-    colour = colour + kd * albedo * exact_irradiance(n_probe) / PI;
+    image_based = image_based + kd * albedo * exact_irradiance(n_probe) / PI;
 #endif
 #ifdef EFFECT_REFLECTION
-    colour = colour + ks * environment_radiance(reflect(-view, n));
+    image_based = image_based + ks * environment_radiance(reflect(-view, n));
 #endif
 #ifdef EFFECT_ERROR
     return vec4<f32>(error_colour(sh_irradiance(n_probe), exact_irradiance(n_probe)), 1.0);
 #else
-    return vec4<f32>(colour * globals.params.x, 1.0);
+    return vec4<f32>(colour + image_based * globals.params.x, 1.0);
 #endif
 }
 

@@ -447,7 +447,8 @@ fn the_terms_under_the_cursor_add_up_to_the_pixel() {
             let total = shlab::scene::terms_at(&s, &hit).total();
             let k = 4 * (py * SIZE + px) as usize;
             for ch in 0..3 {
-                let expected = (shlab::probe::linear_to_srgb(total[ch] * s.exposure) * 255.0).round() as i32;
+                // Direct lighting only: the exposure scales the probe's terms, not these.
+                let expected = (shlab::probe::linear_to_srgb(total[ch]) * 255.0).round() as i32;
                 let got = rgba[k + ch] as i32;
                 assert!(
                     (expected - got).abs() <= TERMS_VS_PIXEL_STEPS,
@@ -458,4 +459,40 @@ fn the_terms_under_the_cursor_add_up_to_the_pixel() {
         }
         assert!(checked >= 3, "{mesh:?}: the cursor found the surface at only {checked} pixels");
     }
+}
+
+/// Mean relative luminance (linear, Rec. 709 weights) of an RGBA8 sRGB image.
+fn mean_luminance(rgba: &[u8]) -> f64 {
+    let lin = |v: u8| shlab::probe::srgb_to_linear(v as f32 / 255.0) as f64;
+    let n = rgba.len() / 4;
+    rgba.chunks_exact(4).map(|p| 0.2126 * lin(p[0]) + 0.7152 * lin(p[1]) + 0.0722 * lin(p[2])).sum::<f64>() / n as f64
+}
+
+/// Below this mean linear luminance a projected picture reads as black
+/// (sRGB value about 50 of 255 everywhere).
+const LESSON_MIN_LUMINANCE: f64 = 0.03;
+/// Above this the picture is mostly blown-out white (sRGB about 225 of 255 everywhere).
+const LESSON_MAX_LUMINANCE: f64 = 0.75;
+/// At most this share of pixels may be clipped white (all channels at 255):
+/// a bright window or sun in the background may be, the lit object may not.
+const LESSON_MAX_CLIPPED_SHARE: f64 = 0.25;
+
+/// `shlab render --lesson` for every lesson, as a student sees it (the
+/// app's model and lecture open it and every computation finishes): no
+/// picture is nearly black or blown out.
+#[test]
+fn every_lesson_renders_neither_black_nor_blown_out() {
+    let lessons = shlab::lesson::embedded(&shlab::ui::figures::vocabulary()).expect("lessons parse");
+    let mut failures = Vec::new();
+    for l in &lessons {
+        let (w, h) = (160, 90);
+        let rgba = shlab::ui::headless::render_lesson(&l.id, w, h).unwrap_or_else(|e| panic!("{e}"));
+        let mean = mean_luminance(&rgba);
+        let clipped = rgba.chunks_exact(4).filter(|p| p[..3] == [255, 255, 255]).count() as f64 / (w * h) as f64;
+        eprintln!("{}: mean luminance {mean:.3}, clipped {:.1}%", l.id, 100.0 * clipped);
+        if !(LESSON_MIN_LUMINANCE..=LESSON_MAX_LUMINANCE).contains(&mean) || clipped > LESSON_MAX_CLIPPED_SHARE {
+            failures.push(format!("{}: mean luminance {mean:.3}, clipped {:.1}%", l.id, 100.0 * clipped));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
 }

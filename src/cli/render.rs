@@ -9,6 +9,11 @@ use std::time::Instant;
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
+    /// Render this lesson's viewport as a student sees it on opening it
+    /// (its probe, effects, mesh, order, window, camera and exposure; every
+    /// computation finished first). The scene options below are ignored then.
+    #[arg(long)]
+    lesson: Option<String>,
     /// Probe file; the embedded default probe when left out.
     #[arg(long)]
     probe: Option<String>,
@@ -32,8 +37,10 @@ pub struct Args {
     yaw: f32,
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pitch: f32,
-    /// Linear exposure; by default 0.6 / mean radiance of the probe for
-    /// image-based effects (sh, exact, reflection, background), else 1.
+    /// Linear exposure of the image-based terms (sh, exact, reflection,
+    /// background; lights are never scaled); by default chosen for the
+    /// picture: 0.6 / mean radiance with sh or exact, else 0.18 / the probe's
+    /// log-average luminance.
     #[arg(long)]
     exposure: Option<f32>,
     #[arg(long)]
@@ -50,8 +57,16 @@ fn parse_render_size(s: &str) -> Result<(usize, usize), String> {
 }
 
 pub fn run(args: Args) -> Result<(), String> {
-    let Args { probe, layout, mesh, effects, order, window, size, yaw, pitch, exposure, out } = args;
+    let Args { lesson, probe, layout, mesh, effects, order, window, size, yaw, pitch, exposure, out } = args;
     let (w, h) = size;
+    if let Some(id) = lesson {
+        let start = Instant::now();
+        let image = shlab::ui::headless::render_lesson(&id, w as u32, h as u32)?;
+        image::save_buffer(&out, &image, w as u32, h as u32, image::ExtendedColorType::Rgba8)
+            .map_err(|e| format!("{out}: cannot write: {e}"))?;
+        eprintln!("wrote {out} (lesson {id}, {w}×{h}, {:.2} s)", start.elapsed().as_secs_f64());
+        return Ok(());
+    }
     let mut scene =
         shlab::scene::Scene { effects, mesh, order: order.min(shlab::scene::MAX_ORDER), ..Default::default() };
     scene.camera.yaw = yaw.to_radians();
@@ -66,7 +81,8 @@ pub fn run(args: Args) -> Result<(), String> {
     let mut state = ProbeState::new(p);
     scene.window = window_for(&window, &state.radiance, scene.order)?;
     let image_based = Bindings::of(scene.effects).reads_probe();
-    scene.exposure = exposure.unwrap_or(if image_based { shlab::model::auto_exposure(&state.radiance) } else { 1.0 });
+    scene.exposure =
+        exposure.unwrap_or(if image_based { shlab::model::picture_exposure(scene.effects, &state) } else { 1.0 });
     let image = shlab::render::upload::render_offscreen(&scene, &mut state, w as u32, h as u32)?;
     image::save_buffer(&out, &image, w as u32, h as u32, image::ExtendedColorType::Rgba8)
         .map_err(|e| format!("{out}: cannot write: {e}"))?;

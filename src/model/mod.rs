@@ -17,7 +17,7 @@ pub mod state;
 pub use derived::{Derived, Memo};
 pub use jobs::{JobKind, JobResult, Jobs, Waker};
 pub use measure::{ResultRow, Timer};
-pub use state::{LoadError, ProbeState, SUN_PROBE_NAME, auto_exposure, sun_probe};
+pub use state::{LoadError, ProbeState, SUN_PROBE_NAME, auto_exposure, picture_exposure, sun_probe};
 
 use crate::reference::ErrorMetrics;
 use crate::scene::{Effects, Scene};
@@ -45,8 +45,10 @@ pub struct Model {
     probe_id: ProbeId,
     pub derived: Derived,
     pub jobs: Jobs,
-    /// Errors and warnings for the user, oldest first.
+    /// Warnings for the user (bad pixels replaced, ignored values), oldest first.
     pub messages: Vec<String>,
+    /// Errors for the user (a file that could not be read or decoded), oldest first.
+    pub errors: Vec<String>,
     /// The error row of every probe whose brute force has run, by name.
     pub results: Vec<ResultRow>,
     /// A bundled probe the page should fetch (the browser embeds only the default).
@@ -88,6 +90,7 @@ impl Model {
             derived: Derived::default(),
             jobs: Jobs::new(waker),
             messages: Vec::new(),
+            errors: Vec::new(),
             results: Vec::new(),
             probe_request: None,
             frame_ms: 0.0,
@@ -113,7 +116,7 @@ impl Model {
     /// read the brute force are turned off for it.
     pub fn set_probe(&mut self, state: ProbeState) {
         self.messages.extend(state.probe.report.warnings(&state.probe.name));
-        self.scene.exposure = auto_exposure(&state.radiance);
+        self.scene.exposure = state::picture_exposure(self.scene.effects, &state);
         if state.coefficients_only {
             self.scene.effects.set(self.exact_effects, false);
         }
@@ -127,7 +130,7 @@ impl Model {
     pub fn open(&mut self, state: Result<ProbeState, LoadError>) {
         match state {
             Ok(s) => self.set_probe(s),
-            Err(e) => self.messages.push(format!("{e} (kept the previous probe)")),
+            Err(e) => self.errors.push(format!("{e} (kept the previous probe)")),
         }
     }
 

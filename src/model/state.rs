@@ -42,6 +42,44 @@ pub fn auto_exposure(radiance: &[[f64; 3]]) -> f32 {
     if mean > 0.0 { (0.6 / mean) as f32 } else { 1.0 }
 }
 
+/// The middle grey a photographer's meter aims at (Reinhard et al. 2002's key).
+const MIDDLE_GREY: f64 = 0.18;
+
+/// Exposure for the picture the effects make, not for the probe alone: a
+/// diffuse object lit by the probe (SH or exact irradiance) gets
+/// [`auto_exposure`] (its mean E/π is about the mean radiance); a picture of
+/// the radiance itself (mirror reflection, background) is metered on the
+/// log-average luminance of the probe's texels (Reinhard et al. 2002,
+/// "Photographic tone reproduction", eq. 1), which a few bright lamps do not
+/// drag down to black; anything else (lights only) is left at 1.
+pub fn picture_exposure(effects: crate::scene::Effects, state: &ProbeState) -> f32 {
+    use crate::scene::Effects;
+    if effects.intersects(Effects::SH_IRRADIANCE | Effects::EXACT_IRRADIANCE) || state.coefficients_only {
+        return auto_exposure(&state.radiance);
+    }
+    if !effects.intersects(Effects::REFLECTION | Effects::BACKGROUND) {
+        return 1.0;
+    }
+    let probe = &state.small;
+    let g = probe.geometry;
+    let (mut sum, mut n) = (0.0f64, 0usize);
+    for row in 0..g.height {
+        for col in 0..g.width {
+            if g.texel_direction(row, col).is_none() {
+                continue;
+            }
+            let t = probe.texel(row, col);
+            let y = 0.2126 * t[0] as f64 + 0.7152 * t[1] as f64 + 0.0722 * t[2] as f64;
+            sum += (1e-6 + y.max(0.0)).ln();
+            n += 1;
+        }
+    }
+    if n == 0 {
+        return auto_exposure(&state.radiance);
+    }
+    (MIDDLE_GREY / (sum / n as f64).exp()) as f32
+}
+
 /// A finished brute force: the map on [`EXACT_GRID`], its time, and the
 /// texel count of the (downsampled) probe it summed over.
 #[derive(Debug)]

@@ -14,7 +14,7 @@ pub mod upload;
 
 pub use bindings::Bindings;
 pub use pipelines::Variant;
-pub use shader::ERROR_RAMP;
+pub use shader::{ERROR_RAMP, error_ramp};
 
 use crate::probe::{Layout, Probe};
 use crate::reference::IrradianceMap;

@@ -14,16 +14,55 @@
 use super::bindings::Bindings;
 use crate::scene::{Effects, MAX_LIGHTS, MAX_ORDER};
 
-/// The error view's colour ramp, linear RGB, from no error (black) to the
-/// scale's top (red): the shader interpolates it and the legend draws it.
-pub const ERROR_RAMP: [[f32; 3]; 5] =
-    [[0.0, 0.0, 0.0], [0.1, 0.2, 0.9], [0.1, 0.8, 0.3], [0.95, 0.9, 0.1], [0.9, 0.1, 0.05]];
+/// The error view's colour ramp, from no error to the scale's top: viridis
+/// (van der Walt and Smith, matplotlib's `_viridis_data`, CC0), perceptually
+/// uniform and readable with the common colour-vision deficiencies. 17 of
+/// its 256 entries (0, 16, 32, …, 255 rounded), **sRGB-encoded** as
+/// published. The shader and the legend both call for it through
+/// [`error_ramp`]; negative irradiance is magenta, a colour viridis never takes.
+pub const ERROR_RAMP: [[f32; 3]; 17] = [
+    [0.267004, 0.004874, 0.329415],
+    [0.282327, 0.094955, 0.417331],
+    [0.278826, 0.175490, 0.483397],
+    [0.258965, 0.251537, 0.524736],
+    [0.229739, 0.322361, 0.545706],
+    [0.199430, 0.387607, 0.554642],
+    [0.172719, 0.448791, 0.557885],
+    [0.149039, 0.508051, 0.557250],
+    [0.127568, 0.566949, 0.550556],
+    [0.120081, 0.622161, 0.534946],
+    [0.153894, 0.680203, 0.504172],
+    [0.239374, 0.735588, 0.455688],
+    [0.360741, 0.785964, 0.387814],
+    [0.506271, 0.828786, 0.300362],
+    [0.668054, 0.861999, 0.196293],
+    [0.835270, 0.886029, 0.102646],
+    [0.993248, 0.906157, 0.143936],
+];
+
+/// The ramp's stops as the shader holds them: linear RGB (the render
+/// target is sRGB, so the shader writes linear values).
+pub fn error_ramp_linear() -> Vec<[f32; 3]> {
+    ERROR_RAMP.iter().map(|c| c.map(crate::probe::srgb_to_linear)).collect()
+}
+
+/// The error colour for `t` = error / scale top in 0..1, linear RGB, the
+/// same piecewise-linear mix of the linear stops as `error_colour` in
+/// `shaders/scene.wgsl` (the legend draws with it).
+pub fn error_ramp(t: f32) -> [f32; 3] {
+    let stops = error_ramp_linear();
+    let segments = stops.len() - 1;
+    let f = t.clamp(0.0, 1.0) * segments as f32;
+    let i = (f.floor() as usize).min(segments - 1);
+    let (a, b, w) = (stops[i], stops[i + 1], f - i as f32);
+    [a[0] + (b[0] - a[0]) * w, a[1] + (b[1] - a[1]) * w, a[2] + (b[2] - a[2]) * w]
+}
 
 /// WGSL constants made from Rust's: `MAX_LIGHTS`, `SH_MAX_ORDER`,
 /// `SH_MAX_COEFFICIENTS`, `ERROR_RAMP` and `ERROR_RAMP_STOPS`.
 pub fn prelude() -> String {
     let ramp: Vec<String> =
-        ERROR_RAMP.iter().map(|c| format!("vec3<f32>({:?}, {:?}, {:?})", c[0], c[1], c[2])).collect();
+        error_ramp_linear().iter().map(|c| format!("vec3<f32>({:?}, {:?}, {:?})", c[0], c[1], c[2])).collect();
     format!(
         "const MAX_LIGHTS: u32 = {MAX_LIGHTS}u;\nconst SH_MAX_ORDER: u32 = {MAX_ORDER}u;\n\
          const SH_MAX_COEFFICIENTS: u32 = {}u;\nconst ERROR_RAMP_STOPS: u32 = {}u;\n\

@@ -167,7 +167,9 @@ pub struct Scene {
     pub window: Window,
     /// Environment rotation about the up axis, radians.
     pub environment_rotation: f32,
-    /// Linear exposure multiplier before sRGB output.
+    /// Linear exposure of the image-based terms (SH and exact irradiance,
+    /// reflection, background): chosen for the probe, it leaves the point and
+    /// directional lights and the ambient term as they are.
     pub exposure: f32,
     /// Bump height scale (0 = flat).
     pub bump_strength: f32,

@@ -10,6 +10,20 @@ use crate::sh::WindowKind;
 use eframe::egui;
 use std::collections::HashMap;
 
+/// Margin inside a figure's rect: markers at an image's edge stay inside.
+const FIGURE_MARGIN: i8 = 8;
+
+/// Draws `figure` inside `ui`'s rect less [`FIGURE_MARGIN`], wrapping its text.
+fn draw(figure: &mut dyn Figure, ui: &mut egui::Ui, model: &Model) -> Option<Action> {
+    egui::Frame::new()
+        .inner_margin(FIGURE_MARGIN)
+        .show(ui, |ui| {
+            ui.set_max_size(ui.available_size());
+            figure.ui(ui, model)
+        })
+        .inner
+}
+
 /// A folder of lessons being watched, and the newest file time seen.
 #[cfg(not(target_arch = "wasm32"))]
 #[derive(Debug)]
@@ -70,7 +84,7 @@ impl Lecture {
         if lecture.lessons.is_empty() {
             match crate::lesson::embedded(&figures::vocabulary()) {
                 Ok(l) => lecture.lessons = l,
-                Err(errors) => model.messages.extend(errors.iter().map(|e| e.to_string())),
+                Err(errors) => model.errors.extend(errors.iter().map(|e| e.to_string())),
             }
         }
         lecture
@@ -88,11 +102,6 @@ impl Lecture {
     /// The lesson shown, if any.
     pub fn current(&self) -> Option<&Lesson> {
         self.current.and_then(|i| self.lessons.get(i))
-    }
-
-    /// The lesson shown and the Markdown cache its text renders with.
-    pub fn current_with_markdown(&mut self) -> (Option<&Lesson>, &mut egui_commonmark::CommonMarkCache) {
-        (self.current.and_then(|i| self.lessons.get(i)), &mut self.markdown)
     }
 
     /// Opens the lesson with this id; false when there is none.
@@ -121,6 +130,8 @@ impl Lecture {
             model.window_choice = *window;
         } else {
             model.window_choice = lesson.apply(&mut model.scene);
+            // Exposed for this lesson's picture (again when its probe arrives).
+            model.scene.exposure = crate::model::picture_exposure(model.scene.effects, model.probe());
         }
         model.spin = lesson.scene.spin;
         if let Some(probe) = &lesson.scene.probe {
@@ -128,10 +139,10 @@ impl Lecture {
         }
     }
 
-    /// Presenter mode: large type, controls hidden.
-    pub fn set_presenter(&mut self, ctx: &egui::Context, on: bool) {
+    /// Presenter mode: large type (see [`crate::ui::style::PRESENTER`]),
+    /// only the lesson, the viewport and the figure shown.
+    pub fn set_presenter(&mut self, on: bool) {
         self.presenter = on;
-        ctx.set_zoom_factor(if on { 1.6 } else { 1.0 });
     }
 
     /// The keys a presentation clicker sends: Right/PgDn, Left/PgUp; F
@@ -156,7 +167,7 @@ impl Lecture {
             self.go_to(self.current.map_or(0, |i| i.saturating_sub(1)), model);
         }
         if presenter || (escape && self.presenter) {
-            self.set_presenter(ctx, !self.presenter && !escape);
+            self.set_presenter(!self.presenter && !escape);
         }
     }
 
@@ -186,19 +197,45 @@ impl Lecture {
         self.figure_index().map_or_else(Needs::default, |i| self.figures[i].needs())
     }
 
-    /// The figure panel: the caption (editable text), then the figure.
+    /// Draws the figure in the whole of `ui`'s rect: no scrolling, it fits
+    /// (its caption goes with the lesson text, [`Lecture::caption_ui`]).
     pub fn figure_ui(&mut self, ui: &mut egui::Ui, model: &Model) -> Option<Action> {
         let i = self.figure_index()?;
-        let figure = &mut self.figures[i];
-        egui::ScrollArea::vertical()
-            .auto_shrink([false, false])
-            .show(ui, |ui| {
-                if let Some(caption) = self.captions.get(figure.id().as_str()).filter(|c| !c.trim().is_empty()) {
-                    egui_commonmark::CommonMarkViewer::new().show(ui, &mut self.markdown, caption);
+        draw(self.figures[i].as_mut(), ui, model)
+    }
+
+    /// The lesson shown: title, slide, text, "try this" steps and the
+    /// caption of its figure, scrolling; false when no lesson is shown.
+    pub fn body_ui(&mut self, ui: &mut egui::Ui) -> bool {
+        let figure = self.figure_index();
+        let Some(lesson) = self.current.and_then(|i| self.lessons.get(i)) else { return false };
+        let markdown = &mut self.markdown;
+        ui.heading(&lesson.title);
+        ui.label(egui::RichText::new(format!("slide: {}", lesson.slide)).italics());
+        let caption =
+            figure.and_then(|i| self.captions.get(self.figures[i].id().as_str())).filter(|c| !c.trim().is_empty());
+        egui::ScrollArea::vertical().auto_shrink([false, true]).show(ui, |ui| {
+            egui_commonmark::CommonMarkViewer::new().show(ui, markdown, &lesson.text);
+            if !lesson.try_this.is_empty() {
+                ui.add_space(8.0);
+                ui.strong("Try this");
+                for t in &lesson.try_this {
+                    ui.label(format!("• {t}"));
                 }
-                figure.ui(ui, model)
-            })
-            .inner
+            }
+            if let Some(caption) = caption {
+                ui.add_space(8.0);
+                ui.strong("The figure");
+                egui_commonmark::CommonMarkViewer::new().show(ui, markdown, caption);
+            }
+        });
+        true
+    }
+
+    /// Draws the figure with id `id` alone (tests and `shlab render --figure`).
+    pub fn figure_by_id_ui(&mut self, id: &str, ui: &mut egui::Ui, model: &Model) -> Option<Action> {
+        let figure = self.figures.iter_mut().find(|f| f.id().as_str() == id)?;
+        draw(figure.as_mut(), ui, model)
     }
 
     /// Memo counters of every figure (the idle-frame test).
@@ -259,7 +296,7 @@ impl Lecture {
                 self.states.clear();
             }
             Err(errors) => {
-                model.messages.extend(errors.iter().map(|e| format!("{e} (kept the previous lessons)")));
+                model.errors.extend(errors.iter().map(|e| format!("{e} (kept the previous lessons)")));
             }
         }
     }

@@ -11,8 +11,11 @@
 
 pub mod deep_link;
 pub mod figures;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod headless;
 pub mod lecture;
 pub mod panels;
+pub mod style;
 #[cfg(test)]
 mod tests;
 
@@ -34,13 +37,43 @@ pub struct Prefs {
     pub all_controls: bool,
     /// The typed probe path (native).
     pub open_path: String,
+    /// Diagnostics (link, shader sizes, pipelines, frame time) shown.
+    pub details: bool,
+    /// (dark, presenter) the styles were last set for.
+    styled: Option<(bool, bool)>,
 }
 
 impl Default for Prefs {
     fn default() -> Self {
-        Prefs { dark: true, all_controls: false, open_path: String::new() }
+        Prefs { dark: true, all_controls: false, open_path: String::new(), details: false, styled: None }
     }
 }
+
+/// Where each part of the window was drawn in the last frame (tests read
+/// it; the layout promises the viewport the largest share).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Layout {
+    pub controls: Option<egui::Rect>,
+    pub lesson: Option<egui::Rect>,
+    pub figure: Option<egui::Rect>,
+    pub status: Option<egui::Rect>,
+    pub viewport: Option<egui::Rect>,
+}
+
+/// Width of the lesson column as a share of the window: wider when it
+/// holds a figure below the text, and in presenter mode (larger type).
+fn lesson_share(figure: bool, presenter: bool) -> f32 {
+    match (figure, presenter) {
+        (false, false) => 0.26,
+        (true, false) => 0.38,
+        (false, true) => 0.34,
+        (true, true) => 0.42,
+    }
+}
+
+/// Share of the lesson column's height the lesson text keeps when a figure
+/// sits below it.
+const LESSON_TEXT_SHARE: f32 = 0.42;
 
 pub struct ShLabApp {
     model: Model,
@@ -48,6 +81,7 @@ pub struct ShLabApp {
     prefs: Prefs,
     viewport: Viewport,
     address_bar: deep_link::AddressBar,
+    layout: Layout,
 }
 
 impl std::fmt::Debug for ShLabApp {
@@ -109,6 +143,7 @@ impl ShLabApp {
             prefs: Prefs::default(),
             viewport: Viewport::new(cc),
             address_bar: Default::default(),
+            layout: Layout::default(),
         }
     }
 
@@ -156,9 +191,14 @@ impl ShLabApp {
         &self.model.probe().probe.name
     }
 
-    /// Messages shown to the user (errors and warnings), oldest first.
-    pub fn messages(&self) -> &[String] {
-        &self.model.messages
+    /// Messages shown to the user, errors then warnings, oldest first.
+    pub fn messages(&self) -> Vec<String> {
+        self.model.errors.iter().chain(&self.model.messages).cloned().collect()
+    }
+
+    /// Where each part of the window was drawn in the last frame.
+    pub fn layout(&self) -> Layout {
+        self.layout
     }
 
     /// Takes finished jobs, starts what the scene and figure need, and
@@ -172,7 +212,7 @@ impl ShLabApp {
             let name = file.path().display().to_string();
             match file.bytes() {
                 Ok(bytes) => model.jobs.load(name, bytes),
-                Err(e) => model.messages.push(format!("{name}: cannot read the dropped file: {e}")),
+                Err(e) => model.errors.push(format!("{name}: cannot read the dropped file: {e}")),
             }
         }
         let needs = Needs { exact: Bindings::of(model.scene.effects).exact || self.lecture.needs().exact };
@@ -218,32 +258,62 @@ impl eframe::App for ShLabApp {
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         let frame_timer = Timer::start();
         let ctx = ui.ctx().clone();
-        ctx.set_visuals(if self.prefs.dark { egui::Visuals::dark() } else { egui::Visuals::light() });
         self.update_model(&ctx);
-        let ShLabApp { model, lecture, prefs, viewport, address_bar } = self;
-        if !lecture.presenter {
-            egui::Panel::left("controls").resizable(true).show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| panels::controls::panel_ui(ui, model, lecture, prefs));
-            });
+        let ShLabApp { model, lecture, prefs, viewport, address_bar, layout } = self;
+        if prefs.styled != Some((prefs.dark, lecture.presenter)) {
+            style::apply(&ctx, prefs.dark, lecture.presenter);
+            prefs.styled = Some((prefs.dark, lecture.presenter));
         }
-        egui::Panel::right("lesson")
+        let window = ui.max_rect();
+        let presenter = lecture.presenter;
+        *layout = Layout::default();
+        if !presenter {
+            let controls = egui::Panel::left("controls")
+                .resizable(true)
+                .default_size((window.width() * 0.18).clamp(220.0, 340.0))
+                .size_range(160.0..=window.width() * 0.22)
+                .show(ui, |ui| {
+                    egui::ScrollArea::vertical().show(ui, |ui| panels::controls::panel_ui(ui, model, lecture, prefs));
+                });
+            layout.controls = Some(controls.response.rect);
+        }
+        let figure = lecture.has_figure();
+        let share = lesson_share(figure, presenter);
+        // One panel id per arrangement, so each opens at its own width.
+        let mut action = None;
+        let lesson = egui::Panel::right(("lesson", figure, presenter))
             .resizable(true)
-            .default_size(260.0)
-            .show(ui, |ui| panels::lesson::panel_ui(ui, lecture, model));
+            .default_size(window.width() * share)
+            .size_range(240.0..=window.width() * (share + 0.08))
+            .show(ui, |ui| {
+                if !figure {
+                    panels::lesson::panel_ui(ui, lecture, model, presenter);
+                    return;
+                }
+                let text_height = ui.available_height() * LESSON_TEXT_SHARE;
+                ui.allocate_ui(egui::vec2(ui.available_width(), text_height), |ui| {
+                    ui.set_min_height(text_height);
+                    panels::lesson::panel_ui(ui, lecture, model, presenter);
+                });
+                ui.separator();
+                let rect = ui.available_rect_before_wrap();
+                layout.figure = Some(rect);
+                let mut child = ui.new_child(egui::UiBuilder::new().max_rect(rect));
+                child.set_clip_rect(rect.intersect(ui.clip_rect()));
+                action = lecture.figure_ui(&mut child, model);
+                ui.advance_cursor_after_rect(rect);
+            });
+        layout.lesson = Some(lesson.response.rect);
         address_bar.follow(&link_of(model, lecture));
-        egui::Panel::bottom("status").show(ui, |ui| panels::status::panel_ui(ui, model, lecture, prefs, viewport));
+        if !presenter {
+            let status = egui::Panel::bottom("status")
+                .show(ui, |ui| panels::status::panel_ui(ui, model, lecture, prefs, viewport));
+            layout.status = Some(status.response.rect);
+        }
         // A control moved this frame: the window and numbers follow now.
         model.refresh();
-        let mut action = None;
-        if lecture.has_figure() {
-            // At most about half the height, so the viewport stays in sight.
-            let size = (ui.available_height() * 0.45).clamp(160.0, 420.0);
-            egui::Panel::bottom("figure")
-                .resizable(true)
-                .default_size(size)
-                .show(ui, |ui| action = lecture.figure_ui(ui, model));
-        }
-        egui::CentralPanel::default().show(ui, |ui| viewport.ui(ui, frame, model));
+        let central = egui::CentralPanel::default().show(ui, |ui| viewport.ui(ui, frame, model));
+        layout.viewport = viewport.rect.or(Some(central.response.rect));
         if let Some(action) = action {
             self.apply(action);
         }

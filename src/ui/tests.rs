@@ -221,3 +221,268 @@ fn one_exact_job_per_probe_and_a_replaced_probes_result_is_dropped() {
     assert!(model.probe().exact.is_some(), "the new probe gets its own");
     assert_eq!(model.results.len(), 1, "one results row, for the new probe");
 }
+
+// ---- Type and layout for a projector (issue 15) ----
+
+/// Text a layout test may find slightly smaller than its style: none (the
+/// sizes are set, not measured), bar float noise.
+const FONT_SIZE_SLACK: f32 = 0.01;
+/// A shape may touch its panel's edge by this much (anti-aliasing feather).
+const EDGE_SLACK: f32 = 1.0;
+/// WCAG AAA contrast for body text.
+const BODY_CONTRAST: f32 = 7.0;
+/// Presenter mode gives the viewport at least this share of the window.
+const PRESENTER_VIEWPORT_SHARE: f32 = 0.5;
+const HD: egui::Vec2 = egui::vec2(1280.0, 720.0);
+const FULL_HD: egui::Vec2 = egui::vec2(1920.0, 1080.0);
+
+/// Every text egui drew in one frame: where, and the smallest font size in it.
+fn frame_fonts(ctx: &egui::Context, app: &mut ShLabApp, size: egui::Vec2) -> Vec<(egui::Rect, f32, String)> {
+    let input =
+        egui::RawInput { screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, size)), ..Default::default() };
+    let mut frame = eframe::Frame::_new_kittest();
+    let output = ctx.run_ui(input, |ui| eframe::App::ui(app, ui, &mut frame));
+    let mut out = Vec::new();
+    for clipped in &output.shapes {
+        collect_fonts(&clipped.shape, clipped.clip_rect, &mut out);
+    }
+    out
+}
+
+fn collect_fonts(shape: &egui::Shape, clip: egui::Rect, out: &mut Vec<(egui::Rect, f32, String)>) {
+    match shape {
+        egui::Shape::Text(t) => {
+            let size = t.galley.job.sections.iter().map(|s| s.format.font_id.size).fold(f32::INFINITY, f32::min);
+            let rect = t.visual_bounding_rect().intersect(clip);
+            if size.is_finite() && rect.is_positive() && !t.galley.text().trim().is_empty() {
+                out.push((rect, size, t.galley.text().to_string()));
+            }
+        }
+        egui::Shape::Vec(shapes) => shapes.iter().for_each(|s| collect_fonts(s, clip, out)),
+        _ => {}
+    }
+}
+
+/// Opens `lesson` at `size`, presenter mode or not, and lets the layout settle.
+fn settled(lesson: &str, presenter: bool, size: egui::Vec2) -> (egui::Context, ShLabApp) {
+    let (ctx, mut app) = app(AppStart { lesson: Some(lesson.into()), ..Default::default() });
+    app.lecture.set_presenter(presenter);
+    for _ in 0..SETTLE_FRAMES {
+        frame_of(&ctx, &mut app, Vec::new(), size);
+    }
+    (ctx, app)
+}
+
+/// Body text (the lesson column) and figure text (the figure's rect) are
+/// laid out at least at the sizes the brief promises, at text size 1.0
+/// and in presenter mode.
+#[test]
+fn lesson_and_figure_text_is_large_enough_for_a_projector() {
+    for (presenter, body, figure) in [(false, 16.0, 14.0), (true, 24.0, 18.0)] {
+        for lesson in ["radiance-and-irradiance", "sh-introduction", "overview", "during-rendering"] {
+            let (ctx, mut app) = settled(lesson, presenter, HD);
+            assert_eq!(ctx.zoom_factor(), 1.0, "text size 1.0");
+            let texts = frame_fonts(&ctx, &mut app, HD);
+            let layout = app.layout();
+            let lesson_rect = layout.lesson.expect("a lesson column");
+            let figure_rect = layout.figure.unwrap_or(egui::Rect::NOTHING);
+            let mut seen = (0, 0);
+            for (rect, size, text) in &texts {
+                if figure_rect.contains_rect(*rect) {
+                    seen.1 += 1;
+                    assert!(
+                        *size >= figure - FONT_SIZE_SLACK,
+                        "{lesson} (presenter {presenter}): figure text {text:?} at {size}"
+                    );
+                } else if lesson_rect.contains_rect(*rect) {
+                    seen.0 += 1;
+                    assert!(
+                        *size >= body - FONT_SIZE_SLACK,
+                        "{lesson} (presenter {presenter}): lesson text {text:?} at {size}"
+                    );
+                } else {
+                    assert!(
+                        *size >= figure - FONT_SIZE_SLACK,
+                        "{lesson} (presenter {presenter}): text {text:?} at {size}"
+                    );
+                }
+            }
+            assert!(seen.0 > 3, "{lesson}: the lesson column drew text: {seen:?}");
+            assert_eq!(seen.1 > 0, layout.figure.is_some(), "{lesson}: figure text iff a figure: {seen:?}");
+        }
+    }
+}
+
+#[test]
+fn body_text_contrast_is_at_least_seven_to_one_in_both_themes() {
+    for dark in [true, false] {
+        let ctx = egui::Context::default();
+        style::apply(&ctx, dark, false);
+        let visuals = ctx.global_style().visuals.clone();
+        let ratio = style::contrast(visuals.text_color(), visuals.panel_fill);
+        assert!(ratio >= BODY_CONTRAST, "dark {dark}: {ratio:.2}:1");
+        // The error colour reads on the panel too (AA for large text at least).
+        let error = style::contrast(panels::ERROR, visuals.panel_fill);
+        assert!(dark || error >= 3.0, "error colour on light: {error:.2}");
+    }
+    // Known answers: black on white is 21:1, a colour with itself 1:1.
+    assert!((style::contrast(egui::Color32::BLACK, egui::Color32::WHITE) - 21.0).abs() < 1e-3);
+    assert!((style::contrast(egui::Color32::GRAY, egui::Color32::GRAY) - 1.0).abs() < 1e-6);
+}
+
+/// At 1280×720 and 1920×1080 the viewport is the largest part of the
+/// window, with or without a figure; in presenter mode it holds at least
+/// half of it, and only the lesson, viewport and figure show.
+#[test]
+fn the_viewport_is_the_largest_thing_on_screen() {
+    let area = |r: Option<egui::Rect>| r.map_or(0.0, |r| r.area());
+    for size in [HD, FULL_HD] {
+        for lesson in ["overview", "radiance-and-irradiance", "results", "hard-cases"] {
+            for presenter in [false, true] {
+                let (_, app) = settled(lesson, presenter, size);
+                let l = app.layout();
+                let viewport = area(l.viewport);
+                let figure = area(l.figure);
+                // The lesson column holds the figure: its text part is the rest.
+                let lesson_text = area(l.lesson) - figure;
+                let what = format!("{lesson} at {size:?}, presenter {presenter}: {l:?}");
+                for other in [area(l.controls), lesson_text, figure, area(l.status)] {
+                    assert!(viewport > other, "{what}");
+                }
+                if presenter {
+                    assert!(viewport >= PRESENTER_VIEWPORT_SHARE * size.x * size.y, "{what}");
+                    assert!(l.controls.is_none() && l.status.is_none(), "{what}");
+                }
+            }
+        }
+    }
+}
+
+/// Every figure drawn alone in the rect the app gives it at 1280×720 (and
+/// in presenter mode) keeps every shape inside that rect: nothing clipped.
+/// The two timing figures are left out (they would start measuring).
+#[test]
+fn no_figure_draws_outside_its_rect() {
+    let mut probe = crate::model::ProbeState::new(crate::model::sun_probe());
+    probe.ensure_exact(&|_| {});
+    let model = model_of(probe);
+    let mut failures = Vec::new();
+    for presenter in [false, true] {
+        let (_, app) = settled("radiance-and-irradiance", presenter, HD);
+        let rect = app.layout().figure.expect("that lesson has a figure");
+        let screen = egui::Rect::from_min_size(egui::Pos2::ZERO, rect.size());
+        let (_, mut app) = super::tests::app(AppStart::default());
+        let ctx = egui::Context::default();
+        style::apply(&ctx, true, presenter);
+        for id in figures::ids() {
+            if id == "brute-force-cost" || id == "order-cost" {
+                continue;
+            }
+            let mut shapes = Vec::new();
+            for _ in 0..3 {
+                let input = egui::RawInput { screen_rect: Some(screen), ..Default::default() };
+                let output = ctx.run_ui(input, |ui| {
+                    egui::CentralPanel::no_frame().show(ui, |ui| app.lecture.figure_by_id_ui(id, ui, &model));
+                });
+                shapes = output.shapes;
+            }
+            let mut drawn = 0;
+            for clipped in &shapes {
+                let r = clipped.shape.visual_bounding_rect();
+                if !r.is_positive() {
+                    continue;
+                }
+                drawn += 1;
+                if !screen.expand(EDGE_SLACK).contains_rect(r) {
+                    let what = match &clipped.shape {
+                        egui::Shape::Text(t) => format!("text {:?}", t.galley.text()),
+                        other => format!("{other:?}").chars().take(80).collect(),
+                    };
+                    failures.push(format!("{id} (presenter {presenter}) draws at {r:?} outside {screen:?}: {what}"));
+                    break;
+                }
+            }
+            assert!(drawn > 0, "{id} drew nothing");
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+// ---- Never a broken-looking frame; exposure per picture; the colour map ----
+
+#[test]
+fn exact_views_show_the_sh_result_until_the_brute_force_is_done() {
+    use panels::viewport::while_computing;
+    let (error, exact, sh) = (Effects::ERROR_VIEW, Effects::EXACT_IRRADIANCE, Effects::SH_IRRADIANCE);
+    assert_eq!(while_computing(error, false), sh);
+    assert_eq!(while_computing(exact | Effects::BACKGROUND, false), sh | Effects::BACKGROUND);
+    assert_eq!(while_computing(error, true), error, "once known, the view is what was asked for");
+    assert_eq!(while_computing(sh | Effects::DIFFUSE, false), sh | Effects::DIFFUSE, "nothing to wait for");
+}
+
+/// The first frames of an error-view app: the overlay names what is
+/// computed and how far it is, and the results figure's button is there
+/// before any measurement.
+#[test]
+fn the_viewport_says_what_is_being_computed_and_buttons_show_from_the_start() {
+    let (ctx, mut app) = app(AppStart { effects: Some(Effects::ERROR_VIEW), ..Default::default() });
+    let texts = frame_of(&ctx, &mut app, Vec::new(), HD);
+    assert!(app.model.busy(), "the brute force runs");
+    let overlay = texts.iter().find(|t| t.contains("computing the exact irradiance")).cloned();
+    let overlay = overlay.unwrap_or_else(|| panic!("no progress overlay in {texts:?}"));
+    assert!(overlay.contains('%'), "{overlay}");
+    let (ctx, mut app) = self::app(AppStart { lesson: Some("results".into()), ..Default::default() });
+    let texts = frame_of(&ctx, &mut app, Vec::new(), HD);
+    #[cfg(not(target_arch = "wasm32"))]
+    assert!(texts.iter().any(|t| t == "measure every bundled probe"), "{texts:?}");
+    assert!(!texts.iter().any(|t| t.contains("no GPU") && t.contains("red")));
+}
+
+/// Exposure follows the picture: the studio's few lamps do not turn its
+/// mirror-ball picture black (the log-average meters the room, well above
+/// the mean-based value), irradiance keeps the mean-based value, and a
+/// lights-only picture is not scaled.
+#[test]
+fn exposure_is_chosen_for_the_picture() {
+    let bytes = crate::assets::bundled_probe("studio.exr").expect("studio is bundled");
+    let state = crate::model::jobs::load("studio.exr", bytes, &|_| {}).expect("decodes");
+    let mean_based = crate::model::auto_exposure(&state.radiance);
+    let mirror = crate::model::picture_exposure(Effects::REFLECTION | Effects::BACKGROUND, &state);
+    assert!(mirror > 2.0 * mean_based, "mirror {mirror} vs mean-based {mean_based}");
+    assert_eq!(crate::model::picture_exposure(Effects::SH_IRRADIANCE | Effects::BACKGROUND, &state), mean_based);
+    assert_eq!(crate::model::picture_exposure(Effects::DIFFUSE | Effects::SPECULAR, &state), 1.0);
+    // Known answer: a uniform probe of luminance 0.5 is metered to 0.18 / 0.5.
+    let uniform = crate::model::ProbeState::new(crate::probe::Probe::sun("grey", 64, [0.0, 0.0, 1.0], 0.1, 0.5, 0.5));
+    let e = crate::model::picture_exposure(Effects::BACKGROUND, &uniform);
+    assert!((e - 0.36).abs() < 1e-3, "{e}");
+}
+
+/// Tolerance of the viridis known answer: the table's 6 decimals.
+const VIRIDIS_DIGITS: f32 = 1e-6;
+
+#[test]
+fn the_error_ramp_is_viridis_and_the_shader_and_legend_share_it() {
+    use crate::render::{ERROR_RAMP, error_ramp};
+    // Viridis at 0, ½ and 1 (matplotlib's _viridis_data entries 0, 128, 255; #21918c at ½).
+    assert_eq!(ERROR_RAMP[0], [0.267004, 0.004874, 0.329415]);
+    let mid = ERROR_RAMP[ERROR_RAMP.len() / 2];
+    for (c, byte) in mid.iter().zip([0x21u8, 0x91, 0x8c]) {
+        assert!((c * 255.0 - byte as f32).abs() < 0.5 + VIRIDIS_DIGITS, "{mid:?}");
+    }
+    assert_eq!(ERROR_RAMP[ERROR_RAMP.len() - 1], [0.993248, 0.906157, 0.143936]);
+    // The mix the legend draws is the shader's: linear stops, sRGB-decoded.
+    let lin = |c: [f32; 3]| c.map(crate::probe::srgb_to_linear);
+    assert_eq!(error_ramp(0.0), lin(ERROR_RAMP[0]));
+    assert_eq!(error_ramp(1.0), lin(ERROR_RAMP[ERROR_RAMP.len() - 1]));
+    let prelude = crate::render::shader::prelude();
+    let stop = lin(ERROR_RAMP[3]);
+    assert!(prelude.contains(&format!("vec3<f32>({:?}, {:?}, {:?})", stop[0], stop[1], stop[2])), "{prelude}");
+    // Lightness rises monotonically (a sequential map) and never reaches
+    // the negative-irradiance magenta.
+    let luminance = |c: [f32; 3]| 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
+    for i in 1..=64 {
+        let (a, b) = (error_ramp((i - 1) as f32 / 64.0), error_ramp(i as f32 / 64.0));
+        assert!(luminance(b) > luminance(a), "step {i}");
+        assert!((b[0] - 1.0).abs() + b[1] + (b[2] - 1.0).abs() > 0.8, "{b:?} near magenta");
+    }
+}

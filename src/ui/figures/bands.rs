@@ -54,7 +54,7 @@ impl Figure for Bands {
             values.iter().enumerate().map(|(l, &v)| Bar::new(l as f64 + offset, value(v)).width(0.38)).collect()
         };
         Plot::new("bands")
-            .height(ui.available_height().max(200.0))
+            .height(ui.available_height().max(super::MIN_PLOT))
             .legend(Legend::default())
             .x_axis_label("band l")
             .y_axis_label(if log { "log10 of |·| / band 0" } else { "|·| / band 0" })

@@ -69,7 +69,7 @@ impl Figure for BruteForceCost {
             points.iter().map(|p| [((p.texels * p.normals) as f64).log10(), (f(p) * 1e3).max(1e-6).log10()]).collect()
         };
         Plot::new("brute plot")
-            .height(ui.available_height().max(160.0))
+            .height(ui.available_height().max(super::MIN_PLOT))
             .legend(Legend::default())
             .x_axis_label("log10 S·T")
             .y_axis_label("log10 ms")

@@ -41,15 +41,25 @@ impl Figure for Gallery {
             }
             out
         });
-        // Five rows of spheres in the height the panel has.
-        let size = ((ui.available_height() - 10.0) / 5.0 - 22.0).clamp(36.0, 96.0);
+        // Five rows of spheres (the widest, band 4, has nine) in the panel's
+        // width and height, each with its label below.
+        let spacing = ui.spacing().item_spacing;
+        let label = ui.text_style_height(&egui::TextStyle::Small) + spacing.y;
+        let columns = (2 * BANDS + 1) as f32;
+        let by_width = (ui.available_width() - spacing.x * (columns - 1.0)) / columns;
+        let rows = (BANDS + 1) as f32;
+        let by_height = (ui.available_height() - rows * (label + spacing.y)) / rows;
+        let size = by_width.min(by_height).max(1.0);
         for l in 0..=BANDS {
             ui.horizontal(|ui| {
-                ui.add_space((BANDS - l) as f32 * (size + 8.0) * 0.5);
+                ui.add_space((BANDS - l) as f32 * (size + spacing.x) * 0.5);
                 for (_, m, tex) in images.iter().filter(|(ll, _, _)| *ll == l) {
                     ui.vertical(|ui| {
+                        ui.set_width(size);
                         ui.image((tex.id(), egui::vec2(size, size)));
-                        ui.label(egui::RichText::new(format!("l={l} m={m}")).small());
+                        // The label fits the sphere's width: "l,m" when it is narrow.
+                        let text = if size > 60.0 { format!("l={l} m={m}") } else { format!("{l},{m}") };
+                        ui.add(egui::Label::new(egui::RichText::new(text).small()).truncate());
                     });
                 }
             });
@@ -58,10 +68,13 @@ impl Figure for Gallery {
     }
 }
 
-/// Y_lm on a sphere seen from the front and 20° above (world frame, as the
-/// viewport shows it), orange > 0 and blue < 0, shaded for shape.
+/// Y_lm on a sphere seen from 20° above and 35° to the right of the front
+/// (world frame): no lobe points straight at the eye, so Y_1,1 (along the
+/// world's z, the front) shows its two halves instead of one flat disc.
+/// Orange > 0 and blue < 0, shaded for shape.
 fn sphere_image(n: usize, l: usize, m: i32) -> egui::ColorImage {
     let (sp, cp) = 20f64.to_radians().sin_cos();
+    let (sy, cy) = 35f64.to_radians().sin_cos();
     let mut values = vec![None; n * n];
     let mut max = 1e-300f64;
     for (k, v) in values.iter_mut().enumerate() {
@@ -71,7 +84,9 @@ fn sphere_image(n: usize, l: usize, m: i32) -> egui::ColorImage {
         if r2 < 1.0 {
             let z = (1.0 - r2).sqrt();
             // Camera pitched down by 20°: view (x, y, z) to world.
-            let world = [x, y * cp + z * sp, -y * sp + z * cp];
+            let pitched = [x, y * cp + z * sp, -y * sp + z * cp];
+            // Then turned about the up axis by the yaw.
+            let world = [pitched[0] * cy + pitched[2] * sy, pitched[1], -pitched[0] * sy + pitched[2] * cy];
             let value = sh::y_lm(l, m, world_to_probe(world));
             max = max.max(value.abs());
             *v = Some((value, z));

@@ -39,7 +39,7 @@ impl Figure for HardCases {
         let state = model.probe();
         let order = model.scene.order;
         let mut action = None;
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.label(format!("{} at order {order}:", state.probe.name));
             for name in [SUN_PROBE_NAME, crate::assets::DEFAULT_PROBE_NAME] {
                 if ui.add_enabled(state.probe.name != name, egui::Button::new(format!("use {name}"))).clicked() {
@@ -49,13 +49,16 @@ impl Figure for HardCases {
         });
         let rows =
             self.rows.get((model.probe_id(), order, state.exact.is_some()), || measure::window_table(state, order));
-        table(ui, "windows table", &["window", "as used", "min E_L / (π · mean L)", "nrms", "max rel"], |ui| {
+        // "as used" (the resolved weights) is the window's tooltip, to keep the table narrow.
+        table(ui, "windows table", &["window", "min E_L / πL̄", "nrms", "max rel"], |ui| {
             for r in rows {
-                ui.label(r.kind.label());
-                ui.label(r.window.name());
+                // The window's name in its line's colour: the table is the weights plot's legend.
+                let colour = line_colour(r.kind);
+                ui.colored_label(colour, format!("— {}", r.kind.label()))
+                    .on_hover_text(format!("as used: {}", r.window.name()));
                 let text = format!("{:+.4}", r.relative_min);
                 if r.relative_min < 0.0 {
-                    ui.colored_label(MAGENTA, format!("{text} ringing"));
+                    ui.colored_label(MAGENTA, format!("{text} rings"));
                 } else {
                     ui.label(text);
                 }
@@ -63,25 +66,53 @@ impl Figure for HardCases {
                 ui.end_row();
             }
         });
-        price_ui(ui, rows);
-        Plot::new("window weights")
-            .height(ui.available_height().max(140.0))
-            .legend(Legend::default())
-            .x_axis_label("band l")
-            .y_axis_label("w_l")
-            .show(ui, |p| {
-                for r in rows {
-                    let pts: PlotPoints = (0..=order.max(1)).map(|l| [l as f64, r.window.weight(l)]).collect();
-                    p.line(Line::new(r.kind.label(), pts));
-                }
-            });
+        // The two plots share the height left, side by side.
+        let plot_height = ui.available_height().max(super::MIN_PLOT);
+        let half = ((ui.available_width() - ui.spacing().item_spacing.x) / 2.0).max(super::MIN_PLOT);
+        ui.horizontal(|ui| {
+            price_ui(ui, rows, half, plot_height);
+            weights_ui(ui, rows, order, half, plot_height);
+        });
         action
     }
 }
 
+/// One colour per window, told apart also by lightness (the table lists them).
+fn line_colour(kind: crate::sh::WindowKind) -> egui::Color32 {
+    const COLOURS: [egui::Color32; 7] = [
+        egui::Color32::from_rgb(230, 230, 230),
+        egui::Color32::from_rgb(86, 180, 233),
+        egui::Color32::from_rgb(230, 159, 0),
+        egui::Color32::from_rgb(0, 158, 115),
+        egui::Color32::from_rgb(240, 228, 66),
+        egui::Color32::from_rgb(213, 94, 0),
+        egui::Color32::from_rgb(204, 121, 167),
+    ];
+    let i = crate::sh::WindowKind::ALL.iter().position(|(k, _, _)| *k == kind).unwrap_or(0);
+    COLOURS[i % COLOURS.len()]
+}
+
+/// Each window's weights w_l, band by band.
+fn weights_ui(ui: &mut egui::Ui, rows: &[WindowRow], order: usize, width: f32, height: f32) {
+    Plot::new("window weights")
+        .width(width)
+        .height(height)
+        // No legend over the curves: the table above names each colour.
+        .include_y(0.0)
+        .include_y(1.05)
+        .x_axis_label("band l")
+        .y_axis_label("w_l")
+        .show(ui, |p| {
+            for r in rows {
+                let pts: PlotPoints = (0..=order.max(1)).map(|l| [l as f64, r.window.weight(l)]).collect();
+                p.line(Line::new(r.kind.label(), pts).color(line_colour(r.kind)));
+            }
+        });
+}
+
 /// Per window, three bars: min E_L / (π·mean L) in % (certified; below 0 it
 /// rings), nrms in % and max relative error in % ÷ 10 (one scale for all).
-fn price_ui(ui: &mut egui::Ui, rows: &[WindowRow]) {
+fn price_ui(ui: &mut egui::Ui, rows: &[WindowRow], width: f32, height: f32) {
     let series = |name: &str, offset: f64, value: &dyn Fn(&WindowRow) -> Option<f64>| {
         let bars: Vec<Bar> = rows
             .iter()
@@ -92,7 +123,8 @@ fn price_ui(ui: &mut egui::Ui, rows: &[WindowRow]) {
     };
     let labels: Vec<String> = rows.iter().map(|r| r.kind.name().to_string()).collect();
     Plot::new("price of non-negativity")
-        .height(160.0)
+        .width(width)
+        .height(height)
         .legend(Legend::default())
         .x_axis_formatter(move |mark, _| {
             let i = mark.value.round();
@@ -104,9 +136,7 @@ fn price_ui(ui: &mut egui::Ui, rows: &[WindowRow]) {
         })
         .y_axis_label("%")
         .show(ui, |p| {
-            p.bar_chart(
-                series("min E_L / (π·mean L), certified", -0.27, &|r| Some(100.0 * r.relative_min)).color(MAGENTA),
-            );
+            p.bar_chart(series("min E_L/πL̄", -0.27, &|r| Some(100.0 * r.relative_min)).color(MAGENTA));
             p.bar_chart(series("nrms", 0.0, &|r| r.error.as_ref().map(|e| 100.0 * e.nrms[3])));
             p.bar_chart(series("max rel ÷ 10", 0.27, &|r| r.error.as_ref().map(|e| 10.0 * e.max_rel[3])));
         });

@@ -29,7 +29,7 @@ impl Figure for Lambert {
             (0..=BANDS).map(|l| Bar::new(l as f64, sh::clamped_cosine(l) / std::f64::consts::PI).width(0.6)).collect();
         let w: PlotPoints = (0..=BANDS).map(|l| [l as f64, window.weight(l)]).collect();
         Plot::new("lambert")
-            .height(ui.available_height().max(200.0))
+            .height(ui.available_height().max(super::MIN_PLOT))
             .legend(Legend::default())
             .x_axis_label("band l")
             .show(ui, |p| {

@@ -60,7 +60,9 @@ impl Figure for Layouts {
         ];
         // All three side by side in the panel's width.
         let aspects: f32 = images.layouts.iter().map(|(_, _, g)| g.width as f32 / g.height as f32).sum();
-        let height = ((ui.available_width() - 40.0) / aspects).min(ui.available_height() - 30.0).clamp(60.0, 320.0);
+        let spacing = ui.spacing().item_spacing;
+        let label = ui.text_style_height(&egui::TextStyle::Body) + 2.0 * spacing.y;
+        let height = ((ui.available_width() - 3.0 * spacing.x) / aspects).min(ui.available_height() - label).max(1.0);
         ui.horizontal(|ui| {
             for (name, tex, geometry) in &images.layouts {
                 ui.vertical(|ui| {
@@ -78,12 +80,19 @@ impl Figure for Layouts {
                     for (d, label) in &marks {
                         let p = at(*d);
                         painter.circle(p, 3.0, egui::Color32::WHITE, egui::Stroke::new(1.0, egui::Color32::BLACK));
-                        // A dark shadow keeps the label readable on a bright sky.
+                        // A dark shadow keeps the label readable on a bright sky;
+                        // in the image's right half the label sits left of its mark.
+                        let (side, anchor) = if p.x > r.center().x {
+                            (-1.0, egui::Align2::RIGHT_CENTER)
+                        } else {
+                            (1.0, egui::Align2::LEFT_CENTER)
+                        };
                         for (offset, colour) in
                             [(egui::vec2(5.0, 1.0), egui::Color32::BLACK), (egui::vec2(4.0, 0.0), egui::Color32::WHITE)]
                         {
-                            let font = egui::FontId::proportional(11.0);
-                            painter.text(p + offset, egui::Align2::LEFT_CENTER, *label, font, colour);
+                            let font = crate::ui::style::small_font(ui);
+                            let at = p + egui::vec2(side * offset.x, offset.y);
+                            painter.text(at, anchor, *label, font, colour);
                         }
                     }
                     painter.circle_stroke(at(images.brightest), 6.0, egui::Stroke::new(2.0, egui::Color32::YELLOW));

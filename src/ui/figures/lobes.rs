@@ -44,7 +44,7 @@ impl Figure for Lobes {
 
     fn ui(&mut self, ui: &mut egui::Ui, _: &Model) -> Option<Action> {
         let (l, m) = &mut self.lm;
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.add(egui::Slider::new(l, 0..=MAX_BAND).text("l"));
             let li = *l as i32;
             *m = (*m).clamp(-li, li);
@@ -57,13 +57,14 @@ impl Figure for Lobes {
             lobe.phi0.to_degrees(),
             lobe.sign_changes
         ));
-        Plot::new("lobes").data_aspect(1.0).height(ui.available_height().max(220.0)).legend(Legend::default()).show(
-            ui,
-            |p| {
+        Plot::new("lobes")
+            .data_aspect(1.0)
+            .height(ui.available_height().max(super::MIN_PLOT))
+            .legend(Legend::default())
+            .show(ui, |p| {
                 p.points(Points::new("Y > 0", lobe.positive.as_slice()).color(ORANGE).radius(1.5));
                 p.points(Points::new("Y < 0", lobe.negative.as_slice()).color(BLUE).radius(1.5));
-            },
-        );
+            });
         None
     }
 }

@@ -34,18 +34,36 @@ pub fn matrices_ui(ui: &mut egui::Ui, model: &Model) {
     let window = model.window();
     let windowed = sh::windowed(&state.radiance, 2, &window);
     let Some(m) = sh::irradiance_matrices(&windowed) else { return };
-    ui.horizontal(|ui| {
-        for (name, mat) in ["R", "G", "B"].iter().zip(&m) {
-            ui.vertical(|ui| {
-                ui.label(format!("M_{name}"));
-                for row in mat {
-                    let text = row.iter().map(|v| format!("{v:>8.4}")).collect::<Vec<_>>().join(" ");
-                    ui.label(egui::RichText::new(text).monospace().small());
-                }
-            });
-        }
-    });
-    ui.horizontal(|ui| {
+    // Side by side where the width allows, else one under the other; in
+    // figure text, monospace.
+    let font = egui::FontId::monospace(crate::ui::style::small_font(ui).size);
+    let rows = |mat: &[[f64; 4]; 4]| -> Vec<String> {
+        mat.iter().map(|row| row.iter().map(|v| format!("{v:>7.3}")).collect::<Vec<_>>().join(" ")).collect()
+    };
+    let first = format!("M_R {}", rows(&m[0])[0]);
+    let width = ui.painter().layout_no_wrap(first, font.clone(), egui::Color32::WHITE).size().x;
+    let gap = ui.spacing().item_spacing.x;
+    let across = (((ui.available_width() + gap) / (width + gap)).floor() as usize).clamp(1, 3);
+    let block = |ui: &mut egui::Ui, name: &str, mat: &[[f64; 4]; 4]| {
+        ui.vertical(|ui| {
+            // Rows of a matrix close together, as printed.
+            ui.spacing_mut().item_spacing.y = 0.0;
+            // The matrix's name beside its first row: "M_R [ … ]".
+            for (i, text) in rows(mat).into_iter().enumerate() {
+                let prefix = if i == 0 { format!("M_{name}") } else { "   ".to_string() };
+                ui.label(egui::RichText::new(format!("{prefix} {text}")).font(font.clone()));
+            }
+        });
+    };
+    let named: Vec<(&str, &[[f64; 4]; 4])> = ["R", "G", "B"].into_iter().zip(&m).collect();
+    for line in named.chunks(across) {
+        ui.horizontal(|ui| {
+            for (name, mat) in line {
+                block(ui, name, mat);
+            }
+        });
+    }
+    ui.horizontal_wrapped(|ui| {
         let header = format!("SH Lab: radiance of {}, order 2, window {}", state.probe.name, window.name());
         for (label, language) in
             [("copy WGSL", crate::export::Language::Wgsl), ("copy GLSL", crate::export::Language::Glsl)]

@@ -32,6 +32,10 @@ use crate::lesson::{FigureId, Vocabulary};
 use crate::model::{Model, Needs};
 use eframe::egui;
 
+/// The smallest plot height a figure asks for: below it a plot is left
+/// out of the fit (a panel that small cannot show it anyway).
+pub const MIN_PLOT: f32 = 40.0;
+
 /// What a figure asks the app to do.
 #[derive(Debug, PartialEq)]
 pub enum Action {

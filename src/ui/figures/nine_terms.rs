@@ -37,11 +37,21 @@ impl Figure for NineTerms {
 
     fn ui(&mut self, ui: &mut egui::Ui, model: &Model) -> Option<Action> {
         let state = model.probe();
+        if state.coefficients_only {
+            ui.label("A coefficient table has no image to measure against: open a probe.");
+            return None;
+        }
         if state.exact.is_none() {
-            ui.label(if state.coefficients_only {
-                "A coefficient table has no image to measure against: open a probe."
-            } else {
-                "Computing the brute force (the correct image)…"
+            // The table's place, with the paper's numbers already there.
+            ui.label(super::plot::computing_text(model));
+            table(ui, "nine table", &["L", "terms", "nrms", "max rel", "paper"], |ui| {
+                for &(order, paper) in PAPER.iter() {
+                    ui.label(order.to_string());
+                    ui.label(sh::coefficient_count(order).to_string());
+                    error_cells(ui, None);
+                    ui.label(paper);
+                    ui.end_row();
+                }
             });
             return None;
         }
@@ -50,13 +60,13 @@ impl Figure for NineTerms {
         });
         let mut action = None;
         ui.label(format!("RMS error of the irradiance against the correct image, {}:", state.probe.name));
-        table(ui, "nine table", &["order", "terms", "measured nrms", "max relative", "paper", ""], |ui| {
+        table(ui, "nine table", &["L", "terms", "nrms", "max rel", "paper", ""], |ui| {
             for (&(order, paper), e) in PAPER.iter().zip(errors) {
                 ui.label(order.to_string());
                 ui.label(sh::coefficient_count(order).to_string());
                 error_cells(ui, e.as_ref());
                 ui.label(paper);
-                if ui.small_button(format!("show order {order}")).clicked() {
+                if ui.small_button("show").clicked() {
                     action = Some(Action::SetOrder(order));
                 }
                 ui.end_row();

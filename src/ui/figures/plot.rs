@@ -11,6 +11,29 @@ pub const ORANGE: egui::Color32 = egui::Color32::from_rgb(240, 150, 40);
 pub const BLUE: egui::Color32 = egui::Color32::from_rgb(60, 140, 255);
 pub const LINEAR: egui::TextureOptions = egui::TextureOptions::LINEAR;
 
+/// Space held for a picture still being computed: a framed box of `size`
+/// with `text` in its middle, so nothing moves when the picture arrives.
+pub fn placeholder(ui: &mut egui::Ui, size: egui::Vec2, text: &str) -> egui::Response {
+    let (rect, response) = ui.allocate_exact_size(size, egui::Sense::hover());
+    let visuals = ui.visuals();
+    ui.painter().rect_filled(rect, 2.0, visuals.extreme_bg_color);
+    ui.painter().rect_stroke(rect, 2.0, visuals.widgets.noninteractive.bg_stroke, egui::StrokeKind::Inside);
+    let font = crate::ui::style::small_font(ui);
+    let galley = ui.painter().layout(text.to_string(), font, visuals.text_color(), (rect.width() - 8.0).max(1.0));
+    let at = rect.center() - galley.size() / 2.0;
+    ui.painter().with_clip_rect(rect).galley(at, galley, visuals.text_color());
+    response
+}
+
+/// "computing the exact irradiance: 40%" while the brute force runs.
+pub fn computing_text(model: &Model) -> String {
+    let fraction = model.jobs.progress().into_iter().find(|(l, _)| l.starts_with("exact")).map(|(_, f)| f);
+    match fraction {
+        Some(f) => format!("computing the exact irradiance: {:.0}%", 100.0 * f),
+        None => "computing the exact irradiance…".to_string(),
+    }
+}
+
 /// A time in s, ms or µs, whichever reads best.
 pub fn ms(seconds: f64) -> String {
     if seconds >= 1.0 {
@@ -37,9 +60,10 @@ pub fn error_cells(ui: &mut egui::Ui, error: Option<&ErrorMetrics>) {
     }
 }
 
-/// A striped grid with a bold header row.
+/// A striped grid with a bold header row, in figure text (the `Small` style).
 pub fn table(ui: &mut egui::Ui, id: &str, header: &[&str], body: impl FnOnce(&mut egui::Ui)) {
-    egui::Grid::new(id).striped(true).spacing([14.0, 2.0]).show(ui, |ui| {
+    ui.style_mut().override_text_style = Some(egui::TextStyle::Small);
+    egui::Grid::new(id).striped(true).spacing([10.0, 2.0]).show(ui, |ui| {
         for h in header {
             ui.strong(*h);
         }

@@ -7,7 +7,7 @@ use crate::lesson::FigureId;
 use crate::model::{Memo, Model, ProbeId};
 use crate::sh;
 use eframe::egui;
-use egui_plot::{HLine, Legend, Line, Plot, PlotPoints};
+use egui_plot::{Corner, HLine, Legend, Line, Plot, PlotPoints};
 
 /// The figure works on the probe area-downsampled to this many texels:
 /// enough to see the weights, quick to redo when l or m changes.
@@ -49,7 +49,7 @@ impl Figure for Projection {
         let ctx = ui.ctx().clone();
         let (l, m) = &mut self.lm;
         let mut play = false;
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.add(egui::Slider::new(l, 0..=MAX_BAND).text("l"));
             let li = *l as i32;
             *m = (*m).clamp(-li, li);
@@ -80,8 +80,11 @@ impl Figure for Projection {
         ui.label(format!(
             "L_{l}^{m} after {shown} of {rows} rows: {sum:.5}; the full-resolution projection gives {full:.5}."
         ));
-        let size = ui.available_width().min(900.0) / 3.0 - 8.0;
         let (w, h) = (sums.images[0].size()[0] as f32, sums.images[0].size()[1] as f32);
+        // Three images across, in at most half the height left (the plot takes the rest).
+        let label = ui.text_style_height(&egui::TextStyle::Small) + 2.0 * ui.spacing().item_spacing.y;
+        let by_height = ((ui.available_height() * 0.5 - label) * w / h).max(1.0);
+        let size = ((ui.available_width() - 2.0 * ui.spacing().item_spacing.x) / 3.0).min(by_height).max(1.0);
         let img = egui::vec2(size, size * h / w);
         ui.horizontal(|ui| {
             for (tex, caption) in sums.images.iter().zip(["L(pixel)", "Y_lm · Δω (weight)", "L · Y_lm · Δω"]) {
@@ -97,8 +100,10 @@ impl Figure for Projection {
         let points: PlotPoints =
             sums.partial.iter().take(shown).enumerate().map(|(r, c)| [r as f64, mean(*c)]).collect();
         Plot::new("partial sum")
-            .height(ui.available_height().max(140.0))
-            .legend(Legend::default())
+            .height(ui.available_height().max(super::MIN_PLOT))
+            // The sum starts at 0 on the left and settles on the right: the
+            // legend takes the left corner away from where it settles.
+            .legend(Legend::default().position(if full >= 0.0 { Corner::LeftTop } else { Corner::LeftBottom }))
             .x_axis_label("rows summed")
             .include_x(rows as f64)
             .show(ui, |p| {

@@ -57,10 +57,16 @@ impl Figure for Results {
                     ("approximate (order 2, 9 terms)", irradiance_texture(&ctx, "res-approx", &approx, exposure)),
                 ]
             });
-            ui.horizontal(|ui| {
+            // Two 2:1 maps side by side in at most a third of the height.
+            let label = 2.0 * ui.text_style_height(&egui::TextStyle::Small);
+            let width = ((ui.available_width() - ui.spacing().item_spacing.x) / 2.0)
+                .min(2.0 * (ui.available_height() / 3.0 - label))
+                .max(1.0);
+            ui.horizontal_top(|ui| {
                 for (label, tex) in images {
                     ui.vertical(|ui| {
-                        ui.image((tex.id(), egui::vec2(256.0, 128.0)));
+                        ui.set_max_width(width);
+                        ui.image((tex.id(), egui::vec2(width, width / 2.0)));
                         ui.label(egui::RichText::new(format!("{} — {label}", state.probe.name)).small());
                     });
                 }
@@ -68,7 +74,20 @@ impl Figure for Results {
         } else if state.coefficients_only {
             ui.label("A coefficient table has no image to compare with: open a probe for exact beside approximate.");
         } else {
-            ui.label("Computing the brute force…");
+            let label = 2.0 * ui.text_style_height(&egui::TextStyle::Small);
+            let width = ((ui.available_width() - ui.spacing().item_spacing.x) / 2.0)
+                .min(2.0 * (ui.available_height() / 3.0 - label))
+                .max(1.0);
+            let text = super::plot::computing_text(model);
+            ui.horizontal_top(|ui| {
+                for label in ["exact", "approximate (order 2, 9 terms)"] {
+                    ui.vertical(|ui| {
+                        ui.set_max_width(width);
+                        super::plot::placeholder(ui, egui::vec2(width, width / 2.0), &text);
+                        ui.label(egui::RichText::new(label).small());
+                    });
+                }
+            });
         }
         ui.horizontal_wrapped(|ui| {
             ui.label("Irradiance error (nrms of the channel mean) of every probe measured so far:");
@@ -105,14 +124,14 @@ impl Figure for Results {
             }
             rows
         });
-        let header = ["probe", "order 0", "order 1", "order 2", "order 4", "brute force", "open"];
+        let header = ["probe", "L=0", "L=1", "L=2", "L=4", "brute force", ""];
         table(ui, "results table", &header, |ui| {
             for r in rows {
                 ui.label(&r.probe);
                 for v in r.nrms {
                     ui.label(format!("{:.2}%", 100.0 * v));
                 }
-                ui.label(format!("{} ({} texels)", ms(r.brute_seconds), r.texels));
+                ui.label(ms(r.brute_seconds)).on_hover_text(format!("over {} texels", r.texels));
                 if ui.small_button("show").clicked() {
                     action = Some(Action::OpenProbe(r.probe.clone()));
                 }

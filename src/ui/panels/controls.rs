@@ -28,7 +28,7 @@ pub fn title(control: Control) -> &'static str {
 /// shows except the numbers (they sit in the status line).
 pub fn panel_ui(ui: &mut egui::Ui, model: &mut Model, lecture: &Lecture, prefs: &mut Prefs) {
     ui.heading("SH Lab");
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         if ui.selectable_label(prefs.dark, "dark").clicked() {
             prefs.dark = true;
         }
@@ -42,6 +42,9 @@ pub fn panel_ui(ui: &mut egui::Ui, model: &mut Model, lecture: &Lecture, prefs: 
         }
     });
     ui.separator();
+    if !lecture.shows(Control::Probe, prefs.all_controls) {
+        super::errors_ui(ui, model);
+    }
     if !prefs.all_controls && lecture.limits_controls() {
         ui.checkbox(&mut prefs.all_controls, "show every control (this lesson shows a few)");
     }
@@ -49,7 +52,10 @@ pub fn panel_ui(ui: &mut egui::Ui, model: &mut Model, lecture: &Lecture, prefs: 
         if lecture.shows(control, prefs.all_controls) {
             ui.strong(title(control));
             match control {
-                Control::Probe => probe_ui(ui, model, prefs),
+                Control::Probe => {
+                    super::errors_ui(ui, model);
+                    probe_ui(ui, model, prefs);
+                }
                 Control::Mesh => mesh_ui(ui, model),
                 Control::Effects => effects_ui(ui, model),
                 Control::Sh => sh_ui(ui, model),
@@ -115,13 +121,13 @@ fn open_file_ui(ui: &mut egui::Ui, model: &mut Model, prefs: &mut Prefs) {
             }
         });
     }
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         ui.add(egui::TextEdit::singleline(&mut prefs.open_path).hint_text("or type a path").desired_width(150.0));
         if ui.button("Load").clicked() && !prefs.open_path.trim().is_empty() {
             let path = prefs.open_path.trim().to_string();
             match std::fs::read(&path) {
                 Ok(bytes) => model.jobs.load(path, bytes),
-                Err(e) => model.messages.push(LoadError::Read { path, reason: e.to_string() }.to_string()),
+                Err(e) => model.errors.push(LoadError::Read { path, reason: e.to_string() }.to_string()),
             }
         }
     });
@@ -176,7 +182,7 @@ fn lights_ui(ui: &mut egui::Ui, model: &mut Model) {
     let mut remove = None;
     for (i, light) in lights.iter_mut().enumerate() {
         ui.push_id(i, |ui| {
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 ui.checkbox(&mut light.enabled, format!("light {}", i + 1));
                 ui.selectable_value(&mut light.kind, LightKind::Point, "point");
                 ui.selectable_value(&mut light.kind, LightKind::Directional, "directional");
@@ -184,17 +190,17 @@ fn lights_ui(ui: &mut egui::Ui, model: &mut Model) {
                     remove = Some(i);
                 }
             });
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 for (k, axis) in ["x", "y", "z"].iter().enumerate() {
                     ui.add(egui::DragValue::new(&mut light.position[k]).speed(0.05).prefix(format!("{axis} ")));
                 }
             });
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 ui.color_edit_button_rgb(&mut light.color);
                 ui.add(egui::Slider::new(&mut light.intensity, 0.0..=10.0).text("I"));
             });
             if light.kind == LightKind::Point {
-                ui.horizontal(|ui| {
+                ui.horizontal_wrapped(|ui| {
                     ui.label("f_att = 1/(a+bd+cd²)");
                     for (k, name) in ["a", "b", "c"].iter().enumerate() {
                         let value = egui::DragValue::new(&mut light.attenuation[k]).speed(0.01).range(0.0..=10.0);
@@ -250,7 +256,5 @@ pub fn numbers_ui(ui: &mut egui::Ui, model: &Model) {
         if state.exact.is_some() {
             ui.label(format!("· brute force {:.2} s over {} texels", state.exact_seconds, state.exact_texels));
         }
-        ui.separator();
-        ui.label(format!("frame {:.1} ms · render {:.1} ms", model.frame_ms, model.render_ms));
     });
 }

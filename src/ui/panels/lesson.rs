@@ -5,7 +5,9 @@ use crate::model::Model;
 use crate::ui::lecture::Lecture;
 use eframe::egui;
 
-pub fn panel_ui(ui: &mut egui::Ui, lecture: &mut Lecture, model: &mut Model) {
+/// The lesson column; in presenter mode (no controls panel) it also shows
+/// the errors that would sit beside the probe controls.
+pub fn panel_ui(ui: &mut egui::Ui, lecture: &mut Lecture, model: &mut Model, presenter: bool) {
     let n = lecture.lessons().len();
     let at = lecture.index();
     ui.horizontal(|ui| {
@@ -20,9 +22,12 @@ pub fn panel_ui(ui: &mut egui::Ui, lecture: &mut Lecture, model: &mut Model) {
             lecture.go_to(at.map_or(0, |i| i + 1), model);
         }
         if ui.selectable_label(lecture.presenter, "presenter (F)").clicked() {
-            lecture.set_presenter(ui.ctx(), !lecture.presenter);
+            lecture.set_presenter(!lecture.presenter);
         }
     });
+    if presenter {
+        super::errors_ui(ui, model);
+    }
     let mut pick = None;
     egui::ComboBox::from_id_salt("lesson list")
         .selected_text(lecture.current().map_or("choose a lesson", |l| l.title.as_str()))
@@ -37,21 +42,7 @@ pub fn panel_ui(ui: &mut egui::Ui, lecture: &mut Lecture, model: &mut Model) {
         lecture.go_to(i, model);
     }
     ui.separator();
-    let (lesson, markdown) = lecture.current_with_markdown();
-    let Some(lesson) = lesson else {
+    if !lecture.body_ui(ui) {
         ui.label("Step through the lecture with the Left and Right arrow keys (or PgUp/PgDn); F for presenter mode.");
-        return;
-    };
-    ui.heading(&lesson.title);
-    ui.label(egui::RichText::new(format!("slide: {}", lesson.slide)).italics().small());
-    egui::ScrollArea::vertical().show(ui, |ui| {
-        egui_commonmark::CommonMarkViewer::new().show(ui, markdown, &lesson.text);
-        if !lesson.try_this.is_empty() {
-            ui.add_space(8.0);
-            ui.strong("Try this");
-            for t in &lesson.try_this {
-                ui.label(format!("• {t}"));
-            }
-        }
-    });
+    }
 }

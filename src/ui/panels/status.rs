@@ -10,35 +10,60 @@ use crate::ui::Prefs;
 use crate::ui::lecture::Lecture;
 use eframe::egui;
 
-pub fn panel_ui(ui: &mut egui::Ui, model: &mut Model, lecture: &Lecture, prefs: &Prefs, viewport: &mut Viewport) {
-    let link = crate::ui::link_of(model, lecture);
-    ui.horizontal(|ui| {
-        ui.label(egui::RichText::new(format!("link: #{link}")).small().monospace());
-        if ui.small_button("copy").clicked() {
-            ui.ctx().copy_text(format!("#{link}"));
-        }
-    });
-    equation_ui(ui, model, viewport.hover.as_ref());
+/// The status line: the details toggle, the matrices, the warnings, the
+/// equation and (when the lesson lists them) the numbers; the diagnostics
+/// only with "details".
+pub fn panel_ui(ui: &mut egui::Ui, model: &mut Model, lecture: &Lecture, prefs: &mut Prefs, viewport: &mut Viewport) {
+    // The numbers first: when the panel grows, the first rows stay in sight.
     if lecture.shows(Control::Numbers, prefs.all_controls) {
         super::controls::numbers_ui(ui, model);
     }
-    egui::CollapsingHeader::new("irradiance matrices M (E(n) = n^T M n, n = (x, y, z, 1))")
-        .show(ui, |ui| crate::ui::figures::matrices::matrices_ui(ui, model));
-    viewport.shader_ui(ui, model.scene.effects);
-    for (label, fraction) in model.jobs.progress() {
-        ui.add(egui::ProgressBar::new(fraction).text(label).show_percentage());
+    ui.horizontal_wrapped(|ui| {
+        ui.toggle_value(&mut prefs.details, "details");
+        egui::CollapsingHeader::new("irradiance matrices M")
+            .id_salt("matrices")
+            .show(ui, |ui| crate::ui::figures::matrices::matrices_ui(ui, model));
+        warnings_ui(ui, model);
+    });
+    equation_ui(ui, model);
+    if prefs.details {
+        let link = crate::ui::link_of(model, lecture);
+        ui.horizontal_wrapped(|ui| {
+            ui.add(egui::Label::new(egui::RichText::new(format!("link: #{link}")).small().monospace()).wrap());
+            if ui.small_button("copy link").clicked() {
+                ui.ctx().copy_text(format!("#{link}"));
+            }
+        });
+        viewport.shader_ui(ui, model.scene.effects);
+        ui.label(
+            egui::RichText::new(format!("frame {:.1} ms · render {:.1} ms", model.frame_ms, model.render_ms)).small(),
+        );
     }
-    for m in model.messages.iter().rev().take(3) {
-        ui.colored_label(super::WARNING, m);
+}
+
+/// The warnings, each once (with a count), folded under one header that
+/// says how many there are.
+fn warnings_ui(ui: &mut egui::Ui, model: &mut Model) {
+    if model.messages.is_empty() {
+        return;
     }
-    if !model.messages.is_empty() && ui.small_button("clear messages").clicked() {
+    let unique = super::unique_warnings(&model.messages);
+    let title = egui::RichText::new(format!("{} warning(s)", unique.len())).color(super::WARNING);
+    let mut clear = false;
+    egui::CollapsingHeader::new(title).id_salt("warnings").show(ui, |ui| {
+        for (text, n) in &unique {
+            let text = if *n > 1 { format!("{text} (×{n})") } else { text.to_string() };
+            ui.add(egui::Label::new(egui::RichText::new(text).color(super::WARNING)).wrap());
+        }
+        clear = ui.button("clear warnings").clicked();
+    });
+    if clear {
         model.messages.clear();
     }
 }
 
-/// The lecture's illumination equation with the terms that are on, and
-/// the value of every term at the pixel under the cursor.
-fn equation_ui(ui: &mut egui::Ui, model: &Model, hover: Option<&crate::scene::Hit>) {
+/// The lecture's illumination equation with the terms that are on.
+fn equation_ui(ui: &mut egui::Ui, model: &Model) {
     let scene = &model.scene;
     let e = scene.effects;
     let m = &scene.material;
@@ -69,8 +94,18 @@ fn equation_ui(ui: &mut egui::Ui, model: &Model, hover: Option<&crate::scene::Hi
     } else {
         format!("I = {}", terms.join(" + "))
     };
-    ui.label(egui::RichText::new(text).monospace());
-    let Some(hit) = hover.filter(|_| !e.contains(Effects::ERROR_VIEW)) else { return };
+    ui.add(egui::Label::new(egui::RichText::new(text).monospace()).wrap());
+}
+
+/// The value of every term at the surface point under the cursor, one
+/// line each (drawn over the viewport's corner).
+pub fn cursor_lines(model: &Model, hit: &crate::scene::Hit) -> Vec<String> {
+    let scene = &model.scene;
+    let e = scene.effects;
+    if e.contains(Effects::ERROR_VIEW) {
+        return Vec::new();
+    }
+    let spec = if e.contains(Effects::BLINN) { "(N·H)" } else { "(R·V)" };
     let terms = crate::scene::terms_at(scene, hit);
     let rgb = |c: [f32; 3]| format!("({:.3}, {:.3}, {:.3})", c[0], c[1], c[2]);
     let mut parts =
@@ -90,7 +125,5 @@ fn equation_ui(ui: &mut egui::Ui, model: &Model, hover: Option<&crate::scene::Hi
         ));
     }
     parts.push(format!("sum of these terms = {}", rgb(terms.total())));
-    for p in parts {
-        ui.label(egui::RichText::new(p).monospace().small());
-    }
+    parts
 }

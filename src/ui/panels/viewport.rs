@@ -27,6 +27,8 @@ pub struct Viewport {
     /// The mesh the cursor is picked against, and the point under it.
     pick_mesh: Option<(MeshKind, crate::scene::Mesh)>,
     pub hover: Option<crate::scene::Hit>,
+    /// Where the picture was drawn in the last frame.
+    pub rect: Option<egui::Rect>,
 }
 
 impl std::fmt::Debug for Viewport {
@@ -48,7 +50,15 @@ impl Viewport {
             }
             None => (None, "no wgpu device".to_string()),
         };
-        Viewport { renderer, target: None, uploaded: Uploaded::default(), adapter, pick_mesh: None, hover: None }
+        Viewport {
+            renderer,
+            target: None,
+            uploaded: Uploaded::default(),
+            adapter,
+            pick_mesh: None,
+            hover: None,
+            rect: None,
+        }
     }
 
     /// The key's shader size and bindings, and how many pipelines exist.
@@ -81,6 +91,7 @@ impl Viewport {
     pub fn ui(&mut self, ui: &mut egui::Ui, frame: &eframe::Frame, model: &mut Model) {
         let size = ui.available_size();
         let (rect, response) = ui.allocate_exact_size(size, egui::Sense::click_and_drag());
+        self.rect = Some(rect);
         let scene = &mut model.scene;
         if response.dragged() {
             let d = response.drag_delta();
@@ -117,9 +128,12 @@ impl Viewport {
         let (Some(renderer), Some(rs)) = (self.renderer.as_mut(), frame.wgpu_render_state()) else {
             let font = egui::FontId::proportional(20.0);
             ui.painter().text(rect.center(), egui::Align2::CENTER_CENTER, "no GPU device", font, egui::Color32::RED);
+            self.overlays(ui, rect, model);
             return;
         };
-        self.uploaded.sync(renderer, model.scene.effects, model.probe(), model.probe_id());
+        // Until the brute force is done, draw what is already true: the SH result.
+        let effects = while_computing(model.scene.effects, model.probe().exact.is_some());
+        self.uploaded.sync(renderer, effects, model.probe(), model.probe_id());
         if self.target.as_ref().is_none_or(|v| v.size != px) {
             let usage = wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING;
             let texture = crate::render::texture_2d(renderer.device(), "viewport", px.0, px.1, TARGET_FORMAT, usage);
@@ -137,45 +151,131 @@ impl Viewport {
         }
         let Some(target) = self.target.as_ref() else { return };
         let timer = Timer::start();
-        if let Err(e) = renderer.render(&model.scene, &target.view, px.0, px.1) {
+        let shown;
+        let scene = if effects == model.scene.effects {
+            &model.scene
+        } else {
+            shown = crate::scene::Scene { effects, ..model.scene.clone() };
+            &shown
+        };
+        if let Err(e) = renderer.render(scene, &target.view, px.0, px.1) {
             model.messages.push(format!("render: {e}"));
         }
         model.render_ms = (timer.seconds() * 1e3) as f32;
         let uv = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
         ui.painter().image(target.id, rect, uv, egui::Color32::WHITE);
-        if model.scene.effects.contains(Effects::ERROR_VIEW) {
+        self.overlays(ui, rect, model);
+    }
+
+    /// What is drawn over the picture: the error legend, the values at the
+    /// cursor, the progress of what is being computed.
+    fn overlays(&self, ui: &egui::Ui, rect: egui::Rect, model: &Model) {
+        let effects = while_computing(model.scene.effects, model.probe().exact.is_some());
+        if effects.contains(Effects::ERROR_VIEW) {
             error_legend(ui, rect, model.scene.error_range);
+        }
+        let progress = progress_lines(model);
+        if !progress.is_empty() {
+            let at = rect.center_bottom() - egui::vec2(0.0, 16.0);
+            boxed_text(ui, at, egui::Align2::CENTER_BOTTOM, &progress.join("\n"));
+        }
+        if let Some(hit) = &self.hover {
+            let lines = super::status::cursor_lines(model, hit);
+            boxed_text(ui, rect.left_top() + egui::vec2(8.0, 8.0), egui::Align2::LEFT_TOP, &lines.join("\n"));
         }
     }
 }
 
-/// The error view's colour scale, drawn over the viewport's corner from
-/// the same ramp the shader reads.
-fn error_legend(ui: &egui::Ui, rect: egui::Rect, range: f32) {
-    let stops = crate::render::ERROR_RAMP;
-    let bar = egui::Rect::from_min_size(rect.left_bottom() + egui::vec2(12.0, -36.0), egui::vec2(200.0, 12.0));
+/// The effects the viewport draws: while the exact irradiance is not yet
+/// known, the exact and error views fall back to the SH irradiance (what is
+/// already true) instead of a black or uniformly red sphere.
+pub fn while_computing(effects: Effects, exact_ready: bool) -> Effects {
+    let waiting = Effects::EXACT_IRRADIANCE | Effects::ERROR_VIEW;
+    if exact_ready || !effects.intersects(waiting) {
+        return effects;
+    }
+    let mut shown = effects;
+    shown.set(waiting, false);
+    shown | Effects::SH_IRRADIANCE
+}
+
+/// One line per running job, in words, with its percentage:
+/// "computing the exact irradiance: 40%".
+pub fn progress_lines(model: &Model) -> Vec<String> {
+    let mut lines: Vec<String> = model
+        .jobs
+        .progress()
+        .into_iter()
+        .map(|(label, fraction)| {
+            let label = if label.starts_with("exact irradiance") {
+                "computing the exact irradiance (showing the SH result meanwhile)".to_string()
+            } else {
+                label
+            };
+            format!("{label}: {:.0}%", 100.0 * fraction.clamp(0.0, 1.0))
+        })
+        .collect();
+    lines.dedup();
+    lines
+}
+
+/// `text` on a dark translucent box anchored at `at`, in the figure-text
+/// size, so it reads over any picture.
+fn boxed_text(ui: &egui::Ui, at: egui::Pos2, anchor: egui::Align2, text: &str) -> egui::Rect {
+    if text.is_empty() {
+        return egui::Rect::NOTHING;
+    }
     let painter = ui.painter();
-    let segments = stops.len() - 1;
-    let steps = 40;
+    let galley = painter.layout_no_wrap(text.to_string(), crate::ui::style::small_font(ui), egui::Color32::WHITE);
+    let rect = anchor.anchor_size(at, galley.size()).expand(6.0);
+    painter.rect_filled(rect, 4.0, egui::Color32::from_black_alpha(190));
+    painter.galley(rect.min + egui::vec2(6.0, 6.0), galley, egui::Color32::WHITE);
+    rect
+}
+
+/// The error view's colour scale over the viewport's lower-left corner:
+/// the shader's own ramp ([`crate::render::error_ramp`], linear, encoded
+/// to sRGB here as the render target does), ticks at each quarter of the
+/// scale and the colour of negative irradiance, on a dark box.
+fn error_legend(ui: &egui::Ui, rect: egui::Rect, range: f32) {
+    let font = crate::ui::style::small_font(ui);
+    let line = font.size * 1.3;
+    let bar_width = (rect.width() * 0.5).clamp(120.0, 360.0);
+    let size = egui::vec2(bar_width + 24.0, 4.0 * line + 22.0);
+    let frame = egui::Rect::from_min_size(rect.left_bottom() + egui::vec2(8.0, -size.y - 8.0), size);
+    let painter = ui.painter();
+    painter.rect_filled(frame, 4.0, egui::Color32::from_black_alpha(200));
+    let white = egui::Color32::WHITE;
+    let title = "relative error |E_L − E| / E";
+    painter.text(frame.left_top() + egui::vec2(12.0, 6.0), egui::Align2::LEFT_TOP, title, font.clone(), white);
+    let bar = egui::Rect::from_min_size(frame.left_top() + egui::vec2(12.0, 8.0 + line), egui::vec2(bar_width, line));
+    let steps = 64;
     for i in 0..steps {
-        let t = (i as f32 + 0.5) / steps as f32 * segments as f32;
-        let k = (t.floor() as usize).min(segments - 1);
-        let f = t - k as f32;
-        let mix = |a: f32, b: f32| ((a + (b - a) * f) * 255.0).round() as u8;
-        let (a, b) = (stops[k], stops[k + 1]);
+        let c = crate::render::error_ramp((i as f32 + 0.5) / steps as f32);
+        let srgb = c.map(|v| (crate::probe::linear_to_srgb(v) * 255.0).round() as u8);
         let x0 = bar.left() + bar.width() * i as f32 / steps as f32;
         let seg = egui::Rect::from_min_max(
             egui::pos2(x0, bar.top()),
             egui::pos2(x0 + bar.width() / steps as f32 + 0.5, bar.bottom()),
         );
-        painter.rect_filled(seg, 0.0, egui::Color32::from_rgb(mix(a[0], b[0]), mix(a[1], b[1]), mix(a[2], b[2])));
+        painter.rect_filled(seg, 0.0, egui::Color32::from_rgb(srgb[0], srgb[1], srgb[2]));
     }
     painter.rect_stroke(bar, 0.0, egui::Stroke::new(1.0, egui::Color32::GRAY), egui::StrokeKind::Outside);
-    let font = egui::FontId::proportional(12.0);
-    let below = egui::vec2(0.0, 2.0);
-    painter.text(bar.left_bottom() + below, egui::Align2::LEFT_TOP, "0%", font.clone(), egui::Color32::WHITE);
-    let top = format!("≥ {:.0}%", range * 100.0);
-    painter.text(bar.right_bottom() + below, egui::Align2::RIGHT_TOP, top, font.clone(), egui::Color32::WHITE);
-    let magenta = egui::Color32::from_rgb(255, 0, 255);
-    painter.text(bar.right_top() + egui::vec2(8.0, 0.0), egui::Align2::LEFT_TOP, "magenta: E_L < 0", font, magenta);
+    for q in 0..=4 {
+        let x = bar.left() + bar.width() * q as f32 / 4.0;
+        painter.vline(x, bar.bottom()..=bar.bottom() + 4.0, egui::Stroke::new(1.0, white));
+        let value = range * 100.0 * q as f32 / 4.0;
+        let text = if q == 4 { format!("≥ {value:.0}%") } else { format!("{value:.0}%") };
+        let align = match q {
+            0 => egui::Align2::LEFT_TOP,
+            4 => egui::Align2::RIGHT_TOP,
+            _ => egui::Align2::CENTER_TOP,
+        };
+        painter.text(egui::pos2(x, bar.bottom() + 5.0), align, text, font.clone(), white);
+    }
+    let swatch =
+        egui::Rect::from_min_size(egui::pos2(bar.left(), bar.bottom() + 8.0 + line), egui::vec2(line, line * 0.8));
+    painter.rect_filled(swatch, 0.0, super::MAGENTA_SHADER);
+    let note = "E_L < 0: negative irradiance (ringing)";
+    painter.text(swatch.right_center() + egui::vec2(6.0, 0.0), egui::Align2::LEFT_CENTER, note, font, white);
 }
