@@ -39,7 +39,7 @@ pub struct Args {
     pitch: f32,
     /// Linear exposure of the image-based terms (sh, exact, reflection,
     /// background; lights are never scaled); by default chosen for the
-    /// picture: 0.6 / mean radiance with sh or exact, else 0.18 / the probe's
+    /// picture: 0.3 / mean radiance with sh or exact, else 0.18 / the probe's
     /// log-average luminance.
     #[arg(long)]
     exposure: Option<f32>,

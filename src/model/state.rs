@@ -44,6 +44,10 @@ pub fn auto_exposure(radiance: &[[f64; 3]]) -> f32 {
 
 /// The middle grey a photographer's meter aims at (Reinhard et al. 2002's key).
 const MIDDLE_GREY: f64 = 0.18;
+/// A white Lambertian object's mean E/π is the probe's mean radiance:
+/// [`auto_exposure`] maps that to 0.6, which leaves its lit side white;
+/// half of it (mean 0.3 linear, about 150/255 in sRGB) keeps the shading.
+const IRRADIANCE_PICTURE_SHARE: f32 = 0.5;
 
 /// Exposure for the picture the effects make, not for the probe alone: a
 /// diffuse object lit by the probe (SH or exact irradiance) gets
@@ -55,7 +59,7 @@ const MIDDLE_GREY: f64 = 0.18;
 pub fn picture_exposure(effects: crate::scene::Effects, state: &ProbeState) -> f32 {
     use crate::scene::Effects;
     if effects.intersects(Effects::SH_IRRADIANCE | Effects::EXACT_IRRADIANCE) || state.coefficients_only {
-        return auto_exposure(&state.radiance);
+        return IRRADIANCE_PICTURE_SHARE * auto_exposure(&state.radiance);
     }
     if !effects.intersects(Effects::REFLECTION | Effects::BACKGROUND) {
         return 1.0;

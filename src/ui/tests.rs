@@ -449,7 +449,8 @@ fn exposure_is_chosen_for_the_picture() {
     let mean_based = crate::model::auto_exposure(&state.radiance);
     let mirror = crate::model::picture_exposure(Effects::REFLECTION | Effects::BACKGROUND, &state);
     assert!(mirror > 2.0 * mean_based, "mirror {mirror} vs mean-based {mean_based}");
-    assert_eq!(crate::model::picture_exposure(Effects::SH_IRRADIANCE | Effects::BACKGROUND, &state), mean_based);
+    let irradiance = crate::model::picture_exposure(Effects::SH_IRRADIANCE | Effects::BACKGROUND, &state);
+    assert_eq!(irradiance, 0.5 * mean_based, "half the mean-based value: the lit side keeps its shading");
     assert_eq!(crate::model::picture_exposure(Effects::DIFFUSE | Effects::SPECULAR, &state), 1.0);
     // Known answer: a uniform probe of luminance 0.5 is metered to 0.18 / 0.5.
     let uniform = crate::model::ProbeState::new(crate::probe::Probe::sun("grey", 64, [0.0, 0.0, 1.0], 0.1, 0.5, 0.5));

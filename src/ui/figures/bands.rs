@@ -57,6 +57,8 @@ impl Figure for Bands {
             .height(ui.available_height().max(super::MIN_PLOT))
             .legend(Legend::default())
             .x_axis_label("band l")
+            // Every band numbered (the automatic spacing labels only a few).
+            .x_grid_spacer(egui_plot::uniform_grid_spacer(|_| [10.0, 5.0, 1.0]))
             .y_axis_label(if log { "log10 of |·| / band 0" } else { "|·| / band 0" })
             .show(ui, |p| {
                 p.bar_chart(BarChart::new("radiance |L_l|", bars(&norms.radiance, -0.2)).color(ORANGE));

@@ -32,6 +32,8 @@ impl Figure for Lambert {
             .height(ui.available_height().max(super::MIN_PLOT))
             .legend(Legend::default())
             .x_axis_label("band l")
+            // Every band numbered (the automatic spacing labels only a few).
+            .x_grid_spacer(egui_plot::uniform_grid_spacer(|_| [8.0, 4.0, 1.0]))
             .show(ui, |p| {
                 p.bar_chart(BarChart::new("Â_l / π", a).color(ORANGE));
                 p.line(Line::new(format!("window w_l: {}", window.name()), w).color(BLUE));
