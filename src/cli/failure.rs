@@ -46,6 +46,8 @@ pub enum CliError {
     Bench(String),
     /// `shlab lessons --verify`: a check failed or a step could not run (the summary).
     Verify(String),
+    /// `shlab render --lesson`: no such lesson, or its scene could not be rendered.
+    Lesson(String),
 }
 
 impl fmt::Display for CliError {
@@ -82,6 +84,7 @@ impl fmt::Display for CliError {
             CliError::Missing(what) => f.write_str(what),
             CliError::Bench(why) => write!(f, "bench: {why}"),
             CliError::Verify(summary) => f.write_str(summary),
+            CliError::Lesson(why) => write!(f, "--lesson: {why}"),
         }
     }
 }

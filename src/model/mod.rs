@@ -21,7 +21,7 @@ pub use jobs::{JobKind, JobResult, Jobs, Waker};
 pub use measure::{ResultRow, Timer};
 pub use measurements::{Pixels, Value};
 pub use settings::{LightChange, Setting};
-pub use state::{LoadError, ProbeState, SUN_PROBE_NAME, auto_exposure, sun_probe};
+pub use state::{LoadError, ProbeState, SUN_PROBE_NAME, auto_exposure, picture_exposure, sun_probe};
 
 use crate::reference::ErrorMetrics;
 use crate::scene::{Effects, Scene};
@@ -49,8 +49,10 @@ pub struct Model {
     probe_id: ProbeId,
     pub derived: Derived,
     pub jobs: Jobs,
-    /// Errors and warnings for the user, oldest first.
+    /// Warnings for the user (bad pixels replaced, ignored values), oldest first.
     pub messages: Vec<String>,
+    /// Errors for the user (a file that could not be read or decoded), oldest first.
+    pub errors: Vec<String>,
     /// The error row of every probe whose exact map has been computed, by name.
     pub results: Vec<ResultRow>,
     /// A bundled probe the page should fetch (the browser embeds only the default).
@@ -99,6 +101,7 @@ impl Model {
             derived: Derived::default(),
             jobs: Jobs::new(waker),
             messages: Vec::new(),
+            errors: Vec::new(),
             results: Vec::new(),
             probe_request: None,
             frame_ms: 0.0,
@@ -140,7 +143,7 @@ impl Model {
     /// brute force are turned off for it.
     fn show(&mut self, state: ProbeState) {
         self.messages.extend(state.probe.report.warnings(&state.probe.name));
-        self.scene.exposure = auto_exposure(&state.radiance);
+        self.scene.exposure = state::picture_exposure(self.scene.effects, &state);
         if state.coefficients_only {
             self.scene.effects.set(self.exact_effects, false);
         }
@@ -162,7 +165,7 @@ impl Model {
 
     /// A probe that did not load: say why; the shown one stays.
     fn refused(&mut self, e: LoadError) {
-        self.messages.push(format!("{e} (kept the previous probe)"));
+        self.errors.push(format!("{e} (kept the previous probe)"));
     }
 
     /// Takes the results of finished jobs: a probe replaces the shown one,

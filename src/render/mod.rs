@@ -21,7 +21,7 @@ pub use bindings::Bindings;
 pub use error::{RenderError, ShaderError};
 pub use pipelines::Variant;
 pub use reload::Rebuild;
-pub use shader::ERROR_RAMP;
+pub use shader::{ERROR_RAMP, error_ramp};
 pub use shader::{ShaderFile, ShaderSources};
 
 use crate::probe::{Layout, Probe};

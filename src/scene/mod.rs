@@ -212,7 +212,9 @@ pub struct Scene {
     /// How the probe (the lighting) is turned: its coefficients, the
     /// background, the reflection and the exact map all follow it.
     pub probe_rotation: ProbeRotation,
-    /// Linear exposure multiplier before sRGB output.
+    /// Linear exposure of the image-based terms (SH and exact irradiance,
+    /// reflection, background): chosen for the probe, it leaves the point and
+    /// directional lights and the ambient term as they are.
     pub exposure: f32,
     /// Bump height scale (0 = flat).
     pub bump_strength: f32,

@@ -94,7 +94,7 @@ impl Figure for BruteForceCost {
             ("SH O(9·S + 9·T)", |p| p.sh_seconds, BLUE),
         ];
         Plot::new("brute plot")
-            .height(ui.available_height().max(160.0))
+            .height(ui.available_height().max(super::MIN_PLOT))
             .legend(Legend::default())
             .x_axis_label("log10 S (T fixed)")
             .y_axis_label("log10 ms")

@@ -35,8 +35,8 @@ impl Figure for Lambert {
         let text: Vec<String> = (0..=order.min(4))
             .map(|l| format!("A_{l} = {:.4}, Â_{l} = {:.4}", cosine_lobe(l), sh::clamped_cosine(l)))
             .collect();
-        ui.label(egui::RichText::new(text.join(" · ")).small());
-        let height = (ui.available_height().max(200.0) / 2.0).max(120.0);
+        ui.label(text.join(" · "));
+        let height = (ui.available_height() / 2.0).max(super::MIN_PLOT / 2.0);
         let angle = |i: usize| std::f64::consts::PI * i as f64 / KERNEL_SAMPLES as f64;
         let exact: PlotPoints =
             (0..=KERNEL_SAMPLES).map(|i| [angle(i).to_degrees(), angle(i).cos().max(0.0)]).collect();
@@ -49,10 +49,16 @@ impl Figure for Lambert {
                 p.line(Line::new(format!("order {order}, window {}", window.name()), rebuilt).color(ORANGE));
             },
         );
-        Plot::new("lambert").height(height).legend(Legend::default()).x_axis_label("band l").show(ui, |p| {
-            p.bar_chart(BarChart::new("Â_l / π", a).color(ORANGE));
-            p.line(Line::new(format!("window w_l: {}", window.name()), w).color(BLUE));
-        });
+        Plot::new("lambert")
+            .height(height)
+            .legend(Legend::default())
+            .x_axis_label("band l")
+            // Every band numbered (the automatic spacing labels only a few).
+            .x_grid_spacer(egui_plot::uniform_grid_spacer(|_| [8.0, 4.0, 1.0]))
+            .show(ui, |p| {
+                p.bar_chart(BarChart::new("Â_l / π", a).color(ORANGE));
+                p.line(Line::new(format!("window w_l: {}", window.name()), w).color(BLUE));
+            });
         None
     }
 }

@@ -5,7 +5,9 @@ use crate::model::Model;
 use crate::ui::lecture::Lecture;
 use eframe::egui;
 
-pub fn panel_ui(ui: &mut egui::Ui, lecture: &mut Lecture, model: &mut Model) {
+/// The lesson column; in presenter mode (no controls panel) it also shows
+/// the errors that would sit beside the probe controls.
+pub fn panel_ui(ui: &mut egui::Ui, lecture: &mut Lecture, model: &mut Model, presenter: bool) {
     let n = lecture.lessons().len();
     let at = lecture.index();
     ui.horizontal(|ui| {
@@ -20,9 +22,12 @@ pub fn panel_ui(ui: &mut egui::Ui, lecture: &mut Lecture, model: &mut Model) {
             lecture.go_to(at.map_or(0, |i| i + 1), model);
         }
         if ui.selectable_label(lecture.presenter, "presenter (F)").clicked() {
-            lecture.set_presenter(ui.ctx(), !lecture.presenter);
+            lecture.set_presenter(!lecture.presenter);
         }
     });
+    if presenter {
+        super::errors_ui(ui, model);
+    }
     let mut pick = None;
     egui::ComboBox::from_id_salt("lesson list")
         .selected_text(lecture.current().map_or("choose a lesson", |l| l.title.as_str()))
@@ -42,9 +47,10 @@ pub fn panel_ui(ui: &mut egui::Ui, lecture: &mut Lecture, model: &mut Model) {
         return;
     };
     ui.heading(&lesson.title);
-    ui.label(egui::RichText::new(format!("slide: {}", lesson.slide)).italics().small());
+    ui.label(egui::RichText::new(format!("slide: {}", lesson.slide)).italics());
+    let caption = lecture.caption().map(str::to_string);
     let (steps, questions) = (&lesson.steps, &lesson.questions);
-    egui::ScrollArea::vertical().show(ui, |ui| {
+    egui::ScrollArea::vertical().auto_shrink([false, true]).show(ui, |ui| {
         let (_, markdown) = lecture.current_with_markdown();
         egui_commonmark::CommonMarkViewer::new().show(ui, markdown, &lesson.text);
         if !steps.is_empty() {
@@ -69,6 +75,12 @@ pub fn panel_ui(ui: &mut egui::Ui, lecture: &mut Lecture, model: &mut Model) {
             ui.strong("Predict, then look");
             ui.label(&q.ask);
             question_ui(ui, lecture, model, i, q);
+        }
+        if let Some(caption) = &caption {
+            ui.add_space(8.0);
+            ui.strong("The figure");
+            let (_, markdown) = lecture.current_with_markdown();
+            egui_commonmark::CommonMarkViewer::new().show(ui, markdown, caption);
         }
     });
 }
