@@ -51,5 +51,5 @@ pub fn lesson_model(id: &str) -> Result<Model, String> {
 pub fn render_lesson(id: &str, width: u32, height: u32) -> Result<Vec<u8>, String> {
     let model = lesson_model(id)?;
     let mut state = model.probe().clone();
-    crate::render::upload::render_offscreen(&model.scene, &mut state, width, height)
+    crate::render::upload::render_offscreen(&model.scene, &mut state, width, height).map_err(|e| e.to_string())
 }

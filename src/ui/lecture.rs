@@ -223,6 +223,11 @@ impl Lecture {
         draw(self.figures[i].as_mut(), ui, model)
     }
 
+    /// The shown lesson and the Markdown cache its text is drawn with.
+    pub fn current_with_markdown(&mut self) -> (Option<&Lesson>, &mut egui_commonmark::CommonMarkCache) {
+        (self.current.and_then(|i| self.lessons.get(i)), &mut self.markdown)
+    }
+
     /// The caption of the shown lesson's figure (lessons/figures/<id>.md),
     /// shown at the end of the lesson text; None without a figure or caption.
     pub fn caption(&self) -> Option<&str> {
