@@ -55,7 +55,7 @@ impl Figure for BruteForceCost {
         };
         if let Some(b) = points.last() {
             ui.label(format!(
-                "Measured time ∝ S^a: brute force a = {}, hierarchy map a = {} (its one-off build a = {}), SH a = {}. \
+                "Measured time grows as S^a: brute force a = {}, hierarchy map a = {} (its one-off build a = {}), SH a = {}. \
                  At S = {} the hierarchy is {:.0}× faster than the brute force and gives the same E to round-off; \
                  SH is {:.0}× faster still, but approximate.",
                 exponent(|p| p.brute_seconds),
