@@ -203,7 +203,7 @@ fn every_figure_renders_with_the_default_probe_and_with_a_coefficient_only_prese
                 }
                 "brute-force-cost" => {
                     harness.get_by_label("S (texels)");
-                    harness.get_by_label_contains("the brute force took");
+                    harness.get_by_label_contains("faster than the brute force");
                 }
                 "order-cost" => {
                     harness.get_by_label("terms");
