@@ -226,7 +226,7 @@ fn hover_text(engine: Engine) -> &'static str {
 pub fn paste_ui(ui: &mut egui::Ui, paste: &mut PasteBox) -> Option<(String, Coefficients)> {
     let mut read = None;
     ui.horizontal(|ui| {
-        egui::ComboBox::from_id_salt("paste engine").selected_text(paste.engine.name()).show_ui(ui, |ui| {
+        egui::ComboBox::new("paste engine", "format").selected_text(paste.engine.name()).show_ui(ui, |ui| {
             for engine in Engine::ALL {
                 ui.selectable_value(&mut paste.engine, engine, engine.name());
             }
