@@ -57,7 +57,8 @@ fn hot_texel_probe() -> (String, [f64; 3], f64, f32) {
 #[test]
 fn rotating_a_hot_texel_by_y90_moves_it_to_r_d() {
     let (path, d, solid_angle, radiance) = hot_texel_probe();
-    let (ok, out, err) = shlab(&["sh", &path, "--order", "8", "--rotate", "Y:90", "--format", "json"]);
+    // The f64 path: round-off (the default f32 path is within 1e-6).
+    let (ok, out, err) = shlab(&["sh", &path, "--order", "8", "--rotate", "Y:90", "--format", "json", "--sum", "f64"]);
     assert!(ok, "{err}");
     let got = coefficients(&out);
     // Y:90 is right-handed about world +Y: world +Z goes to world +X.

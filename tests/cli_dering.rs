@@ -34,8 +34,19 @@ fn check(path: &str, max_order: usize) {
     assert_eq!(orders.len(), max_order + 1);
     for row in orders {
         let order = row["order"].as_u64().expect("order") as usize;
-        let exported =
-            shlab(&["sh", path, "--order", &order.to_string(), "--window", "auto", "--irradiance", "--format", "json"]);
+        let exported = shlab(&[
+            "sh",
+            path,
+            "--order",
+            &order.to_string(),
+            "--window",
+            "auto",
+            "--irradiance",
+            "--format",
+            "json",
+            "--sum",
+            "f64",
+        ]);
         assert_eq!(exported["window"], row["window"], "{path} order {order}: same window");
         let coefficients: Vec<[f64; 3]> =
             serde_json::from_value(exported["coefficients"].clone()).expect("coefficients are [r, g, b] triples");

@@ -165,7 +165,8 @@ impl Model {
         self.refresh();
         let order = self.scene.order;
         let window = self.window();
-        let radiance = self.state.radiance.clone();
+        // The coefficients as the probe rotation turned them: what the viewport shows.
+        let radiance = self.radiance().clone();
         let irradiance = || sh::irradiance_coefficients(&radiance, order, &window);
         if let Some(p) = parse_pattern(name) {
             return Ok(Number(match p {
