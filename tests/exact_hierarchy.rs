@@ -2,6 +2,9 @@
 //! (f64, every texel for every normal): random maps, a 0.5° sun at 10⁵, a
 //! single hot texel, every layout, and the stepping job.
 
+mod noise;
+use noise::noise;
+
 use shlab::probe::{Layout, Probe};
 use shlab::reference::{self, IrradianceHierarchy, IrradianceMap};
 
@@ -39,17 +42,6 @@ fn assert_matches_brute_force(probe: &Probe, width: usize, height: usize, what: 
     let diff = max_relative_difference(&fast, &brute);
     assert!(diff < HIERARCHY_VS_BRUTE_RELATIVE, "{what}: max relative difference {diff:e}");
     assert!(brute.values.iter().any(|v| v[0] > 0.0), "{what}: the probe lights something");
-}
-
-/// xorshift64*: reproducible noise without a dependency.
-fn noise(seed: u64) -> impl FnMut() -> f32 {
-    let mut state = seed | 1;
-    move || {
-        state ^= state >> 12;
-        state ^= state << 25;
-        state ^= state >> 27;
-        (state.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 40) as f32 / (1u64 << 24) as f32
-    }
 }
 
 fn random_probe(layout: Layout, n: usize, seed: u64) -> Probe {

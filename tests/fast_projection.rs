@@ -1,6 +1,9 @@
 //! The folded separable projection (f64 and f32 SIMD, direct DFT and real
 //! FFT per row) against the plain row-by-row sum and known answers.
 
+mod noise;
+use noise::noise;
+
 use shlab::probe::{Layout, Probe};
 use shlab::project::{self, RowTransform};
 use shlab::sh::{self, ShBasis};
@@ -11,16 +14,6 @@ const F64_PATHS_AGREE: f64 = 1e-12;
 /// f32 rows and tables with f64 sums over rows, relative to the largest
 /// coefficient: the bar for the fast path.
 const F32_VS_F64: f64 = 1e-6;
-
-fn noise(seed: u64) -> impl FnMut() -> f32 {
-    let mut state = seed | 1;
-    move || {
-        state ^= state >> 12;
-        state ^= state << 25;
-        state ^= state >> 27;
-        (state.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 40) as f32 / (1u64 << 24) as f32
-    }
-}
 
 /// A sky, a 5000× sun and noise (what the benchmark projects).
 fn seeded_probe(width: usize, height: usize) -> Probe {

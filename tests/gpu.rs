@@ -7,11 +7,14 @@
 //! target/tmp/gpu/. After checking the actual image by eye, run with
 //! `SHLAB_BLESS=1` to accept it.
 
+mod picture;
+use picture::{brightest, project};
+
 use shlab::model::{self, ProbeState};
 use shlab::probe::{Geometry, Layout, LayoutChoice, Probe, world_to_probe};
 use shlab::render::upload::prepare;
 use shlab::render::{Bindings, Renderer, headless_device};
-use shlab::scene::{Camera, Effects, MeshKind, Scene};
+use shlab::scene::{Effects, MeshKind, Scene};
 use shlab::sh::{self, ShBasis, Window};
 
 /// GPU f32 recurrence vs CPU f64, relative to the largest |E| of the map:
@@ -306,29 +309,6 @@ fn normalize(v: [f64; 3]) -> [f64; 3] {
     v.map(|x| x / n)
 }
 
-/// Centroid of the pixels within two 8-bit steps of the brightest: the
-/// peak of a broad, quantised highlight.
-fn brightest(rgba: &[u8]) -> (f64, f64) {
-    let lum = |p: &[u8]| p[0] as u32 + p[1] as u32 + p[2] as u32;
-    let max = rgba.chunks_exact(4).map(lum).max().unwrap_or(0);
-    let (mut sx, mut sy, mut n) = (0.0, 0.0, 0.0);
-    for (i, p) in rgba.chunks_exact(4).enumerate() {
-        if lum(p) + 6 >= max {
-            sx += (i as u32 % SIZE) as f64 + 0.5;
-            sy += (i as u32 / SIZE) as f64 + 0.5;
-            n += 1.0;
-        }
-    }
-    (sx / n, sy / n)
-}
-
-/// Where a world point lands in the image (pixels, y down).
-fn project(camera: &Camera, p: [f64; 3]) -> (f64, f64) {
-    let clip = camera.view_projection(1.0) * glam::Vec4::new(p[0] as f32, p[1] as f32, p[2] as f32, 1.0);
-    let ndc = (clip.x / clip.w, clip.y / clip.w);
-    (((ndc.0 + 1.0) * 0.5 * SIZE as f32) as f64, ((1.0 - ndc.1) * 0.5 * SIZE as f32) as f64)
-}
-
 #[test]
 fn a_bright_spot_lights_the_sphere_at_its_normal_and_shows_where_the_camera_looks() {
     let mut r = renderer();
@@ -338,8 +318,8 @@ fn a_bright_spot_lights_the_sphere_at_its_normal_and_shows_where_the_camera_look
     let mut s = scene(MeshKind::Sphere, "sh", 8);
     s.exposure = 0.15; // the peak stays below white
     let rgba = render_exposed(&mut r, &mut state, &s);
-    let (x, y) = brightest(&rgba);
-    let (px, py) = project(&s.camera, d); // the unit sphere's point with normal d
+    let (x, y) = brightest(&rgba, SIZE);
+    let (px, py) = project(SIZE, &s.camera, d); // the unit sphere's point with normal d
     assert!((x - px).abs() < 4.0 && (y - py).abs() < 4.0, "brightest at ({x}, {y}), normal d projects to ({px}, {py})");
 
     // The camera looking along d sees the spot in the middle of the
@@ -350,7 +330,7 @@ fn a_bright_spot_lights_the_sphere_at_its_normal_and_shows_where_the_camera_look
     s.camera.pitch = (-d[1]).asin() as f32;
     s.exposure = 0.01;
     let rgba = render_exposed(&mut r, &mut state, &s);
-    let (x, y) = brightest(&rgba);
+    let (x, y) = brightest(&rgba, SIZE);
     let c = SIZE as f64 / 2.0;
     assert!((x - c).abs() < 3.0 && (y - c).abs() < 3.0, "spot at ({x}, {y}), expected the centre");
 
@@ -359,8 +339,9 @@ fn a_bright_spot_lights_the_sphere_at_its_normal_and_shows_where_the_camera_look
     s.camera.distance = 40.0;
     s.exposure = 0.01;
     let rgba = render_exposed(&mut r, &mut state, &s);
-    let (x, y) = brightest(&rgba);
-    let (px, py) = project(&s.camera, [s.camera.eye()[0] as f64 + 0.3 * 100.0, 0.0, s.camera.eye()[2] as f64 - 100.0]);
+    let (x, y) = brightest(&rgba, SIZE);
+    let (px, py) =
+        project(SIZE, &s.camera, [s.camera.eye()[0] as f64 + 0.3 * 100.0, 0.0, s.camera.eye()[2] as f64 - 100.0]);
     assert!(px > c + 5.0, "the spot's direction projects right of centre");
     assert!(
         (x - px).abs() < 3.0 && (y - py).abs() < 3.0,

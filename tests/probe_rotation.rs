@@ -4,11 +4,14 @@
 //! turned probe renders like the unturned one seen from the inversely
 //! turned camera, with a bright spot landing where R sends it.
 
+mod picture;
+use picture::{brightest, project};
+
 use shlab::model::{self, Model, ProbeState, probe_frame_rotation};
 use shlab::probe::{Geometry, Layout, Probe, world_to_probe};
 use shlab::render::upload::prepare;
 use shlab::render::{Bindings, Renderer, headless_device};
-use shlab::scene::{Camera, Effects, MeshKind, ProbeRotation, Scene};
+use shlab::scene::{Effects, MeshKind, ProbeRotation, Scene};
 use shlab::sh::rotation;
 use shlab::sh::{self, Window, WindowKind};
 
@@ -236,28 +239,6 @@ fn spot_probe(d: [f64; 3]) -> Probe {
     Probe::from_pixels("spot", Layout::Equirect, w, h, pixels).expect("valid")
 }
 
-/// Centroid of the pixels within two 8-bit steps of the brightest.
-fn brightest(rgba: &[u8]) -> (f64, f64) {
-    let lum = |p: &[u8]| p[0] as u32 + p[1] as u32 + p[2] as u32;
-    let max = rgba.chunks_exact(4).map(lum).max().unwrap_or(0);
-    let (mut sx, mut sy, mut n) = (0.0, 0.0, 0.0);
-    for (i, p) in rgba.chunks_exact(4).enumerate() {
-        if lum(p) + 6 >= max {
-            sx += (i as u32 % SIZE) as f64 + 0.5;
-            sy += (i as u32 / SIZE) as f64 + 0.5;
-            n += 1.0;
-        }
-    }
-    (sx / n, sy / n)
-}
-
-/// Where a world point lands in the image (pixels, y down).
-fn project(camera: &Camera, p: [f64; 3]) -> (f64, f64) {
-    let clip = camera.view_projection(1.0) * glam::Vec4::new(p[0] as f32, p[1] as f32, p[2] as f32, 1.0);
-    let ndc = (clip.x / clip.w, clip.y / clip.w);
-    (((ndc.0 + 1.0) * 0.5 * SIZE as f32) as f64, ((1.0 - ndc.1) * 0.5 * SIZE as f32) as f64)
-}
-
 #[test]
 fn a_turned_spot_lights_the_sphere_where_the_turn_sends_it() {
     let mut r = renderer();
@@ -271,8 +252,8 @@ fn a_turned_spot_lights_the_sphere_where_the_turn_sends_it() {
     for (effects, exposure) in [("sh", 0.15), ("exact", 0.15)] {
         let mut s = scene(effects, 8, exposure);
         s.probe_rotation = turn;
-        let (x, y) = brightest(&render(&mut r, &mut state, &s));
-        let (px, py) = project(&s.camera, sent);
+        let (x, y) = brightest(&render(&mut r, &mut state, &s), SIZE);
+        let (px, py) = project(SIZE, &s.camera, sent);
         assert!(
             (x - px).abs() < SPOT_PIXELS && (y - py).abs() < SPOT_PIXELS,
             "{effects}: brightest at ({x}, {y}), R·d projects to ({px}, {py})"
@@ -284,7 +265,7 @@ fn a_turned_spot_lights_the_sphere_where_the_turn_sends_it() {
     s.camera.distance = 40.0;
     s.camera.yaw = (-sent[0]).atan2(-sent[2]) as f32;
     s.camera.pitch = (-sent[1]).asin() as f32;
-    let (x, y) = brightest(&render(&mut r, &mut state, &s));
+    let (x, y) = brightest(&render(&mut r, &mut state, &s), SIZE);
     let c = SIZE as f64 / 2.0;
     assert!((x - c).abs() < 3.0 && (y - c).abs() < 3.0, "background spot at ({x}, {y}), expected the centre");
 }
