@@ -459,21 +459,31 @@ const LESSON_MAX_LUMINANCE: f64 = 0.75;
 const LESSON_MAX_CLIPPED_SHARE: f64 = 0.25;
 
 /// `shlab render --lesson` for every lesson, as a student sees it (the
-/// app's model and lecture open it and every computation finishes): no
-/// picture is nearly black or blown out.
+/// app's model and lecture open it and every computation finishes), as it
+/// opens and after each of its steps: no picture is nearly black or blown out.
 #[test]
 fn every_lesson_renders_neither_black_nor_blown_out() {
     let lessons = shlab::lesson::embedded(&shlab::ui::figures::vocabulary()).expect("lessons parse");
     let mut failures = Vec::new();
+    let mut pictures = 0;
     for l in &lessons {
         let (w, h) = (160, 90);
-        let rgba = shlab::ui::headless::render_lesson(&l.id, w, h).unwrap_or_else(|e| panic!("{e}"));
-        let mean = mean_luminance(&rgba);
-        let clipped = rgba.chunks_exact(4).filter(|p| p[..3] == [255, 255, 255]).count() as f64 / (w * h) as f64;
-        eprintln!("{}: mean luminance {mean:.3}, clipped {:.1}%", l.id, 100.0 * clipped);
-        if !(LESSON_MIN_LUMINANCE..=LESSON_MAX_LUMINANCE).contains(&mean) || clipped > LESSON_MAX_CLIPPED_SHARE {
-            failures.push(format!("{}: mean luminance {mean:.3}, clipped {:.1}%", l.id, 100.0 * clipped));
+        let frames = shlab::ui::headless::render_lesson_steps(&l.id, w, h).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(frames.len(), l.steps.len() + 1, "{}: one picture as it opens and one per step", l.id);
+        for (step, rgba) in frames.iter().enumerate() {
+            let mean = mean_luminance(rgba);
+            let clipped = rgba.chunks_exact(4).filter(|p| p[..3] == [255, 255, 255]).count() as f64 / (w * h) as f64;
+            eprintln!("{} after {step} step(s): mean luminance {mean:.3}, clipped {:.1}%", l.id, 100.0 * clipped);
+            if !(LESSON_MIN_LUMINANCE..=LESSON_MAX_LUMINANCE).contains(&mean) || clipped > LESSON_MAX_CLIPPED_SHARE {
+                failures.push(format!(
+                    "{} after {step} step(s): mean luminance {mean:.3}, clipped {:.1}%",
+                    l.id,
+                    100.0 * clipped
+                ));
+            }
+            pictures += 1;
         }
     }
+    eprintln!("{pictures} pictures of {} lessons", lessons.len());
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }

@@ -104,7 +104,13 @@ fn ten_probes_in_a_row_while_the_order_and_window_change_every_frame() {
     let last = storm(&mut model);
 
     assert_eq!(model.probe().probe.name, last, "the probe dropped last is the one shown");
-    assert!(model.messages.iter().any(|m| m.contains("broken.exr")), "the broken file is named: {:?}", model.messages);
+    assert!(
+        model.errors.iter().any(|m| m.contains("broken.exr")),
+        "the broken file is named as an error: {:?}",
+        model.errors
+    );
+    let distinct: std::collections::HashSet<&String> = model.messages.iter().collect();
+    assert_eq!(distinct.len(), model.messages.len(), "a probe shown twice repeats its warnings: {:?}", model.messages);
     // The exact map shown is the one of the shown probe, not of one it replaced.
     let mut fresh = new_model();
     fresh.jobs.load(last.clone(), bytes(&last));
@@ -184,9 +190,9 @@ fn a_lesson_folder_with_a_broken_file_is_reloaded_while_jobs_run() {
     frame(&mut model, Needs { exact: true });
     let mut lecture = shlab::ui::lecture::Lecture::new(Some(dir.clone()), &mut model);
     assert!(
-        model.messages.iter().any(|m| m.contains("99-broken.md")),
-        "the broken lesson file is named: {:?}",
-        model.messages
+        model.errors.iter().any(|m| m.contains("99-broken.md")),
+        "the broken lesson file is named as an error: {:?}",
+        model.errors
     );
     assert!(!lecture.lessons().is_empty(), "the app still has lessons to show");
 

@@ -14,6 +14,17 @@ pub struct Args {
     /// computation finished first). The scene options below are ignored then.
     #[arg(long)]
     lesson: Option<String>,
+    /// With --lesson: perform the lesson's first N steps first, as its step
+    /// buttons do (0, the default: as it opens).
+    #[arg(long, default_value_t = 0, requires = "lesson")]
+    step: usize,
+    /// With --lesson: render the lesson's figure alone (egui, the app's
+    /// style) instead of its viewport.
+    #[arg(long, requires = "lesson")]
+    figure: bool,
+    /// With --figure: presenter mode's larger type.
+    #[arg(long, requires = "figure")]
+    presenter: bool,
     /// Probe file; the embedded default probe when left out.
     #[arg(long)]
     probe: Option<String>,
@@ -57,14 +68,40 @@ fn parse_render_size(s: &str) -> Result<(usize, usize), String> {
 }
 
 pub fn run(args: Args) -> Result<(), CliError> {
-    let Args { lesson, probe, layout, mesh, effects, order, window, size, yaw, pitch, exposure, out } = args;
+    let Args {
+        lesson,
+        step,
+        figure,
+        presenter,
+        probe,
+        layout,
+        mesh,
+        effects,
+        order,
+        window,
+        size,
+        yaw,
+        pitch,
+        exposure,
+        out,
+    } = args;
     let (w, h) = size;
     if let Some(id) = lesson {
         let start = Instant::now();
-        let image = shlab::ui::headless::render_lesson(&id, w as u32, h as u32).map_err(CliError::Lesson)?;
-        image::save_buffer(&out, &image, w as u32, h as u32, image::ExtendedColorType::Rgba8)
+        let (w32, h32) = (w as u32, h as u32);
+        let image = if figure {
+            shlab::ui::headless::render_figure(&id, step, w32, h32, presenter)
+        } else {
+            shlab::ui::headless::render_lesson(&id, step, w32, h32)
+        }
+        .map_err(CliError::Lesson)?;
+        image::save_buffer(&out, &image, w32, h32, image::ExtendedColorType::Rgba8)
             .map_err(|source| CliError::WriteImage { path: out.clone(), source })?;
-        eprintln!("wrote {out} (lesson {id}, {w}×{h}, {:.2} s)", start.elapsed().as_secs_f64());
+        let what = if figure { "figure" } else { "viewport" };
+        eprintln!(
+            "wrote {out} (lesson {id}'s {what} after {step} step(s), {w}×{h}, {:.2} s)",
+            start.elapsed().as_secs_f64()
+        );
         return Ok(());
     }
     let mut scene =

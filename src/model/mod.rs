@@ -142,7 +142,9 @@ impl Model {
     /// coefficient table has no exact view, so the effects that read the
     /// brute force are turned off for it.
     fn show(&mut self, state: ProbeState) {
-        self.messages.extend(state.probe.report.warnings(&state.probe.name));
+        for warning in state.probe.report.warnings(&state.probe.name) {
+            self.note(warning);
+        }
         self.scene.exposure = state::picture_exposure(self.scene.effects, &state);
         if state.coefficients_only {
             self.scene.effects.set(self.exact_effects, false);

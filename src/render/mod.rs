@@ -11,7 +11,7 @@
 pub mod bindings;
 pub mod error;
 pub mod pipelines;
-mod readback;
+pub mod readback;
 pub mod reload;
 pub mod shader;
 pub mod upload;

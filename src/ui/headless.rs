@@ -1,19 +1,27 @@
-//! A lesson's viewport as a student sees it, drawn offscreen: the app's own
-//! model and lecture open the lesson (its scene, probe, exposure and
-//! camera), every computation it starts is waited for, then the scene is
-//! rendered headless (`shlab render --lesson`, slides, tests).
+//! A lesson as a student sees it, drawn offscreen: the app's own model and
+//! lecture open the lesson (its scene, probe, exposure and camera), perform
+//! its first N steps the way the step buttons do, wait for every
+//! computation, then render the viewport (`shlab render --lesson`) or the
+//! lesson's figure alone (`--figure`), for lecturers' slides and for tests.
 
+use super::lecture::Lecture;
 use crate::model::{Model, Needs, ProbeState};
 use crate::render::bindings::Bindings;
 use crate::scene::Scene;
 use crate::sh::WindowKind;
+use eframe::egui;
+use eframe::egui_wgpu;
 
 /// How long a lesson may take to load its probe and run its brute force.
 const WAIT_SECONDS: f64 = 600.0;
+/// Frames a figure is drawn before it is captured: its memos fill and its
+/// layout settles (egui sizes some widgets on the second pass).
+const FIGURE_FRAMES: usize = 4;
 
-/// The model after opening lesson `id` the way the app does, with every
-/// job it started (loading, the brute force) finished.
-pub fn lesson_model(id: &str) -> Result<Model, String> {
+/// The model and lecture after opening lesson `id` the way the app does
+/// and performing its first `steps` steps (all of them when more are
+/// asked), with every job they started (loading, the brute force) finished.
+pub fn open_lesson(id: &str, steps: usize) -> Result<(Model, Lecture), String> {
     let state = ProbeState::new(crate::assets::default_probe());
     let scene = Scene {
         exposure: crate::model::auto_exposure(&state.radiance),
@@ -21,11 +29,28 @@ pub fn lesson_model(id: &str) -> Result<Model, String> {
         ..Default::default()
     };
     let mut model = Model::new(state, scene, WindowKind::None, std::sync::Arc::new(|| {}), Bindings::exact_effects());
-    let mut lecture = super::lecture::Lecture::new(None, &mut model);
+    let mut lecture = Lecture::new(None, &mut model);
     if !lecture.open(id, &mut model) {
         let ids: Vec<&str> = lecture.lessons().iter().map(|l| l.id.as_str()).collect();
         return Err(format!("no lesson '{id}' (the lessons: {})", ids.join(", ")));
     }
+    settle(id, &mut model, &lecture)?;
+    let settings: Vec<_> =
+        lecture.current().map(|l| l.steps.iter().take(steps).flat_map(|s| s.set.clone()).collect()).unwrap_or_default();
+    for setting in &settings {
+        model.apply(setting);
+        settle(id, &mut model, &lecture)?;
+    }
+    if let Some(e) = model.errors.first() {
+        return Err(format!("lesson '{id}': {e}"));
+    }
+    model.refresh();
+    Ok((model, lecture))
+}
+
+/// Polls and steps the model until nothing it or the figure needs is
+/// still being computed.
+fn settle(id: &str, model: &mut Model, lecture: &Lecture) -> Result<(), String> {
     let timer = crate::model::Timer::start();
     loop {
         model.poll_jobs();
@@ -33,23 +58,129 @@ pub fn lesson_model(id: &str) -> Result<Model, String> {
         model.ensure(Needs { exact });
         model.step(1.0);
         if !model.busy() {
-            break;
+            return Ok(());
         }
         if timer.seconds() > WAIT_SECONDS {
             return Err(format!("lesson '{id}': its computations did not finish in {WAIT_SECONDS} s"));
         }
         std::thread::sleep(std::time::Duration::from_millis(20));
     }
-    if let Some(e) = model.errors.first() {
-        return Err(format!("lesson '{id}': {e}"));
-    }
-    model.refresh();
-    Ok(model)
 }
 
-/// Lesson `id`'s viewport at `width`×`height`, RGBA8 (sRGB).
-pub fn render_lesson(id: &str, width: u32, height: u32) -> Result<Vec<u8>, String> {
-    let model = lesson_model(id)?;
+/// Lesson `id`'s viewport after `steps` steps at `width`×`height`, RGBA8 (sRGB).
+pub fn render_lesson(id: &str, steps: usize, width: u32, height: u32) -> Result<Vec<u8>, String> {
+    let (model, _) = open_lesson(id, steps)?;
     let mut state = model.probe().clone();
     crate::render::upload::render_offscreen(&model.scene, &mut state, width, height).map_err(|e| e.to_string())
+}
+
+/// Lesson `id`'s viewport as it opens and after each of its steps, in
+/// order, at `width`×`height`, RGBA8 (sRGB): what a student stepping
+/// through it sees at every point.
+pub fn render_lesson_steps(id: &str, width: u32, height: u32) -> Result<Vec<Vec<u8>>, String> {
+    let (mut model, lecture) = open_lesson(id, 0)?;
+    let steps: Vec<_> = lecture.current().map(|l| l.steps.iter().map(|s| s.set.clone()).collect()).unwrap_or_default();
+    let mut frames = Vec::new();
+    let render = |model: &Model| {
+        let mut state = model.probe().clone();
+        crate::render::upload::render_offscreen(&model.scene, &mut state, width, height).map_err(|e| e.to_string())
+    };
+    frames.push(render(&model)?);
+    for (i, settings) in steps.iter().enumerate() {
+        for setting in settings {
+            model.apply(setting);
+            settle(id, &mut model, &lecture)?;
+        }
+        model.refresh();
+        frames.push(render(&model).map_err(|e| format!("lesson '{id}' after step {}: {e}", i + 1))?);
+    }
+    Ok(frames)
+}
+
+/// Lesson `id`'s figure after `steps` steps, alone, drawn by egui at
+/// `width`×`height` pixels in the app's style (dark; presenter type when
+/// `presenter`), RGBA8 (sRGB).
+pub fn render_figure(id: &str, steps: usize, width: u32, height: u32, presenter: bool) -> Result<Vec<u8>, String> {
+    let (mut model, mut lecture) = open_lesson(id, steps)?;
+    if !lecture.has_figure() {
+        return Err(format!("lesson '{id}' has no figure"));
+    }
+    let ctx = egui::Context::default();
+    super::style::apply(&ctx, true, presenter);
+    let screen = egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(width as f32, height as f32));
+    let mut textures = egui::TexturesDelta::default();
+    let mut output = None;
+    let timer = crate::model::Timer::start();
+    let mut frame = 0;
+    while frame < FIGURE_FRAMES || model.busy() {
+        let input = egui::RawInput { screen_rect: Some(screen), ..Default::default() };
+        let out = ctx.run_ui(input, |ui| {
+            egui::CentralPanel::default().show(ui, |ui| lecture.figure_ui(ui, &model));
+        });
+        textures.append(out.textures_delta.clone());
+        output = Some(out);
+        model.poll_jobs();
+        model.ensure(lecture.needs());
+        model.step(1.0);
+        frame += 1;
+        if timer.seconds() > WAIT_SECONDS {
+            return Err(format!("lesson '{id}': its figure's computations did not finish in {WAIT_SECONDS} s"));
+        }
+        if model.busy() {
+            std::thread::sleep(std::time::Duration::from_millis(20));
+        }
+    }
+    let output = output.expect("drawn at least once");
+    paint(&ctx, output.shapes, &textures, width, height).map_err(|e| format!("lesson '{id}': its figure: {e}"))
+}
+
+/// egui's shapes painted by egui-wgpu on the headless device.
+fn paint(
+    ctx: &egui::Context,
+    shapes: Vec<egui::epaint::ClippedShape>,
+    textures: &egui::TexturesDelta,
+    width: u32,
+    height: u32,
+) -> Result<Vec<u8>, crate::render::RenderError> {
+    let (device, queue, _) = crate::render::headless_device()?;
+    let format = crate::render::TARGET_FORMAT;
+    let mut egui_renderer = egui_wgpu::Renderer::new(&device, format, egui_wgpu::RendererOptions::default());
+    for (id, deltas) in &textures.set {
+        for delta in deltas {
+            egui_renderer.update_texture(&device, &queue, *id, delta);
+        }
+    }
+    let screen = egui_wgpu::ScreenDescriptor { size_in_pixels: [width, height], pixels_per_point: 1.0 };
+    let primitives = ctx.tessellate(shapes, 1.0);
+    let mut encoder = device.create_command_encoder(&Default::default());
+    let buffers = egui_renderer.update_buffers(&device, &queue, &mut encoder, &primitives, &screen);
+    let texture = crate::render::texture_2d(
+        &device,
+        "figure",
+        width,
+        height,
+        format,
+        wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+    );
+    let view = texture.create_view(&Default::default());
+    {
+        let mut pass = encoder
+            .begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("figure"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &view,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                        store: wgpu::StoreOp::Store,
+                    },
+                    depth_slice: None,
+                })],
+                ..Default::default()
+            })
+            .forget_lifetime();
+        egui_renderer.render(&mut pass, &primitives, &screen);
+    }
+    queue.submit(buffers.into_iter().chain([encoder.finish()]));
+    crate::render::readback::read_texture(&device, &queue, &texture, width, height, 4)
 }

@@ -16,10 +16,12 @@ use crate::sh::{self, Coefficients};
 use eframe::egui;
 use egui_plot::{Bar, BarChart, Legend, Plot};
 
-/// Pixels across each sphere image.
-const SPHERE_PIXELS: usize = 56;
-/// Width of the paste box: the sphere rows' width, so the bands plot fits beside.
-const PASTE_WIDTH: f32 = 380.0;
+/// Pixels across each sphere image (drawn at the size the panel allows).
+const SPHERE_PIXELS: usize = 96;
+/// The largest a sphere is drawn, in points.
+const SPHERE_MAX: f32 = 120.0;
+/// Spheres in the widest row: SH Lab's and one per engine.
+const ROW: f32 = 6.0;
 /// Bands whose coefficients are plotted as the probe turns.
 const PLOTTED_BANDS: usize = 3;
 
@@ -46,10 +48,21 @@ impl Default for PasteBox {
     }
 }
 
+/// What the figure shows: there is more than a panel holds at readable
+/// size, so one part at a time, chosen by the tabs at its top.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+enum Part {
+    #[default]
+    Spheres,
+    Bands,
+    CopyPaste,
+}
+
 #[derive(Default)]
 pub struct Conventions {
     spheres: Memo<(ProbeId, ProbeRotation, u32), Spheres>,
     paste: PasteBox,
+    part: Part,
 }
 
 impl std::fmt::Debug for Conventions {
@@ -77,44 +90,66 @@ impl Figure for Conventions {
         let exposure = model.scene.exposure;
         let key = (model.probe_id(), model.scene.probe_rotation, exposure.to_bits());
         let spheres = self.spheres.get(key, || spheres(&ctx, &radiance, exposure));
-        let size = egui::vec2(SPHERE_PIXELS as f32, SPHERE_PIXELS as f32);
         let mut action = None;
-        ui.horizontal_top(|ui| {
-            ui.vertical(|ui| {
-                ui.strong("the same light in each engine (its text, read back)");
-                ui.horizontal(|ui| {
-                    for (name, texture) in &spheres.engines {
-                        ui.vertical(|ui| {
-                            ui.image((texture.id(), size));
-                            ui.label(egui::RichText::new(name).small());
-                        });
-                    }
-                });
-                ui.strong("one convention read as another");
-                ui.horizontal(|ui| {
-                    if let Some((_, correct)) = spheres.engines.first() {
-                        ui.vertical(|ui| {
-                            ui.image((correct.id(), size));
-                            ui.label(egui::RichText::new("correct").small());
-                        });
-                    }
-                    for (mistake, texture) in &spheres.mistakes {
-                        ui.vertical(|ui| {
-                            ui.image((texture.id(), size));
-                            ui.label(egui::RichText::new(mistake.name()).small());
-                            ui.label(egui::RichText::new(mistake.symptom()).small().weak());
-                        });
-                    }
-                });
+        ui.horizontal_wrapped(|ui| {
+            for (part, name) in [
+                (Part::Spheres, "the spheres"),
+                (Part::Bands, "bands as it turns"),
+                (Part::CopyPaste, "copy and paste"),
+            ] {
+                ui.selectable_value(&mut self.part, part, egui::RichText::new(name).small());
+            }
+        });
+        match self.part {
+            Part::Spheres => spheres_ui(ui, spheres),
+            Part::Bands => bands_ui(ui, model),
+            Part::CopyPaste => {
                 copy_buttons_ui(ui, model);
                 if let Some((name, coefficients)) = paste_ui(ui, &mut self.paste) {
                     action = Some(Action::OpenCoefficients(name, coefficients));
                 }
-            });
-            ui.vertical(|ui| bands_ui(ui, model));
-        });
+            }
+        }
         action
     }
+}
+
+/// Both rows of spheres, as big as the panel allows (two rows of spheres,
+/// each with a heading and up to three lines of labels under it).
+fn spheres_ui(ui: &mut egui::Ui, spheres: &Spheres) {
+    let spacing = ui.spacing().item_spacing;
+    let line = ui.text_style_height(&egui::TextStyle::Small);
+    let labels = 6.0 * line + 6.0 * spacing.y;
+    let side = ((ui.available_width() - (ROW - 1.0) * spacing.x) / ROW)
+        .min((ui.available_height() - labels) / 2.0)
+        .clamp(1.0, SPHERE_MAX);
+    let size = egui::vec2(side, side);
+    let cell = |ui: &mut egui::Ui, texture: &egui::TextureHandle, lines: &[(&str, bool)]| {
+        // Exactly `side` wide: a long name wraps (within words if it must).
+        ui.allocate_ui_with_layout(egui::vec2(side, 0.0), egui::Layout::top_down(egui::Align::Min), |ui| {
+            ui.set_width(side);
+            ui.image((texture.id(), size));
+            for (text, weak) in lines {
+                let text = egui::RichText::new(*text).small();
+                ui.add(egui::Label::new(if *weak { text.weak() } else { text }).wrap_mode(egui::TextWrapMode::Wrap));
+            }
+        });
+    };
+    ui.label(egui::RichText::new("the same light in each engine (its text, read back)").small().strong());
+    ui.horizontal_top(|ui| {
+        for (name, texture) in &spheres.engines {
+            cell(ui, texture, &[(name, false)]);
+        }
+    });
+    ui.label(egui::RichText::new("one convention read as another").small().strong());
+    ui.horizontal_top(|ui| {
+        if let Some((_, correct)) = spheres.engines.first() {
+            cell(ui, correct, &[("correct", false)]);
+        }
+        for (mistake, texture) in &spheres.mistakes {
+            cell(ui, texture, &[(mistake.name(), false), (mistake.symptom(), true)]);
+        }
+    });
 }
 
 /// E/π × exposure on a sphere seen from the front (world frame: x right,
@@ -167,47 +202,58 @@ fn bands_ui(ui: &mut egui::Ui, model: &Model) {
         c.get(start..start + 2 * l + 1).map_or(0.0, |band| band.iter().map(|v| mean(v) * mean(v)).sum::<f64>().sqrt())
     };
     let colours = [egui::Color32::GRAY, ORANGE, BLUE, egui::Color32::from_rgb(120, 200, 90)];
-    Plot::new("conventions bands")
-        .width(220.0)
-        .height(110.0)
-        .legend(Legend::default())
-        .allow_drag(false)
-        .allow_zoom(false)
-        .allow_scroll(false)
-        .show(ui, |p| {
-            for (l, colour) in colours.iter().enumerate().take(PLOTTED_BANDS + 1) {
-                let bars: Vec<Bar> = (-(l as i32)..=l as i32)
-                    .map(|m| {
-                        let k = sh::index(l, m);
-                        Bar::new(k as f64, turned.get(k).map_or(0.0, mean)).width(0.8)
-                    })
-                    .collect();
-                p.bar_chart(BarChart::new(format!("band {l}"), bars).color(*colour));
+    // The table beside the plot; the plot takes the rest of the panel.
+    let table_width = 16.0 * ui.text_style_height(&egui::TextStyle::Small);
+    let plot_width = (ui.available_width() - table_width - ui.spacing().item_spacing.x).max(80.0);
+    let plot_height = (ui.available_height() - ui.spacing().item_spacing.y).max(60.0);
+    ui.horizontal_top(|ui| {
+        Plot::new("conventions bands")
+            .width(plot_width)
+            .height(plot_height)
+            .legend(Legend::default())
+            .allow_drag(false)
+            .allow_zoom(false)
+            .allow_scroll(false)
+            .show(ui, |p| {
+                for (l, colour) in colours.iter().enumerate().take(PLOTTED_BANDS + 1) {
+                    let bars: Vec<Bar> = (-(l as i32)..=l as i32)
+                        .map(|m| {
+                            let k = sh::index(l, m);
+                            Bar::new(k as f64, turned.get(k).map_or(0.0, mean)).width(0.8)
+                        })
+                        .collect();
+                    p.bar_chart(BarChart::new(format!("band {l}"), bars).color(*colour));
+                }
+            });
+        // The band's length: what no turn can change.
+        super::plot::table(ui, "conventions band norms", &["l", "√Σ_m L² now", "unturned"], |ui| {
+            for l in 0..=PLOTTED_BANDS {
+                ui.label(l.to_string());
+                ui.label(egui::RichText::new(format!("{:.4}", norm(turned, l))).monospace());
+                ui.label(egui::RichText::new(format!("{:.4}", norm(unturned, l))).monospace());
+                ui.end_row();
             }
         });
-    // The band's length: what no turn can change.
-    super::plot::table(ui, "conventions band norms", &["l", "√Σ_m L² now", "unturned"], |ui| {
-        for l in 0..=PLOTTED_BANDS {
-            ui.label(l.to_string());
-            ui.label(egui::RichText::new(format!("{:.4}", norm(turned, l))).monospace());
-            ui.label(egui::RichText::new(format!("{:.4}", norm(unturned, l))).monospace());
-            ui.end_row();
-        }
     });
 }
 
 /// One copy button per engine format, for the shown (turned) probe at the
 /// shown order and window (engines other than physics take order 2).
 pub fn copy_buttons_ui(ui: &mut egui::Ui, model: &Model) {
-    let radiance = sh::windowed(model.radiance(), model.scene.order, &model.window());
     ui.horizontal_wrapped(|ui| {
         ui.label("copy as");
-        for engine in Engine::ALL {
-            if ui.small_button(engine.name()).on_hover_text(hover_text(engine)).clicked() {
-                ui.ctx().copy_text(engine.write(&radiance));
-            }
-        }
+        engine_buttons(ui, model);
     });
+}
+
+/// The copy buttons alone, into a row the caller lays out.
+pub fn engine_buttons(ui: &mut egui::Ui, model: &Model) {
+    let radiance = sh::windowed(model.radiance(), model.scene.order, &model.window());
+    for engine in Engine::ALL {
+        if ui.small_button(engine.name()).on_hover_text(hover_text(engine)).clicked() {
+            ui.ctx().copy_text(engine.write(&radiance));
+        }
+    }
 }
 
 fn hover_text(engine: Engine) -> &'static str {
@@ -245,8 +291,8 @@ pub fn paste_ui(ui: &mut egui::Ui, paste: &mut PasteBox) -> Option<(String, Coef
     ui.add(
         egui::TextEdit::multiline(&mut paste.text)
             .hint_text("paste an engine's SH text here")
-            .desired_rows(3)
-            .desired_width(PASTE_WIDTH)
+            .desired_rows(4)
+            .desired_width(ui.available_width())
             .code_editor(),
     );
     match &paste.message {

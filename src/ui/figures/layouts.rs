@@ -58,48 +58,51 @@ impl Figure for Layouts {
             (world_to_probe([0.0, 1.0, 0.0]), "up"),
             (world_to_probe([0.0, -1.0, 0.0]), "down"),
         ];
-        // All three side by side in the panel's width.
-        let aspects: f32 = images.layouts.iter().map(|(_, _, g)| g.width as f32 / g.height as f32).sum();
+        // At their natural aspects, in the rows that make them biggest.
+        let aspects: Vec<f32> = images.layouts.iter().map(|(_, _, g)| g.width as f32 / g.height as f32).collect();
         let spacing = ui.spacing().item_spacing;
-        let label = ui.text_style_height(&egui::TextStyle::Body) + 2.0 * spacing.y;
-        let height = ((ui.available_width() - 3.0 * spacing.x) / aspects).min(ui.available_height() - label).max(1.0);
-        ui.horizontal(|ui| {
-            for (name, tex, geometry) in &images.layouts {
-                ui.vertical(|ui| {
-                    let aspect = geometry.width as f32 / geometry.height as f32;
-                    let r = ui.image((tex.id(), egui::vec2(height * aspect, height))).rect;
-                    let at = |d: [f64; 3]| {
-                        let p = geometry.direction_to_pixel(d);
-                        r.min
-                            + egui::vec2(
-                                p.x as f32 / geometry.width as f32 * r.width(),
-                                p.y as f32 / geometry.height as f32 * r.height(),
-                            )
-                    };
-                    let painter = ui.painter();
-                    for (d, label) in &marks {
-                        let p = at(*d);
-                        painter.circle(p, 3.0, egui::Color32::WHITE, egui::Stroke::new(1.0, egui::Color32::BLACK));
-                        // A dark shadow keeps the label readable on a bright sky;
-                        // in the image's right half the label sits left of its mark.
-                        let (side, anchor) = if p.x > r.center().x {
-                            (-1.0, egui::Align2::RIGHT_CENTER)
-                        } else {
-                            (1.0, egui::Align2::LEFT_CENTER)
+        let label = ui.text_style_height(&egui::TextStyle::Body) + spacing.y;
+        let (columns, height) = super::plot::fit_rows(&aspects, label, ui.available_size(), spacing);
+        for row in images.layouts.chunks(columns) {
+            ui.horizontal_top(|ui| {
+                for (name, tex, geometry) in row {
+                    ui.vertical(|ui| {
+                        let aspect = geometry.width as f32 / geometry.height as f32;
+                        let r = ui.image((tex.id(), egui::vec2(height * aspect, height))).rect;
+                        let at = |d: [f64; 3]| {
+                            let p = geometry.direction_to_pixel(d);
+                            r.min
+                                + egui::vec2(
+                                    p.x as f32 / geometry.width as f32 * r.width(),
+                                    p.y as f32 / geometry.height as f32 * r.height(),
+                                )
                         };
-                        for (offset, colour) in
-                            [(egui::vec2(5.0, 1.0), egui::Color32::BLACK), (egui::vec2(4.0, 0.0), egui::Color32::WHITE)]
-                        {
-                            let font = crate::ui::style::small_font(ui);
-                            let at = p + egui::vec2(side * offset.x, offset.y);
-                            painter.text(at, anchor, *label, font, colour);
+                        let painter = ui.painter();
+                        for (d, label) in &marks {
+                            let p = at(*d);
+                            painter.circle(p, 3.0, egui::Color32::WHITE, egui::Stroke::new(1.0, egui::Color32::BLACK));
+                            // A dark shadow keeps the label readable on a bright sky;
+                            // in the image's right half the label sits left of its mark.
+                            let (side, anchor) = if p.x > r.center().x {
+                                (-1.0, egui::Align2::RIGHT_CENTER)
+                            } else {
+                                (1.0, egui::Align2::LEFT_CENTER)
+                            };
+                            for (offset, colour) in [
+                                (egui::vec2(5.0, 1.0), egui::Color32::BLACK),
+                                (egui::vec2(4.0, 0.0), egui::Color32::WHITE),
+                            ] {
+                                let font = crate::ui::style::small_font(ui);
+                                let at = p + egui::vec2(side * offset.x, offset.y);
+                                painter.text(at, anchor, *label, font, colour);
+                            }
                         }
-                    }
-                    painter.circle_stroke(at(images.brightest), 6.0, egui::Stroke::new(2.0, egui::Color32::YELLOW));
-                    ui.label(*name);
-                });
-            }
-        });
+                        painter.circle_stroke(at(images.brightest), 6.0, egui::Stroke::new(2.0, egui::Color32::YELLOW));
+                        ui.label(*name);
+                    });
+                }
+            });
+        }
         None
     }
 }

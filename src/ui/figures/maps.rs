@@ -67,30 +67,38 @@ impl Figure for Maps {
         let key = (model.probe_id(), model.scene.order, model.window(), state.exact.is_some());
         let directional = self.directional;
         let images = self.images.get(key, || images(&ctx, model, directional));
-        // The brute force's map is still coming: hold its place.
         let waiting = state.exact.is_none() && !state.coefficients_only;
-        let n = (images.len() + waiting as usize).max(1) as f32;
+        let count = images.len() + waiting as usize;
         let spacing = ui.spacing().item_spacing;
-        // One row, each map 2:1, its label below (two lines at most).
-        let label = 2.0 * ui.text_style_height(&egui::TextStyle::Small) + 2.0 * spacing.y;
-        let width =
-            ((ui.available_width() - spacing.x * (n - 1.0)) / n).min(2.0 * (ui.available_height() - label)).max(1.0);
-        ui.horizontal_top(|ui| {
-            for (label, tex) in images {
-                ui.vertical(|ui| {
-                    ui.set_max_width(width);
-                    ui.image((tex.id(), egui::vec2(width, width / 2.0)));
-                    ui.label(egui::RichText::new(label).small());
-                });
-            }
-            if waiting {
-                ui.vertical(|ui| {
-                    ui.set_max_width(width);
-                    super::plot::placeholder(ui, egui::vec2(width, width / 2.0), &super::plot::computing_text(model));
-                    ui.label(egui::RichText::new("irradiance E (brute force)").small());
-                });
-            }
-        });
+        // Each map 2:1 with its label below (two lines at most), in as many
+        // rows as make the maps biggest.
+        let label = 2.0 * ui.text_style_height(&egui::TextStyle::Small) + spacing.y;
+        let (columns, height) = super::plot::fit_rows(&vec![2.0; count], label, ui.available_size(), spacing);
+        let size = egui::vec2(2.0 * height, height);
+        let mut cells: Vec<(&str, Option<&egui::TextureHandle>)> =
+            images.iter().map(|(label, tex)| (label.as_str(), Some(tex))).collect();
+        if waiting {
+            cells.push(("irradiance E (brute force)", None));
+        }
+        for row in cells.chunks(columns) {
+            ui.horizontal_top(|ui| {
+                for (label, tex) in row {
+                    ui.vertical(|ui| {
+                        ui.set_max_width(size.x);
+                        match tex {
+                            Some(tex) => {
+                                ui.image((tex.id(), size));
+                            }
+                            // The brute force's map is still coming: hold its place.
+                            None => {
+                                super::plot::placeholder(ui, size, &super::plot::computing_text(model));
+                            }
+                        }
+                        ui.label(egui::RichText::new(*label).small());
+                    });
+                }
+            });
+        }
         None
     }
 }

@@ -64,18 +64,19 @@ pub fn matrices_ui(ui: &mut egui::Ui, model: &Model) {
             }
         });
     }
+    // One wrapped row of copy buttons: the matrices, then the nine numbers
+    // in each engine's convention.
     ui.horizontal_wrapped(|ui| {
+        ui.label("copy");
         let header = format!("SH Lab: radiance of {}, order 2, window {}", state.probe.name, window.name());
-        for (label, language) in
-            [("copy WGSL", crate::export::Language::Wgsl), ("copy GLSL", crate::export::Language::Glsl)]
-        {
-            if ui.small_button(label).clicked() {
+        for (label, language) in [("WGSL", crate::export::Language::Wgsl), ("GLSL", crate::export::Language::Glsl)] {
+            if ui.small_button(label).on_hover_text(format!("the matrices as {label} constants")).clicked() {
                 ui.ctx().copy_text(crate::export::shader_constants(language, &header, "radiance", &windowed, Some(&m)));
             }
         }
-        if ui.small_button("copy JSON").clicked() {
+        if ui.small_button("JSON").on_hover_text("the matrices as JSON").clicked() {
             ui.ctx().copy_text(crate::export::matrices_json(&m));
         }
+        super::conventions::engine_buttons(ui, model);
     });
-    super::conventions::copy_buttons_ui(ui, model);
 }

@@ -73,6 +73,30 @@ pub fn table(ui: &mut egui::Ui, id: &str, header: &[&str], body: impl FnOnce(&mu
     });
 }
 
+/// The largest common height for images of these width÷height `aspects`,
+/// laid out in order in rows of `columns` each, with `label` points of
+/// text under every row, inside `available` (the figure's rect): the
+/// column count that makes the images biggest, and that height. Images are
+/// shown at their natural aspect, never cropped.
+pub fn fit_rows(aspects: &[f32], label: f32, available: egui::Vec2, spacing: egui::Vec2) -> (usize, f32) {
+    let n = aspects.len().max(1);
+    let mut best = (n, 1.0_f32);
+    for columns in 1..=n {
+        let rows: Vec<&[f32]> = aspects.chunks(columns).collect();
+        let by_width = rows
+            .iter()
+            .map(|r| (available.x - spacing.x * (r.len() as f32 - 1.0)) / r.iter().sum::<f32>())
+            .fold(f32::INFINITY, f32::min);
+        let count = rows.len() as f32;
+        let by_height = (available.y - count * label - spacing.y * (2.0 * count - 1.0)) / count;
+        let height = by_width.min(by_height);
+        if height > best.1 {
+            best = (columns, height);
+        }
+    }
+    (best.0, best.1.max(1.0))
+}
+
 /// Linear RGB (already exposed) to an sRGB egui image.
 pub fn color_image(width: usize, height: usize, pixel: impl Fn(usize) -> [f32; 3]) -> egui::ColorImage {
     let mut rgb = Vec::with_capacity(width * height * 3);
