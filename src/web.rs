@@ -107,6 +107,12 @@ impl WebHandle {
         self.app().and_then(|mut app| app.take_probe_request()).unwrap_or_default()
     }
 
+    /// Whether presenter mode (F) is on.
+    #[wasm_bindgen]
+    pub fn presenter(&self) -> bool {
+        self.app().is_some_and(|app| app.presenter())
+    }
+
     /// Id of the lesson shown ("" outside the lessons).
     #[wasm_bindgen]
     pub fn lesson(&self) -> String {

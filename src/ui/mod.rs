@@ -228,6 +228,11 @@ impl ShLabApp {
         self.recovered_from.as_deref()
     }
 
+    /// Whether presenter mode (F) is on.
+    pub fn presenter(&self) -> bool {
+        self.lecture.presenter
+    }
+
     /// Id of the lesson shown, if any.
     pub fn lesson_id(&self) -> Option<&str> {
         self.lecture.current().map(|l| l.id.as_str())

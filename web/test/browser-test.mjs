@@ -120,7 +120,7 @@ async function waitUntil(page, fn, arg, { timeout }) {
 /// A browser and page that record off-origin requests and CSP violations.
 async function openPage(flags, errors) {
   const browser = await chromium.launch({ executablePath: "/usr/bin/chromium", args: [...BASE_FLAGS, ...flags] });
-  const page = await browser.newPage({ viewport: { width: 1100, height: 700 } });
+  const page = await browser.newPage({ viewport: { width: 1280, height: 720 } });
   page.on("request", (r) => {
     const url = r.url();
     if (!url.startsWith(origin + "/") && !url.startsWith("data:") && !url.startsWith("blob:")) errors.push(`request to another origin: ${url}`);
@@ -164,6 +164,8 @@ async function runFailure(name, flags, route, expectText) {
   if (violations.length) failures.push(`${name}: CSP violations: ${violations.join(" | ")}`);
 }
 
+/// `lessons`: "presenter" steps through every lesson in presenter mode (F),
+/// "desk" in the normal layout; false skips them.
 async function run(name, flags, query, expectBackend, probes, lessons) {
   const errors = [];
   const { browser, page } = await openPage(flags, errors);
@@ -216,17 +218,22 @@ async function run(name, flags, query, expectBackend, probes, lessons) {
     await waitUntil(page, () => window.shlab && window.shlab.lesson() === "overview", null, { timeout: START_TIMEOUT_MS });
     const ids = (await page.evaluate(() => window.shlab.lessons())).split("\n");
     await page.mouse.click(700, 200);
+    if (lessons === "presenter") {
+      await page.keyboard.press("f");
+      await waitUntil(page, () => window.shlab.presenter(), null, { timeout: 10_000 }).catch(() => {});
+      if (!(await page.evaluate(() => window.shlab.presenter()))) errors.push("F did not turn presenter mode on");
+    }
     for (let i = 0; i < ids.length; i++) {
       if (i > 0) await page.keyboard.press("ArrowRight");
       await waitUntil(page, (id) => window.shlab.lesson() === id, ids[i], { timeout: 30_000 }).catch(() => {});
       await page.waitForTimeout(LESSON_SETTLE_MS);
       const shown = await page.evaluate(() => window.shlab.lesson());
-      const file = path.join(out, `${name}-lesson-${String(i).padStart(2, "0")}-${ids[i]}.png`);
+      const file = path.join(out, `${name}-${lessons}-${String(i).padStart(2, "0")}-${ids[i]}.png`);
       const img = decodePng(await page.screenshot({ path: file }));
       if (shown !== ids[i]) errors.push(`ArrowRight to lesson ${i + 1} shows '${shown}', not '${ids[i]}'`);
       if (stats(img, 0.3, 0.0, 1.0, 0.5).sd < 5) errors.push(`lesson ${ids[i]}: the viewport is uniform`);
     }
-    console.log(`${name}: stepped through ${ids.length} lessons; screenshots ${name}-lesson-*.png`);
+    console.log(`${name}: stepped through ${ids.length} lessons (${lessons}); screenshots ${name}-${lessons}-*.png`);
   }
   if (probes && shots.order0) {
     // Last, as it is the most disruptive: the GPU device goes away (a driver
@@ -298,8 +305,8 @@ async function run(name, flags, query, expectBackend, probes, lessons) {
 // Further arguments name the runs to do (all when none is named).
 const only = process.argv.slice(4);
 const runs = [
-  ["webgpu", () => run("webgpu", WEBGPU_FLAGS, "", "WebGpu", true, true)],
-  ["webgl", () => run("webgl", [], "?backend=webgl", "Gl", true)],
+  ["webgpu", () => run("webgpu", WEBGPU_FLAGS, "", "WebGpu", true, "presenter")],
+  ["webgl", () => run("webgl", [], "?backend=webgl", "Gl", true, "desk")],
   ["no-webgpu", () => run("no-webgpu", [], "", "Gl", false)],
   ["corrupt-wasm", () => runFailure("corrupt-wasm", [], true, "could not load its WebAssembly module")],
   ["no-webgpu-no-webgl2", () => runFailure("no-webgpu-no-webgl2", ["--disable-webgl", "--disable-webgl2"], false, "neither WebGPU nor WebGL2")],
