@@ -111,8 +111,10 @@ pub fn render_figure(id: &str, steps: usize, width: u32, height: u32, presenter:
     let mut textures = egui::TexturesDelta::default();
     let mut output = None;
     let timer = crate::model::Timer::start();
-    let mut frame = 0;
-    while frame < FIGURE_FRAMES || model.busy() {
+    // Frames drawn since nothing was being computed: the figure is captured
+    // once it has been drawn FIGURE_FRAMES times with every result in.
+    let mut settled = 0;
+    while settled < FIGURE_FRAMES {
         let input = egui::RawInput { screen_rect: Some(screen), ..Default::default() };
         let out = ctx.run_ui(input, |ui| {
             egui::CentralPanel::default().show(ui, |ui| lecture.figure_ui(ui, &model));
@@ -122,12 +124,14 @@ pub fn render_figure(id: &str, steps: usize, width: u32, height: u32, presenter:
         model.poll_jobs();
         model.ensure(lecture.needs());
         model.step(1.0);
-        frame += 1;
         if timer.seconds() > WAIT_SECONDS {
             return Err(format!("lesson '{id}': its figure's computations did not finish in {WAIT_SECONDS} s"));
         }
-        if model.busy() {
+        if model.busy() || lecture.figure_measuring() {
+            settled = 0;
             std::thread::sleep(std::time::Duration::from_millis(20));
+        } else {
+            settled += 1;
         }
     }
     let output = output.expect("drawn at least once");

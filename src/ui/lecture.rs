@@ -211,6 +211,11 @@ impl Lecture {
         self.figure_index().is_some()
     }
 
+    /// Whether the figure shown is still measuring something.
+    pub fn figure_measuring(&self) -> bool {
+        self.figure_index().is_some_and(|i| self.figures[i].measuring())
+    }
+
     /// What the figure shown needs computed.
     pub fn needs(&self) -> Needs {
         self.figure_index().map_or_else(Needs::default, |i| self.figures[i].needs())

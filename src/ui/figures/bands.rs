@@ -7,7 +7,7 @@ use crate::lesson::FigureId;
 use crate::model::{Memo, Model, ProbeId};
 use crate::sh;
 use eframe::egui;
-use egui_plot::{Bar, BarChart, Legend, Plot};
+use egui_plot::{Bar, BarChart, Plot};
 
 /// Bands plotted.
 const BANDS: usize = 8;
@@ -55,7 +55,7 @@ impl Figure for Bands {
         };
         Plot::new("bands")
             .height(ui.available_height().max(super::MIN_PLOT))
-            .legend(Legend::default())
+            .legend(super::plot::legend())
             .x_axis_label("band l")
             // Every band numbered (the automatic spacing labels only a few).
             .x_grid_spacer(egui_plot::uniform_grid_spacer(|_| [10.0, 5.0, 1.0]))

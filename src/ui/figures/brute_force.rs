@@ -11,7 +11,7 @@ use crate::model::jobs::{Step, Stepped};
 use crate::model::measure::{self, BruteForcePoint};
 use crate::model::{Model, ProbeId};
 use eframe::egui;
-use egui_plot::{Legend, Line, Plot, PlotPoints, Points};
+use egui_plot::{Line, Plot, PlotPoints, Points};
 
 /// One plotted cost: its legend, its seconds per point, its colour.
 type Series = (&'static str, fn(&BruteForcePoint) -> f64, egui::Color32);
@@ -28,6 +28,10 @@ impl Figure for BruteForceCost {
 
     fn caption(&self) -> &'static str {
         include_str!("../../../lessons/figures/brute-force-cost.md")
+    }
+
+    fn measuring(&self) -> bool {
+        self.points.as_ref().is_some_and(|(_, job)| !job.done())
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, model: &Model) -> Option<Action> {
@@ -67,16 +71,14 @@ impl Figure for BruteForceCost {
                 b.hierarchy_seconds() / b.sh_seconds.max(1e-12),
             ));
         }
-        let header =
-            ["S (texels)", "S·T", "brute force", "hierarchy (build + map)", "SH (order 2)", "brute ÷ hierarchy"];
+        let header = ["S (texels)", "S·T", "brute force", "hierarchy", "SH (order 2)", "brute ÷ hier."];
         table(ui, "brute table", &header, |ui| {
             for p in &points {
                 ui.label(p.texels.to_string());
                 ui.label(format!("{:.2e}", (p.texels * p.normals) as f64));
                 ui.label(ms(p.brute_seconds));
-                ui.label(format!(
-                    "{} ({} + {})",
-                    ms(p.hierarchy_seconds()),
+                ui.label(ms(p.hierarchy_seconds())).on_hover_text(format!(
+                    "build {} + map {}",
                     ms(p.hierarchy_build_seconds),
                     ms(p.hierarchy_map_seconds)
                 ));
@@ -95,7 +97,7 @@ impl Figure for BruteForceCost {
         ];
         Plot::new("brute plot")
             .height(ui.available_height().max(super::MIN_PLOT))
-            .legend(Legend::default())
+            .legend(super::plot::legend())
             .x_axis_label("log10 S (T fixed)")
             .y_axis_label("log10 ms")
             .show(ui, |plot| {

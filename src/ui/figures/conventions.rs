@@ -14,7 +14,7 @@ use crate::probe::world_to_probe;
 use crate::scene::ProbeRotation;
 use crate::sh::{self, Coefficients};
 use eframe::egui;
-use egui_plot::{Bar, BarChart, Legend, Plot};
+use egui_plot::{Bar, BarChart, Plot};
 
 /// Pixels across each sphere image (drawn at the size the panel allows).
 const SPHERE_PIXELS: usize = 96;
@@ -210,7 +210,7 @@ fn bands_ui(ui: &mut egui::Ui, model: &Model) {
         Plot::new("conventions bands")
             .width(plot_width)
             .height(plot_height)
-            .legend(Legend::default())
+            .legend(super::plot::legend())
             .allow_drag(false)
             .allow_zoom(false)
             .allow_scroll(false)

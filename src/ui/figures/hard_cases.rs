@@ -9,7 +9,7 @@ use crate::model::measure::{self, WindowRow};
 use crate::model::{Memo, Model, Needs, ProbeId, SUN_PROBE_NAME};
 use crate::ui::panels::MAGENTA;
 use eframe::egui;
-use egui_plot::{Bar, BarChart, Legend, Line, Plot, PlotPoints};
+use egui_plot::{Bar, BarChart, Line, Plot, PlotPoints};
 
 #[derive(Default)]
 pub struct HardCases {
@@ -125,7 +125,7 @@ fn price_ui(ui: &mut egui::Ui, rows: &[WindowRow], width: f32, height: f32) {
     Plot::new("price of non-negativity")
         .width(width)
         .height(height)
-        .legend(Legend::default())
+        .legend(super::plot::legend())
         .x_axis_formatter(move |mark, _| {
             let i = mark.value.round();
             if (mark.value - i).abs() < 1e-6 && i >= 0.0 {

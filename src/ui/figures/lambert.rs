@@ -9,7 +9,7 @@ use crate::model::Model;
 use crate::model::measurements::{KERNEL_SAMPLES, cosine_kernel, cosine_lobe};
 use crate::sh;
 use eframe::egui;
-use egui_plot::{Bar, BarChart, Legend, Line, Plot, PlotPoints};
+use egui_plot::{Bar, BarChart, Line, Plot, PlotPoints};
 
 /// Highest band drawn.
 const BANDS: usize = 16;
@@ -42,16 +42,17 @@ impl Figure for Lambert {
             (0..=KERNEL_SAMPLES).map(|i| [angle(i).to_degrees(), angle(i).cos().max(0.0)]).collect();
         let rebuilt: PlotPoints =
             (0..=KERNEL_SAMPLES).map(|i| [angle(i).to_degrees(), cosine_kernel(order, &window, angle(i))]).collect();
-        Plot::new("kernel").height(height).legend(Legend::default()).x_axis_label("θ from the normal (degrees)").show(
-            ui,
-            |p| {
+        Plot::new("kernel")
+            .height(height)
+            .legend(super::plot::legend())
+            .x_axis_label("θ from the normal (degrees)")
+            .show(ui, |p| {
                 p.line(Line::new("max(0, cos θ)", exact).color(BLUE));
                 p.line(Line::new(format!("order {order}, window {}", window.name()), rebuilt).color(ORANGE));
-            },
-        );
+            });
         Plot::new("lambert")
             .height(height)
-            .legend(Legend::default())
+            .legend(super::plot::legend())
             .x_axis_label("band l")
             // Every band numbered (the automatic spacing labels only a few).
             .x_grid_spacer(egui_plot::uniform_grid_spacer(|_| [8.0, 4.0, 1.0]))

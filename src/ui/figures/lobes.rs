@@ -7,7 +7,7 @@ use crate::lesson::FigureId;
 use crate::model::{Memo, Model};
 use crate::sh;
 use eframe::egui;
-use egui_plot::{Legend, Plot, PlotPoint, Points};
+use egui_plot::{Plot, PlotPoint, Points};
 
 /// Highest band the sliders reach.
 const MAX_BAND: usize = 6;
@@ -60,7 +60,7 @@ impl Figure for Lobes {
         Plot::new("lobes")
             .data_aspect(1.0)
             .height(ui.available_height().max(super::MIN_PLOT))
-            .legend(Legend::default())
+            .legend(super::plot::legend())
             .show(ui, |p| {
                 p.points(Points::new("Y > 0", lobe.positive.as_slice()).color(ORANGE).radius(1.5));
                 p.points(Points::new("Y < 0", lobe.negative.as_slice()).color(BLUE).radius(1.5));

@@ -61,6 +61,12 @@ pub trait Figure {
     /// Draws it from `model`; returns what it asks the app to do.
     fn ui(&mut self, ui: &mut egui::Ui, model: &Model) -> Option<Action>;
     /// (name, times computed) of its memoised values (the idle-frame test).
+    /// Whether a measurement the figure runs is still going (the headless
+    /// figure render waits for it).
+    fn measuring(&self) -> bool {
+        false
+    }
+
     fn counters(&self) -> Vec<(&'static str, usize)> {
         Vec::new()
     }

@@ -12,8 +12,11 @@ use crate::reference::ErrorMetrics;
 use crate::scene::MAX_ORDER;
 use crate::sh::{self, WindowKind};
 use eframe::egui;
-use egui_plot::{HLine, Legend, Line, Plot, PlotPoints};
+use egui_plot::{HLine, Line, Plot, PlotPoints};
 use std::sync::Arc;
+
+/// The orders the table lists (the plots show every order).
+const TABLE_ORDERS: [usize; 6] = [0, 1, 2, 4, 8, 16];
 
 #[derive(Default)]
 pub struct OrderCostFigure {
@@ -31,6 +34,10 @@ impl Figure for OrderCostFigure {
 
     fn caption(&self) -> &'static str {
         include_str!("../../../lessons/figures/order-cost.md")
+    }
+
+    fn measuring(&self) -> bool {
+        self.rows.as_ref().is_some_and(|(_, job)| !job.done())
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, model: &Model) -> Option<Action> {
@@ -60,7 +67,7 @@ impl Figure for OrderCostFigure {
                 .collect()
         })?;
         let half = (ui.available_width() / 2.0 - 8.0).max(200.0);
-        let height = 190.0;
+        let height = (0.45 * ui.available_height()).clamp(super::MIN_PLOT, 190.0);
         let log = |v: f64| v.max(1e-9).log10();
         ui.horizontal(|ui| {
             let error = |f: fn(&ErrorMetrics) -> f64| -> PlotPoints {
@@ -69,7 +76,7 @@ impl Figure for OrderCostFigure {
             Plot::new("error per order")
                 .width(half)
                 .height(height)
-                .legend(Legend::default())
+                .legend(super::plot::legend())
                 .x_axis_label("order L")
                 .y_axis_label("log10 error %")
                 .show(ui, |p| {
@@ -85,7 +92,7 @@ impl Figure for OrderCostFigure {
                 .width(half)
                 .height(height)
                 .include_y(if state.exact.is_some() { brute + 0.3 } else { 0.0 })
-                .legend(Legend::default())
+                .legend(super::plot::legend())
                 .x_axis_label("order L")
                 .y_axis_label("log10 ms")
                 .show(ui, |p| {
@@ -98,7 +105,8 @@ impl Figure for OrderCostFigure {
                 });
         });
         table(ui, "order table", &["L", "terms", "nrms", "max rel", "projection", "per normal"], |ui| {
-            for r in &rows {
+            // Every order is in the plots; the table keeps the ones that fit.
+            for r in rows.iter().filter(|r| TABLE_ORDERS.contains(&r.order)) {
                 ui.label(r.order.to_string());
                 ui.label(sh::coefficient_count(r.order).to_string());
                 error_cells(ui, r.error.as_ref());

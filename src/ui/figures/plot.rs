@@ -73,6 +73,12 @@ pub fn table(ui: &mut egui::Ui, id: &str, header: &[&str], body: impl FnOnce(&mu
     });
 }
 
+/// A plot legend in figure text (the `Small` style), half-transparent so
+/// the curves under it stay visible.
+pub fn legend() -> egui_plot::Legend {
+    egui_plot::Legend::default().text_style(egui::TextStyle::Small).background_alpha(0.6)
+}
+
 /// The largest common height for images of these width÷height `aspects`,
 /// laid out in order in rows of `columns` each, with `label` points of
 /// text under every row, inside `available` (the figure's rect): the

@@ -7,7 +7,7 @@ use crate::lesson::FigureId;
 use crate::model::{Memo, Model, ProbeId};
 use crate::sh;
 use eframe::egui;
-use egui_plot::{Corner, HLine, Legend, Line, Plot, PlotPoints};
+use egui_plot::{Corner, HLine, Line, Plot, PlotPoints};
 
 /// The figure works on the probe area-downsampled to this many texels:
 /// enough to see the weights, quick to redo when l or m changes.
@@ -83,7 +83,7 @@ impl Figure for Projection {
         let (w, h) = (sums.images[0].size()[0] as f32, sums.images[0].size()[1] as f32);
         // Three images across, in at most half the height left (the plot takes the rest).
         let label = ui.text_style_height(&egui::TextStyle::Small) + 2.0 * ui.spacing().item_spacing.y;
-        let by_height = ((ui.available_height() * 0.5 - label) * w / h).max(1.0);
+        let by_height = ((ui.available_height() * 0.35 - label) * w / h).max(1.0);
         let size = ((ui.available_width() - 2.0 * ui.spacing().item_spacing.x) / 3.0).min(by_height).max(1.0);
         let img = egui::vec2(size, size * h / w);
         ui.horizontal(|ui| {
@@ -103,7 +103,7 @@ impl Figure for Projection {
             .height(ui.available_height().max(super::MIN_PLOT))
             // The sum starts at 0 on the left and settles on the right: the
             // legend takes the left corner away from where it settles.
-            .legend(Legend::default().position(if full >= 0.0 { Corner::LeftTop } else { Corner::LeftBottom }))
+            .legend(super::plot::legend().position(if full >= 0.0 { Corner::LeftTop } else { Corner::LeftBottom }))
             .x_axis_label("rows summed")
             .include_x(rows as f64)
             .show(ui, |p| {
