@@ -6,7 +6,7 @@ mod noise;
 use noise::noise;
 
 use shlab::probe::{Layout, Probe};
-use shlab::reference::{self, IrradianceHierarchy, IrradianceMap};
+use shlab::reference::{self, IrradianceHierarchy, IrradianceMap, TileHierarchy};
 
 /// The hierarchy regroups the brute force's f64 sum (tile moments instead
 /// of texel terms): only round-off separates them, ~1e-15 relative.
@@ -131,17 +131,72 @@ fn a_unit_white_environment_gives_pi_everywhere() {
 
 #[test]
 fn the_hierarchy_visits_far_fewer_texels_than_the_brute_force() {
-    // O(√S) per normal, not O(S): on a 1024×512 probe a normal touches a
-    // few percent of the texels one by one (measured 5.4% for n = +x, whose
-    // terminator runs through both poles and their thin tiles; less
-    // elsewhere), the brute force 100%.
-    const MAX_FRACTION_VISITED: f64 = 0.1;
+    // O(√S) per normal, not O(S): on a 1024×512 probe the tile hierarchy
+    // touches a few percent of the texels one by one (measured 5.4% for
+    // n = +x, whose terminator runs through both poles and their thin
+    // tiles; less elsewhere), the row arcs of an equirect probe a few
+    // texels at each end of each row's arc (measured 0.3%), the brute
+    // force 100%.
+    const MAX_FRACTION_VISITED_TILES: f64 = 0.1;
+    const MAX_FRACTION_VISITED_ROWS: f64 = 0.01;
     let probe = random_probe(Layout::Equirect, 512, 3);
-    let hierarchy = IrradianceHierarchy::new(&probe);
-    let s = hierarchy.texel_count() as f64;
+    let tiles = TileHierarchy::new(&probe);
+    let rows = IrradianceHierarchy::new(&probe);
+    assert!(matches!(rows, IrradianceHierarchy::Rows(_)), "an equirect probe gets the row arcs");
+    let s = tiles.texel_count() as f64;
+    assert_eq!(rows.texel_count(), tiles.texel_count(), "the same texels");
     for n in [[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.6, 0.0, 0.8], [0.0, -0.8, -0.6]] {
-        let (_tiles, texels) = hierarchy.work(n);
-        assert!((texels as f64) < MAX_FRACTION_VISITED * s, "n {n:?}: {texels} of {s} texels summed one by one");
+        let (_tiles, texels) = tiles.work(n);
+        assert!(
+            (texels as f64) < MAX_FRACTION_VISITED_TILES * s,
+            "n {n:?}: tiles sum {texels} of {s} texels one by one"
+        );
+        let (visited, texels) = rows.work(n);
+        assert!(visited <= probe.height(), "{visited} rows");
+        assert!((texels as f64) < MAX_FRACTION_VISITED_ROWS * s, "n {n:?}: arcs sum {texels} of {s} texels one by one");
+    }
+}
+
+/// Normals anywhere, not only at grid centres: ±z (no azimuth), normals
+/// whose terminator passes through a hot texel or grazes a row (the arc's
+/// ends where acos is ill-conditioned), and random ones; the row arcs
+/// against the brute force at each.
+#[test]
+fn row_arcs_match_the_brute_force_at_any_normal() {
+    let (w, h) = (96, 48);
+    let mut rand = noise(21);
+    let mut pixels: Vec<[f32; 3]> = (0..w * h).map(|_| [rand(), rand(), rand()]).collect();
+    let (hot_row, hot_col) = (13, 70);
+    pixels[hot_row * w + hot_col] = [1e5, 3e4, 1e4];
+    let probe = Probe::from_pixels("arcs", Layout::Equirect, w, h, pixels).expect("valid probe");
+    let arcs = IrradianceHierarchy::new(&probe);
+    assert!(matches!(arcs, IrradianceHierarchy::Rows(_)));
+    let hot = probe.geometry.texel_direction(hot_row, hot_col).expect("equirect");
+    let unit = |v: [f64; 3]| {
+        let len = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        v.map(|x| x / len)
+    };
+    let mut normals = vec![[0.0, 0.0, 1.0], [0.0, 0.0, -1.0], [1.0, 0.0, 0.0], [0.0, -1.0, 0.0]];
+    // Perpendicular to the hot texel: it lies on the terminator.
+    normals.push(unit([hot[1], -hot[0], 0.0]));
+    normals.push(unit([-hot[2] * hot[0], -hot[2] * hot[1], hot[0] * hot[0] + hot[1] * hot[1]]));
+    // Tangent to a row: n at θ_n = π/2 − θ_row grazes row `hot_row`.
+    let theta = shlab::sh::grid_theta(hot_row, h);
+    normals.push(shlab::sh::direction(std::f64::consts::FRAC_PI_2 - theta, 1.0));
+    normals.push(shlab::sh::direction(std::f64::consts::FRAC_PI_2 + theta, 2.0));
+    for _ in 0..40 {
+        let (u, v) = (rand() as f64, rand() as f64);
+        normals.push(shlab::sh::direction((1.0 - 2.0 * u).clamp(-1.0, 1.0).acos(), std::f64::consts::TAU * v));
+    }
+    let brute = reference::brute_force_at(&probe, &normals);
+    let peak = brute.iter().flat_map(|v| v.iter().copied()).fold(0.0f64, f64::max);
+    for (n, b) in normals.iter().zip(&brute) {
+        let got = arcs.irradiance(*n);
+        for ch in 0..3 {
+            let denom = b[ch].max(RELATIVE_FLOOR * peak);
+            let diff = (got[ch] - b[ch]).abs() / denom;
+            assert!(diff < HIERARCHY_VS_BRUTE_RELATIVE, "n {n:?} ch {ch}: {} vs {} ({diff:e})", got[ch], b[ch]);
+        }
     }
 }
 
@@ -164,12 +219,12 @@ fn the_stepping_job_equals_the_parallel_map() {
 }
 
 #[test]
-fn the_apps_exact_map_sums_the_full_probe_on_at_least_128_by_64_normals() {
+fn the_apps_exact_map_sums_the_full_probe_on_at_least_256_by_128_normals() {
     use shlab::model::state::{self, EXACT_GRID, SMALL_MAX_TEXELS};
     let probe = random_probe(Layout::Equirect, 512, 5);
     assert!(probe.width() * probe.height() > SMALL_MAX_TEXELS, "bigger than the figures' copy");
     let (w, h) = EXACT_GRID;
-    assert!(w >= 128 && h >= 64, "{w}×{h} normals");
+    assert!(w >= 256 && h >= 128, "{w}×{h} normals");
     let fractions = std::sync::Mutex::new(Vec::new());
     let result = state::compute_exact(&probe, &|f| fractions.lock().expect("lock").push(f));
     assert_eq!((result.map.width, result.map.height), EXACT_GRID);

@@ -22,7 +22,14 @@ pub struct Args {
     /// Print JSON instead of Markdown.
     #[arg(long)]
     json: bool,
+    /// Only these tables, comma-separated: projection, transforms, exact,
+    /// frames, decode (default: all).
+    #[arg(long, value_delimiter = ',')]
+    only: Vec<String>,
 }
+
+/// The tables `--only` may name, in the order they print.
+const TOPICS: [&str; 5] = ["projection", "transforms", "exact", "frames", "decode"];
 
 /// What one run measures: sizes, orders, repetitions.
 struct Plan {
@@ -121,11 +128,25 @@ pub fn run(args: Args) -> Result<(), String> {
     json.insert("machine".into(), machine.into());
     json.insert("quick".into(), args.quick.into());
 
-    projection(&plan, all_threads, &mut md, &mut json)?;
-    row_transforms(&plan, &mut md, &mut json)?;
-    exact(&plan, &mut md, &mut json)?;
-    frames(&plan, &mut md, &mut json);
-    decode(&plan, &mut md, &mut json)?;
+    if let Some(bad) = args.only.iter().find(|t| !TOPICS.contains(&t.as_str())) {
+        return Err(format!("--only: unknown table {bad:?} (one of {})", TOPICS.join(", ")));
+    }
+    let wanted = |topic: &str| args.only.is_empty() || args.only.iter().any(|t| t == topic);
+    if wanted("projection") {
+        projection(&plan, all_threads, &mut md, &mut json)?;
+    }
+    if wanted("transforms") {
+        row_transforms(&plan, &mut md, &mut json)?;
+    }
+    if wanted("exact") {
+        exact(&plan, &mut md, &mut json)?;
+    }
+    if wanted("frames") {
+        frames(&plan, &mut md, &mut json);
+    }
+    if wanted("decode") {
+        decode(&plan, &mut md, &mut json)?;
+    }
 
     if args.json {
         println!("{}", serde_json::to_string_pretty(&json).map_err(|e| e.to_string())?);
@@ -279,13 +300,17 @@ fn exact(plan: &Plan, md: &mut String, json: &mut serde_json::Map<String, serde_
         }
     }
     let pairs = (hierarchy.texel_count() * gw * gh) as f64;
+    let method = match hierarchy {
+        IrradianceHierarchy::Rows(_) => "row arcs (prefix sums per texel row)",
+        IrradianceHierarchy::Tiles(_) => "tile hierarchy",
+    };
     let hierarchy_seconds = build_seconds + map_seconds;
     let _ = writeln!(
         md,
         "## Exact irradiance ({pw}×{ph} probe, {gw}×{gh} normals, all threads)\n\n\
          | method | seconds | texel·normal pairs/s | speed-up | max relative difference |\n|---|---|---|---|---|\n\
          | brute force O(S·T) (timed on {} normals, scaled) | {:.3} | {:.3e} | 1× | — |\n\
-         | tile hierarchy (build {:.3} s + map {:.3} s) | {:.3} | {:.3e} (equivalent) | {:.0}× | {worst:.1e} |\n",
+         | {method} (build {:.3} s + map {:.3} s) | {:.3} | {:.3e} (equivalent) | {:.0}× | {worst:.1e} |\n",
         cells.len(),
         brute_seconds,
         pairs / brute_seconds,

@@ -2,9 +2,10 @@
 //! coefficients once at the maximum order (the order slider truncates, so
 //! moving it projects nothing), and the exact irradiance map only when
 //! something shows it: [`EXACT_GRID`] normals over every texel of the
-//! full-resolution probe, summed by the tile hierarchy
-//! ([`reference::IrradianceHierarchy`]), which is the brute force's sum
-//! regrouped (exact to round-off) at about O(T·√S) instead of O(S·T).
+//! full-resolution probe, summed by [`reference::IrradianceHierarchy`]
+//! (row arcs on an equirect probe, a tile hierarchy otherwise), which is
+//! the brute force's sum regrouped (exact to round-off) at about O(T·√S)
+//! instead of O(S·T).
 
 use super::measure::Timer;
 use crate::probe::{Geometry, Layout, LayoutChoice, Probe};
@@ -15,11 +16,10 @@ use crate::{project, sh::Window};
 use std::sync::Arc;
 
 /// Grid of normals of the exact irradiance map the renderer looks up and
-/// every error is measured on: 2.8° cells. The issue asks for 256×128, but
-/// the hierarchy computes that in several seconds on 2 cores (24 s loaded),
-/// so the app keeps a grid it fills in about the time the old 64×32 brute
-/// force over a downsampled copy took, now over every texel of the probe.
-pub const EXACT_GRID: (usize, usize) = (128, 64);
+/// every error is measured on: 1.4° cells, what issue 12 asks for. On an
+/// equirect probe the row arcs ([`reference::RowArcs`]) fill it from a
+/// 2048×1024 probe in well under a second on 2 cores (`shlab bench`).
+pub const EXACT_GRID: (usize, usize) = (256, 128);
 /// Figures draw the probe area-averaged to at most this many texels
 /// ([`ProbeState::small`]); the exact irradiance always sums the full probe.
 pub const SMALL_MAX_TEXELS: usize = 512 * 256;

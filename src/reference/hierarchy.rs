@@ -28,8 +28,77 @@
 //! are visited. A great circle crosses about O(√S) of the S texels' tiles
 //! at the finest level, so E(n) costs about O(√S) instead of O(S): T
 //! normals cost O(T·√S) instead of the brute force's O(S·T).
+//!
+//! # Equirect probes: one arc per row
+//!
+//! [`IrradianceHierarchy`] picks the cheaper exact method per layout. On the
+//! latitude–longitude grid every texel row is a circle of constant θ, whose
+//! texels above a normal's horizon form one arc: with prefix sums along the
+//! rows ([`super::arcs`]) a row costs O(1), so E(n) costs O(H) = O(√S) with
+//! a far smaller constant than the tiles (measured: the tiles visit about
+//! 5% of the texels per normal on a 1024×512 probe, the arcs about 0.5%).
+//! The other layouts keep the tile hierarchy.
 
-use crate::probe::Probe;
+use super::arcs::RowArcs;
+use crate::probe::{Layout, Probe};
+
+/// The exact irradiance of a probe, Σ L Δω max(0, n·ω) regrouped so that
+/// it costs far less than the brute force: row arcs on an equirect probe,
+/// the tile hierarchy on every other layout. Build once, evaluate E(n) for
+/// any number of normals.
+#[derive(Clone, Debug)]
+pub enum IrradianceHierarchy {
+    /// Prefix sums along the rows of an equirect probe ([`RowArcs`]).
+    Rows(RowArcs),
+    /// The tile hierarchy with bounding cones ([`TileHierarchy`]).
+    Tiles(TileHierarchy),
+}
+
+impl IrradianceHierarchy {
+    /// Builds the fastest exact structure for `probe`'s layout.
+    pub fn new(probe: &Probe) -> Self {
+        match probe.geometry.layout {
+            Layout::Equirect => IrradianceHierarchy::Rows(RowArcs::new(probe)),
+            _ => IrradianceHierarchy::Tiles(TileHierarchy::new(probe)),
+        }
+    }
+
+    /// Number of texels summed (non-black, inside the layout's domain).
+    pub fn texel_count(&self) -> usize {
+        match self {
+            IrradianceHierarchy::Rows(r) => r.texel_count(),
+            IrradianceHierarchy::Tiles(t) => t.texel_count(),
+        }
+    }
+
+    /// E(n) = Σ L Δω max(0, n·ω) for a unit normal n (probe frame), per
+    /// channel: the same sum as the brute force, regrouped.
+    pub fn irradiance(&self, n: [f64; 3]) -> [f64; 3] {
+        match self {
+            IrradianceHierarchy::Rows(r) => r.irradiance(n),
+            IrradianceHierarchy::Tiles(t) => t.irradiance(n),
+        }
+    }
+
+    /// E at every normal of row `row` of a `width`×`height` grid of normals
+    /// ([`crate::sh::grid_direction`]).
+    pub fn irradiance_grid_row(&self, width: usize, height: usize, row: usize) -> Vec<[f64; 3]> {
+        match self {
+            IrradianceHierarchy::Rows(r) => r.irradiance_grid_row(width, height, row),
+            IrradianceHierarchy::Tiles(t) => {
+                (0..width).map(|col| t.irradiance(crate::sh::grid_direction(row, col, width, height))).collect()
+            }
+        }
+    }
+
+    /// What E(n) cost: (tiles or rows visited, texels summed one by one).
+    pub fn work(&self, n: [f64; 3]) -> (usize, usize) {
+        match self {
+            IrradianceHierarchy::Rows(r) => r.work(n),
+            IrradianceHierarchy::Tiles(t) => t.work(n),
+        }
+    }
+}
 
 /// Texels per leaf tile at most: a leaf that the terminator cuts is summed
 /// texel by texel, so small leaves do less brute force and large leaves
@@ -59,10 +128,10 @@ struct Tile {
     end: u32,
 }
 
-/// The tile hierarchy of one probe: build once, evaluate E(n) for any
-/// number of normals.
+/// The tile hierarchy of one probe (any layout): build once, evaluate E(n)
+/// for any number of normals.
 #[derive(Clone, Debug)]
-pub struct IrradianceHierarchy {
+pub struct TileHierarchy {
     tiles: Vec<Tile>,
     root: Option<u32>,
     /// Texel directions (probe frame), structure of arrays, in leaf order.
@@ -73,12 +142,12 @@ pub struct IrradianceHierarchy {
     power: [Vec<f64>; 3],
 }
 
-impl IrradianceHierarchy {
+impl TileHierarchy {
     /// Builds the hierarchy over every texel of `probe` (black texels and
     /// texels outside the layout's domain add nothing and are left out).
     pub fn new(probe: &Probe) -> Self {
         let g = probe.geometry;
-        let mut h = IrradianceHierarchy {
+        let mut h = TileHierarchy {
             tiles: Vec::new(),
             root: None,
             x: Vec::new(),

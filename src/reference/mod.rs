@@ -4,15 +4,18 @@
 //! every normal of an equirect grid. Summed texel by texel
 //! ([`brute_force_irradiance`]) that is O(S·T), the cost the lecture's
 //! "problem with traditional irradiance maps" slide is about. The same sum
-//! regrouped over a tile hierarchy ([`hierarchy`], used by
-//! [`exact_irradiance`]) is still exact but costs about O(T·√S). Normals use
+//! regrouped ([`hierarchy`], used by [`exact_irradiance`]: one arc per
+//! texel row on an equirect probe ([`arcs`]), a tile hierarchy on the other
+//! layouts) is still exact but costs about O(T·√S). Normals use
 //! the probe frame and pixel centres of [`crate::probe`] (θ = π(i+½)/H,
 //! φ = 2π(j+½)/W), and each normal cell is weighted by its exact solid angle
 //! in the error metrics.
 
+pub mod arcs;
 pub mod hierarchy;
 
-pub use hierarchy::IrradianceHierarchy;
+pub use arcs::RowArcs;
+pub use hierarchy::{IrradianceHierarchy, TileHierarchy};
 
 use crate::parallel;
 use crate::probe::{Geometry, Layout, Probe};
@@ -84,7 +87,7 @@ pub fn grid_normal(width: usize, height: usize, row: usize, col: usize) -> [f64;
 }
 
 /// Exact irradiance of `probe` on a `width`×`height` grid of normals, by
-/// the tile hierarchy ([`IrradianceHierarchy`]): the brute force's sum,
+/// the hierarchy ([`IrradianceHierarchy`]: row arcs or tiles): the brute force's sum,
 /// regrouped, at about O(T·√S) instead of O(S·T). `progress` is called
 /// with the finished fraction (0..=1) from worker threads as rows complete.
 pub fn exact_irradiance(probe: &Probe, width: usize, height: usize, progress: &(dyn Fn(f64) + Sync)) -> IrradianceMap {
@@ -102,8 +105,7 @@ pub fn hierarchy_irradiance(
 ) -> IrradianceMap {
     let done = AtomicUsize::new(0);
     let rows = parallel::map(height, |row| {
-        let out: Vec<[f64; 3]> =
-            (0..width).map(|col| hierarchy.irradiance(grid_normal(width, height, row, col))).collect();
+        let out = hierarchy.irradiance_grid_row(width, height, row);
         let finished = done.fetch_add(1, Ordering::Relaxed) + 1;
         progress(finished as f64 / height as f64);
         out
@@ -142,11 +144,20 @@ pub fn brute_force_at(probe: &Probe, normals: &[[f64; 3]]) -> Vec<[f64; 3]> {
 pub trait Irradiance {
     /// E(n) for a unit normal `n` in the probe frame.
     fn irradiance(&self, n: [f64; 3]) -> [f64; 3];
+
+    /// E at every normal of row `row` of a `width`×`height` grid.
+    fn grid_row(&self, width: usize, height: usize, row: usize) -> Vec<[f64; 3]> {
+        (0..width).map(|col| self.irradiance(grid_normal(width, height, row, col))).collect()
+    }
 }
 
 impl Irradiance for IrradianceHierarchy {
     fn irradiance(&self, n: [f64; 3]) -> [f64; 3] {
         IrradianceHierarchy::irradiance(self, n)
+    }
+
+    fn grid_row(&self, width: usize, height: usize, row: usize) -> Vec<[f64; 3]> {
+        self.irradiance_grid_row(width, height, row)
     }
 }
 
@@ -163,7 +174,7 @@ pub struct RowJob<E> {
     next_row: usize,
 }
 
-/// The exact irradiance by the tile hierarchy, built when the job is created.
+/// The exact irradiance by the hierarchy (row arcs or tiles), built when the job is created.
 pub type ExactIrradianceJob = RowJob<IrradianceHierarchy>;
 /// The plain brute force: every texel for every normal.
 pub type BruteForceJob = RowJob<BruteForceSum>;
@@ -180,7 +191,7 @@ impl<E: Irradiance> RowJob<E> {
 
     /// E for every normal of one grid row.
     fn row(&self, row: usize) -> Vec<[f64; 3]> {
-        (0..self.width).map(|col| self.eval.irradiance(grid_normal(self.width, self.height, row, col))).collect()
+        self.eval.grid_row(self.width, self.height, row)
     }
 
     /// Computes up to `rows` more rows; true when all are done.

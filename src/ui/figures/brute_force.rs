@@ -1,7 +1,8 @@
 //! `brute-force-cost`: three ways to the same irradiance map timed live as
-//! S grows, T fixed: the O(S·T) brute force, the exact tile hierarchy
-//! ([`crate::reference::IrradianceHierarchy`]: the same sum regrouped, about
-//! O(T·√S) once built) and SH (project to 9 numbers, evaluate T normals);
+//! S grows, T fixed: the O(S·T) brute force, the exact hierarchy
+//! ([`crate::reference::IrradianceHierarchy`]: the same sum regrouped, one
+//! arc of prefix sums per texel row on an equirect probe, about O(T·√S)
+//! once built) and SH (project to 9 numbers, evaluate T normals);
 //! a table, a log-log plot and the exponent of each fitted over the points.
 
 use super::plot::{BLUE, GREEN, ORANGE, measurement, ms, table};
@@ -90,7 +91,7 @@ impl Figure for BruteForceCost {
         };
         let series: [Series; 3] = [
             ("brute force O(S·T)", |p| p.brute_seconds, ORANGE),
-            ("hierarchy ≈ O(S log S + T·√S), exact", BruteForcePoint::hierarchy_seconds, GREEN),
+            ("hierarchy (row arcs) ≈ O(S + T·√S), exact", BruteForcePoint::hierarchy_seconds, GREEN),
             ("SH O(9·S + 9·T)", |p| p.sh_seconds, BLUE),
         ];
         Plot::new("brute plot")
