@@ -37,7 +37,10 @@ pub fn decode(name: &str, bytes: &[u8]) -> Result<Probe, crate::probe::ProbeErro
 /// [`decode`] read as `choice` (a square mirror-ball photo is never auto-detected).
 pub fn decode_as(name: &str, bytes: &[u8], choice: LayoutChoice) -> Result<Probe, crate::probe::ProbeError> {
     let probe = Probe::decode(name, bytes, choice)?;
-    Ok(probe.downsampled_to(MAX_PROBE_TEXELS))
+    // Moved, not copied, when it is small enough (`downsampled_to` clones
+    // then: a second 25 MB for a 2048×1024 probe).
+    let factor = probe.downsample_factor_for(MAX_PROBE_TEXELS);
+    Ok(if factor <= 1 { probe } else { probe.downsample(factor) })
 }
 
 /// The generated sun on black: a 3° disc, 10⁴ times brighter than the
