@@ -263,7 +263,7 @@ impl RowArcs {
         let mut tallies: Vec<Tally> = (0..width).map(|_| Tally::default()).collect();
         // Texel rows outside, normals inside: one row's prefixes and pixels
         // stay in cache for the whole ring of normals (the other order
-        // misses the cache on every row, measured 8× slower).
+        // misses the cache on every row, measured about 2× slower).
         for (i, &span) in spans.iter().enumerate() {
             for ((tally, &n), &centre) in tallies.iter_mut().zip(&normals).zip(&centres) {
                 self.add_row(tally, n, centre, i, span);
