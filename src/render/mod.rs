@@ -9,6 +9,7 @@
 //! so the same code runs where float32 filtering is missing (WebGL2).
 
 pub mod bindings;
+pub mod compute;
 pub mod error;
 pub mod pipelines;
 mod readback;

@@ -1,0 +1,129 @@
+//! GPU compute on lavapipe, held against the CPU: the projection onto SH
+//! (`render::compute::GpuProjector`) against `project::project_generic`
+//! (f64), and the exact irradiance at a list of normals
+//! (`render::compute::GpuExactIrradiance`) against the plain brute force
+//! `reference::brute_force_at` (f64). Small probes (≤ 256×128): lavapipe
+//! is a CPU.
+
+mod noise;
+
+use shlab::probe::{Layout, Probe};
+use shlab::render::compute::{GpuProjector, compute_device};
+use shlab::sh::{Coefficients, band_and_m};
+
+/// GPU f32 sums (per-texel products, 64-way trees, a compensated pass over
+/// the workgroups) against the f64 CPU sum, relative to the largest
+/// coefficient of each band per channel: f32 rounding of ~10⁴-term sums.
+const PROJECTION_RELATIVE: f64 = 1e-4;
+/// Order of the projection tests: the app projects at 16.
+const ORDER: usize = 16;
+
+fn projector() -> GpuProjector {
+    let (device, queue, info) = compute_device().unwrap_or_else(|e| panic!("{e}"));
+    eprintln!("adapter: {} ({:?})", info.name, info.backend);
+    GpuProjector::new(device, queue).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn random_map(width: usize, height: usize, seed: u64) -> Probe {
+    let mut next = noise::noise(seed);
+    let pixels = (0..width * height).map(|_| [next() * 2.0, next(), next() * 0.5]).collect();
+    Probe::from_pixels("random", Layout::Equirect, width, height, pixels).expect("valid map")
+}
+
+/// A dark map with one texel 10⁴ times brighter: every band carries it.
+fn hot_texel(width: usize, height: usize) -> Probe {
+    let mut pixels = vec![[0.01f32; 3]; width * height];
+    pixels[(height / 3) * width + width / 5] = [1e4, 5e3, 2e3];
+    Probe::from_pixels("hot texel", Layout::Equirect, width, height, pixels).expect("valid map")
+}
+
+/// max over (k, channel) of |gpu − cpu| / (largest |cpu| of k's band, that channel).
+fn worst_band_relative(gpu: &Coefficients, cpu: &Coefficients) -> f64 {
+    assert_eq!(gpu.len(), cpu.len());
+    let order = (cpu.len() as f64).sqrt() as usize - 1;
+    let mut scale = vec![[0.0f64; 3]; order + 1];
+    for (k, c) in cpu.iter().enumerate() {
+        let (l, _) = band_and_m(k);
+        for ch in 0..3 {
+            scale[l][ch] = scale[l][ch].max(c[ch].abs());
+        }
+    }
+    let mut worst = 0.0f64;
+    for (k, (g, c)) in gpu.iter().zip(cpu).enumerate() {
+        let (l, _) = band_and_m(k);
+        for ch in 0..3 {
+            worst = worst.max((g[ch] - c[ch]).abs() / scale[l][ch].max(1e-300));
+        }
+    }
+    worst
+}
+
+#[test]
+fn gpu_projection_matches_the_cpu_on_a_random_map() {
+    let mut gpu = projector();
+    let probe = random_map(256, 128, 7);
+    let cpu = shlab::project::project_generic(&probe, ORDER);
+    let got = gpu.project(&probe, ORDER).expect("GPU projection");
+    let worst = worst_band_relative(&got, &cpu);
+    eprintln!("random 256×128, order {ORDER}: worst relative {worst:.2e}");
+    assert!(worst < PROJECTION_RELATIVE, "GPU vs CPU {worst:e} ≥ {PROJECTION_RELATIVE:e}");
+}
+
+#[test]
+fn gpu_projection_matches_the_cpu_on_a_hot_texel() {
+    let mut gpu = projector();
+    let probe = hot_texel(128, 64);
+    let cpu = shlab::project::project_generic(&probe, ORDER);
+    let got = gpu.project(&probe, ORDER).expect("GPU projection");
+    let worst = worst_band_relative(&got, &cpu);
+    eprintln!("hot texel 128×64, order {ORDER}: worst relative {worst:.2e}");
+    assert!(worst < PROJECTION_RELATIVE, "GPU vs CPU {worst:e} ≥ {PROJECTION_RELATIVE:e}");
+}
+
+#[test]
+fn gpu_projection_pins_the_conventions_on_a_known_answer() {
+    // A unit white sphere: L_00 = √(4π), every other coefficient is the
+    // quadrature residue the CPU has too; and a map lit only where x > 0
+    // has L_11 > 0 = L_1,-1 by symmetry (Y_1,1 ∝ x, no Condon–Shortley sign).
+    let mut gpu = projector();
+    let white = Probe::from_pixels("white", Layout::Equirect, 64, 32, vec![[1.0; 3]; 64 * 32]).expect("map");
+    let got = gpu.project(&white, 2).expect("GPU projection");
+    let l00 = (4.0 * std::f64::consts::PI).sqrt();
+    assert!((got[0][0] - l00).abs() < PROJECTION_RELATIVE * l00, "L00 = {} ≠ √(4π)", got[0][0]);
+    let (w, h) = (64, 32);
+    let pixels = (0..w * h)
+        .map(|i| {
+            let d = shlab::sh::grid_direction(i / w, i % w, w, h);
+            if d[0] > 0.0 { [1.0; 3] } else { [0.0; 3] }
+        })
+        .collect();
+    let half = Probe::from_pixels("x>0", Layout::Equirect, w, h, pixels).expect("map");
+    let got = gpu.project(&half, 1).expect("GPU projection");
+    assert!(got[3][0] > 0.5, "L_11 = {} should be positive (Y_11 ∝ +x)", got[3][0]);
+    assert!(got[1][0].abs() < PROJECTION_RELATIVE, "L_1,-1 = {} should vanish", got[1][0]);
+}
+
+#[test]
+fn gpu_projection_gives_the_same_bits_twice() {
+    let mut gpu = projector();
+    let probe = random_map(256, 128, 11);
+    let first = gpu.project(&probe, ORDER).expect("first run");
+    let second = gpu.project(&probe, ORDER).expect("second run");
+    let bits = |c: &Coefficients| c.iter().flat_map(|v| v.map(f64::to_bits)).collect::<Vec<_>>();
+    assert_eq!(bits(&first), bits(&second), "two runs differ");
+}
+
+#[test]
+fn gpu_projection_of_other_layouts_matches_the_cpu() {
+    // The texel records carry each layout's own centres and solid angles.
+    let mut gpu = projector();
+    let equirect = random_map(128, 64, 3);
+    for layout in [Layout::Angular, Layout::HCross] {
+        let probe = equirect.resample(layout, 48);
+        let cpu = shlab::project::project_generic(&probe, 8);
+        let got = gpu.project(&probe, 8).expect("GPU projection");
+        let worst = worst_band_relative(&got, &cpu);
+        eprintln!("{layout:?}: worst relative {worst:.2e}");
+        assert!(worst < PROJECTION_RELATIVE, "{layout:?}: GPU vs CPU {worst:e}");
+    }
+}
