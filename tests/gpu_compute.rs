@@ -8,7 +8,7 @@
 mod noise;
 
 use shlab::probe::{Layout, Probe};
-use shlab::render::compute::{GpuProjector, compute_device};
+use shlab::render::compute::{GpuExactIrradiance, GpuProjector, compute_device};
 use shlab::sh::{Coefficients, band_and_m};
 
 /// GPU f32 sums (per-texel products, 64-way trees, a compensated pass over
@@ -126,4 +126,91 @@ fn gpu_projection_of_other_layouts_matches_the_cpu() {
         eprintln!("{layout:?}: worst relative {worst:.2e}");
         assert!(worst < PROJECTION_RELATIVE, "{layout:?}: GPU vs CPU {worst:e}");
     }
+}
+
+/// GPU exact irradiance (f32 arithmetic over f64 prefix sums split in two
+/// f32 halves) against the f64 brute force, relative to each normal's E:
+/// f32 rounding of H row terms and of the arc ends.
+const EXACT_RELATIVE: f64 = 1e-4;
+
+fn exact_on_gpu(probe: &Probe) -> GpuExactIrradiance {
+    let (device, queue, _) = compute_device().unwrap_or_else(|e| panic!("{e}"));
+    GpuExactIrradiance::new(device, queue, probe).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// Normals of a 24×12 grid plus the poles, the axes and the sun's terminator.
+fn test_normals(extra: &[[f64; 3]]) -> Vec<[f64; 3]> {
+    let mut normals: Vec<[f64; 3]> =
+        (0..12).flat_map(|i| (0..24).map(move |j| shlab::sh::grid_direction(i, j, 24, 12))).collect();
+    normals.extend([[0.0, 0.0, 1.0], [0.0, 0.0, -1.0], [1.0, 0.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]);
+    normals.extend_from_slice(extra);
+    normals
+}
+
+fn worst_relative(gpu: &[[f64; 3]], cpu: &[[f64; 3]]) -> f64 {
+    gpu.iter()
+        .zip(cpu)
+        .flat_map(|(g, c)| (0..3).map(move |ch| (g[ch] - c[ch]).abs() / c[ch].abs().max(1e-300)))
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn gpu_exact_irradiance_matches_the_brute_force_on_a_random_map() {
+    let probe = random_map(256, 128, 5);
+    let normals = test_normals(&[]);
+    let cpu = shlab::reference::brute_force_at(&probe, &normals);
+    let gpu = exact_on_gpu(&probe).irradiance_at(&normals).expect("GPU exact irradiance");
+    let worst = worst_relative(&gpu, &cpu);
+    eprintln!("random 256×128, {} normals: worst relative {worst:.2e}", normals.len());
+    assert!(worst < EXACT_RELATIVE, "GPU vs brute force {worst:e} ≥ {EXACT_RELATIVE:e}");
+}
+
+#[test]
+fn gpu_exact_irradiance_matches_the_brute_force_next_to_a_bright_sun() {
+    // A 0.5° sun at 10⁵ over a unit sky, centred on a texel centre so that
+    // it lights at least that texel of the 256×128 map, and normals whose
+    // horizon runs through the sun: the f32 prefix alone would lose the sky.
+    let (theta, phi) = (shlab::sh::grid_theta(45, 128), shlab::sh::grid_phi(93, 256));
+    let s = shlab::sh::direction(theta, phi);
+    let probe = Probe::sun("sun", 256, s, 0.25f64.to_radians(), 1e5, 1.0);
+    assert_eq!(probe.layout(), Layout::Equirect);
+    assert!(probe.pixels.iter().any(|p| p[0] > 1.0), "the sun lights a texel");
+    // Perpendicular to the sun (terminator through it) and tilted ±0.2°.
+    let mut extra = Vec::new();
+    for tilt in [-0.2f64, 0.0, 0.2] {
+        let t = tilt.to_radians();
+        extra.push(shlab::sh::direction(theta + std::f64::consts::FRAC_PI_2 + t, phi));
+        extra.push(shlab::sh::direction(theta - std::f64::consts::FRAC_PI_2 - t, phi));
+    }
+    extra.push(s);
+    let normals = test_normals(&extra);
+    let cpu = shlab::reference::brute_force_at(&probe, &normals);
+    let gpu = exact_on_gpu(&probe).irradiance_at(&normals).expect("GPU exact irradiance");
+    let worst = worst_relative(&gpu, &cpu);
+    eprintln!("sun 256×128, {} normals: worst relative {worst:.2e}", normals.len());
+    assert!(worst < EXACT_RELATIVE, "GPU vs brute force {worst:e} ≥ {EXACT_RELATIVE:e}");
+    // The sun's own normal sees it: E there is far above the sky's π.
+    let at_sun = gpu[normals.len() - 1][0];
+    assert!(at_sun > 10.0 * std::f64::consts::PI, "E toward the sun = {at_sun}");
+}
+
+#[test]
+fn gpu_exact_irradiance_of_a_white_sphere_is_pi() {
+    // The white furnace: E = π for every normal (the solid angles sum to 4π).
+    let white = Probe::from_pixels("white", Layout::Equirect, 64, 32, vec![[1.0; 3]; 64 * 32]).expect("map");
+    let normals = test_normals(&[]);
+    let gpu = exact_on_gpu(&white).irradiance_at(&normals).expect("GPU exact irradiance");
+    let cpu = shlab::reference::brute_force_at(&white, &normals);
+    for (g, c) in gpu.iter().zip(&cpu) {
+        assert!((g[0] - std::f64::consts::PI).abs() < 1e-2, "E = {} far from π", g[0]);
+        assert!((g[0] - c[0]).abs() < EXACT_RELATIVE * c[0], "GPU {} vs brute force {}", g[0], c[0]);
+    }
+}
+
+#[test]
+fn gpu_exact_irradiance_refuses_other_layouts_with_a_message() {
+    let angular = random_map(64, 32, 1).resample(Layout::Angular, 32);
+    let (device, queue, _) = compute_device().unwrap_or_else(|e| panic!("{e}"));
+    let e = GpuExactIrradiance::new(device, queue, &angular).expect_err("angular is not equirect");
+    assert!(e.to_string().contains("equirect"), "{e}");
 }

@@ -158,7 +158,6 @@ fn projection(
     let _ = writeln!(
         md,
         "## Projection (ms, best of repeated runs; speed-up = separable f64 time ÷ this path's)\n\n\
-         GPU projection: not built (issue 12 item 4), so no GPU column.\n\n\
          | size | L | threads | generic f64 | separable f64 | f32 SIMD | f32 Mpix/s | f32 speed-up | generic speed-up | f32 vs f64 (max rel.) |\n\
          |---|---|---|---|---|---|---|---|---|---|"
     );
@@ -212,6 +211,14 @@ fn projection(
     }
     md.push('\n');
     json.insert("projection".into(), rows.into());
+    // The GPU rows, where an adapter with compute exists (render::compute).
+    match shlab::render::compute::bench_rows(&plan.sizes, &plan.orders, plan.min_seconds, plan.generic_work_limit) {
+        Ok((text, gpu)) => {
+            md.push_str(&text);
+            json.insert("gpu_projection".into(), gpu.into());
+        }
+        Err(e) => md.push_str(&format!("GPU projection: {e}\n\n")),
+    }
     Ok(())
 }
 

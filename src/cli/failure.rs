@@ -42,6 +42,8 @@ pub enum CliError {
     IrradianceWithEngine { engine: &'static str },
     /// A required input left out (the message says which).
     Missing(&'static str),
+    /// `shlab sh --gpu`: no compute device, or the GPU pass failed.
+    Gpu(shlab::render::compute::ComputeError),
     /// `shlab bench` could not run a measurement (the message says which and why).
     Bench(String),
     /// `shlab lessons --verify`: a check failed or a step could not run (the summary).
@@ -80,6 +82,7 @@ impl fmt::Display for CliError {
                 write!(f, "--irradiance applies to text, json, wgsl and glsl; the {engine} format has its own scaling")
             }
             CliError::Missing(what) => f.write_str(what),
+            CliError::Gpu(e) => write!(f, "--gpu: {e}"),
             CliError::Bench(why) => write!(f, "bench: {why}"),
             CliError::Verify(summary) => f.write_str(summary),
         }

@@ -82,6 +82,12 @@ pub struct Args {
     /// separable or per-texel sum). JSON `seconds` times the projection alone.
     #[arg(long, default_value = "fast", value_parser = ["fast", "f64"])]
     sum: String,
+    /// Project on the GPU (compute shaders on Vulkan, Metal or DX12): f32
+    /// sums as a deterministic two-stage reduction, within 1e-4 of f64
+    /// (tests/gpu_compute.rs). `seconds` then includes the texel records,
+    /// upload and readback, not building the pipelines.
+    #[arg(long)]
+    gpu: bool,
 }
 
 /// Where the coefficients came from, for the printout.
@@ -124,8 +130,16 @@ pub fn run(args: Args) -> Result<(), CliError> {
         let order = args.order.ok_or(CliError::Missing("--order L is required for a probe"))?;
         check_order(order)?;
         let p: Probe = load(&ProbeArgs { probe: path.clone(), layout: args.layout })?;
+        let mut gpu = args.gpu.then(gpu_projector).transpose()?;
+        if let Some(gpu) = gpu.as_mut() {
+            gpu.prepare(order).map_err(CliError::Gpu)?;
+        }
         let start = Instant::now();
-        let radiance = if args.sum == "f64" { project::project(&p, order) } else { project::project_fast(&p, order) };
+        let radiance = match gpu.as_mut() {
+            Some(gpu) => gpu.project(&p, order).map_err(CliError::Gpu)?,
+            None if args.sum == "f64" => project::project(&p, order),
+            None => project::project_fast(&p, order),
+        };
         seconds = start.elapsed().as_secs_f64();
         let image = Some((p.layout().name().to_string(), p.width(), p.height()));
         (Source { name: path, image }, radiance, order)
@@ -162,6 +176,13 @@ pub fn run(args: Args) -> Result<(), CliError> {
 }
 
 /// `AXIS:DEG[,AXIS:DEG…]` → the world-frame rotation, the first one applied first.
+/// The GPU projector of `--gpu` on a compute device.
+fn gpu_projector() -> Result<shlab::render::compute::GpuProjector, CliError> {
+    let (device, queue, info) = shlab::render::compute::compute_device().map_err(CliError::Gpu)?;
+    eprintln!("projecting on {}", shlab::render::compute::backend_label(&info));
+    shlab::render::compute::GpuProjector::new(device, queue).map_err(CliError::Gpu)
+}
+
 pub fn parse_rotation(spec: &str) -> Result<Matrix3, CliError> {
     let mut total = rotation::IDENTITY;
     for part in spec.split(',') {

@@ -13,8 +13,12 @@
 //! Their shaders are `shaders/project.wgsl` and `shaders/exact.wgsl`,
 //! embedded like the scene's, and prefixed with constants from Rust.
 
+mod exact;
 mod project;
 
+pub use exact::GpuExactIrradiance;
+#[cfg(not(target_arch = "wasm32"))]
+pub use project::bench_rows;
 pub use project::{GpuProjector, MAX_GPU_ORDER};
 
 use std::fmt;
@@ -56,17 +60,17 @@ pub fn compute_supported(adapter: &wgpu::Adapter) -> bool {
         && check_limits(&adapter.limits()).is_ok()
 }
 
-/// The device limits the passes need: a workgroup of [`WORKGROUP`] and four
-/// storage buffers in one stage.
+/// The device limits the passes need: a workgroup of [`WORKGROUP`] and five
+/// storage buffers in one stage (WebGPU guarantees 8).
 fn check_limits(limits: &wgpu::Limits) -> Result<(), ComputeError> {
     if limits.max_compute_invocations_per_workgroup < WORKGROUP || limits.max_compute_workgroup_size_x < WORKGROUP {
         return Err(ComputeError::Unsupported {
             reason: format!("workgroups of {WORKGROUP} invocations are not allowed (WebGL2 has no compute)"),
         });
     }
-    if limits.max_storage_buffers_per_shader_stage < 4 {
+    if limits.max_storage_buffers_per_shader_stage < 5 {
         return Err(ComputeError::Unsupported {
-            reason: format!("{} storage buffers per stage, 4 needed", limits.max_storage_buffers_per_shader_stage),
+            reason: format!("{} storage buffers per stage, 5 needed", limits.max_storage_buffers_per_shader_stage),
         });
     }
     Ok(())

@@ -66,6 +66,12 @@ impl GpuProjector {
         Ok(GpuProjector { device, queue, pipelines: HashMap::new() })
     }
 
+    /// Builds the pipelines of `order` now (the first projection at an
+    /// order would otherwise include compiling them).
+    pub fn prepare(&mut self, order: usize) -> Result<(), ComputeError> {
+        self.pipelines(order).map(|_| ())
+    }
+
     fn pipelines(&mut self, order: usize) -> Result<&Pipelines, ComputeError> {
         if !self.pipelines.contains_key(&order) {
             let constants = format!(
@@ -223,4 +229,87 @@ fn texel_records(probe: &Probe) -> Vec<Texel> {
         }
     }
     out
+}
+
+/// The GPU rows of `shlab bench`'s projection table: for each size and
+/// order, the GPU projection's best time (texel records, upload, both
+/// passes and readback; pipelines built beforehand) against the f64
+/// separable path on all threads in the same run, and their largest
+/// difference relative to the largest coefficient. Entries with
+/// S·(L+1)² above `work_limit` are skipped (on a CPU adapter such as
+/// lavapipe they take minutes). Returns Markdown and JSON rows.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn bench_rows(
+    sizes: &[(usize, usize)],
+    orders: &[usize],
+    min_seconds: f64,
+    work_limit: usize,
+) -> Result<(String, Vec<serde_json::Value>), ComputeError> {
+    use std::fmt::Write as _;
+    let (device, queue, info) = super::compute_device()?;
+    let cpu_adapter = info.device_type == wgpu::DeviceType::Cpu;
+    let mut gpu = GpuProjector::new(device, queue)?;
+    let label = super::backend_label(&info);
+    let mut md = format!(
+        "### GPU projection on {label}\n\n{}| size | L | GPU ms | separable f64 ms (all threads) | f64 time ÷ GPU time | GPU vs f64 (max rel.) |\n|---|---|---|---|---|---|\n",
+        if cpu_adapter {
+            "A CPU adapter (lavapipe): the GPU path runs on the same cores as the CPU paths, so its time \
+             is no GPU's speed; large entries are skipped.\n\n"
+        } else {
+            ""
+        }
+    );
+    let mut rows = Vec::new();
+    let best = |f: &mut dyn FnMut() -> Result<(), ComputeError>| -> Result<f64, ComputeError> {
+        let total = std::time::Instant::now();
+        let mut best = f64::INFINITY;
+        loop {
+            let t = std::time::Instant::now();
+            f()?;
+            best = best.min(t.elapsed().as_secs_f64());
+            if total.elapsed().as_secs_f64() >= min_seconds {
+                return Ok(best);
+            }
+        }
+    };
+    for &(w, h) in sizes {
+        let probe = Probe::seeded_sky(w, h);
+        for &order in orders {
+            if order > MAX_GPU_ORDER || w * h * coefficient_count(order) > work_limit {
+                continue;
+            }
+            gpu.prepare(order)?;
+            let reference = crate::project::project_separable(&probe, order);
+            let mut result = Vec::new();
+            let gpu_seconds = best(&mut || {
+                result = gpu.project(&probe, order)?;
+                Ok(())
+            })?;
+            let cpu_seconds = best(&mut || {
+                std::hint::black_box(crate::project::project_separable(&probe, order));
+                Ok(())
+            })?;
+            let scale = reference.iter().flat_map(|v| v.iter()).fold(0.0f64, |m, x| m.max(x.abs())).max(1e-300);
+            let difference = result
+                .iter()
+                .zip(&reference)
+                .flat_map(|(a, b)| (0..3).map(move |ch| (a[ch] - b[ch]).abs()))
+                .fold(0.0f64, f64::max)
+                / scale;
+            let _ = writeln!(
+                md,
+                "| {w}×{h} | {order} | {:.3} | {:.3} | {:.2}× | {difference:.1e} |",
+                gpu_seconds * 1e3,
+                cpu_seconds * 1e3,
+                cpu_seconds / gpu_seconds
+            );
+            rows.push(serde_json::json!({
+                "adapter": label, "cpu_adapter": cpu_adapter, "width": w, "height": h, "order": order,
+                "gpu_seconds": gpu_seconds, "separable_f64_seconds": cpu_seconds,
+                "f64_time_over_gpu_time": cpu_seconds / gpu_seconds, "max_relative_difference": difference,
+            }));
+        }
+    }
+    md.push('\n');
+    Ok((md, rows))
 }
