@@ -35,7 +35,13 @@ fn environment_radiance(world_dir: vec3<f32>) -> vec3<f32> {
 // The brute-force irradiance map (equirect grid of normals, probe frame)
 // at a world normal of the turned probe: computed once, for the unturned
 // probe, so it is looked up at R⁻¹·n.
+// With globals.counts.w = 1 (the error view where compute exists) binding
+// 3 holds instead E at this pixel's own normal (src/render/compute/pixels.rs).
+var<private> exact_pixel: vec2<i32>;
 fn exact_irradiance(world_normal: vec3<f32>) -> vec3<f32> {
+    if (globals.counts.w == 1u) {
+        return textureLoad(exact_irradiance_map, exact_pixel, 0).rgb;
+    }
     return equirect_bilinear(exact_irradiance_map, to_unturned_probe(world_normal));
 }
 #endif
@@ -88,6 +94,9 @@ fn vs_mesh(v: VertexIn) -> VertexOut {
 // Back faces are culled (open surfaces are two-sided meshes), so the
 // normal always faces the side it is seen from.
 fn fs_mesh(in: VertexOut) -> @location(0) vec4<f32> {
+#ifdef BIND_EXACT
+    exact_pixel = vec2<i32>(in.clip.xy);
+#endif
     var n = normalize(in.normal);
 #ifdef EFFECT_BUMP
     n = bumped_normal(n, in.tangent, in.uv);

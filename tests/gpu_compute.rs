@@ -214,3 +214,53 @@ fn gpu_exact_irradiance_refuses_other_layouts_with_a_message() {
     let e = GpuExactIrradiance::new(device, queue, &angular).expect_err("angular is not equirect");
     assert!(e.to_string().contains("equirect"), "{e}");
 }
+
+#[test]
+fn error_view_reads_the_exact_irradiance_of_each_pixel() {
+    // The app's hook: with the error view on, a renderer on a compute
+    // device draws each pixel's normal (probe turned), computes E there and
+    // the scene pass reads it. Held against the brute force at the normals
+    // the pass drew, and the turned probe must move E.
+    use shlab::model::ProbeState;
+    use shlab::render::upload::prepare;
+    use shlab::scene::{Effects, Scene};
+    let (device, queue, _) = compute_device().unwrap_or_else(|e| panic!("{e}"));
+    let mut renderer = shlab::render::Renderer::new(device, queue);
+    let probe = random_map(128, 64, 9);
+    let mut state = ProbeState::new(probe.clone());
+    let mut scene = Scene { effects: Effects::ERROR_VIEW, order: 4, ..Default::default() };
+    prepare(&mut renderer, &scene, &mut state, &|_| {});
+    let image = renderer.render_to_rgba8(&scene, 48, 48).expect("renders");
+    assert_eq!(image.len(), 48 * 48 * 4);
+    assert!(renderer.exact_path().contains("per pixel"), "{}", renderer.exact_path());
+    let read = renderer.read_exact_pixels().expect("readback").expect("the per-pixel pass ran");
+    let covered: Vec<usize> = (0..read.normals.len()).filter(|&i| read.normals[i][3] == 1.0).collect();
+    assert!(covered.len() > 48 * 48 / 4, "the sphere covers {} pixels", covered.len());
+    let normals: Vec<[f64; 3]> = covered
+        .iter()
+        .step_by(7)
+        .map(|&i| {
+            let n = read.normals[i];
+            let len = ((n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) as f64).sqrt();
+            [n[0] as f64 / len, n[1] as f64 / len, n[2] as f64 / len]
+        })
+        .collect();
+    let gpu: Vec<[f64; 3]> = covered
+        .iter()
+        .step_by(7)
+        .map(|&i| {
+            let e = read.irradiance[i];
+            [e[0] as f64, e[1] as f64, e[2] as f64]
+        })
+        .collect();
+    let cpu = shlab::reference::brute_force_at(&probe, &normals);
+    let worst = worst_relative(&gpu, &cpu);
+    eprintln!("{} pixels checked: worst relative {worst:.2e}", normals.len());
+    assert!(worst < EXACT_RELATIVE, "per-pixel E vs brute force {worst:e}");
+    // Turning the probe turns the normals the pass evaluates E at.
+    let before = read.irradiance.clone();
+    scene.probe_rotation.yaw = 1.0;
+    renderer.render_to_rgba8(&scene, 48, 48).expect("renders");
+    let after = renderer.read_exact_pixels().expect("readback").expect("ran").irradiance;
+    assert_ne!(before, after, "E per pixel did not follow the probe rotation");
+}

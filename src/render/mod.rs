@@ -135,6 +135,10 @@ pub struct Renderer {
     /// Bind groups per key, dropped whenever a bound texture is replaced.
     bind_groups: HashMap<Effects, wgpu::BindGroup>,
     irradiance_map: Option<(wgpu::BindGroupLayout, wgpu::RenderPipeline)>,
+    /// The error view's exact irradiance per pixel ([`compute`]) and
+    /// whether the scene pass reads it this frame (instead of `exact`).
+    exact_pixels: compute::PixelSource,
+    per_pixel: bool,
     depth: Option<(wgpu::Texture, wgpu::TextureView, (u32, u32))>,
     /// The multisampled colour target the scene pass resolves from.
     multisampled: Option<(wgpu::Texture, wgpu::TextureView, (u32, u32))>,
@@ -203,6 +207,8 @@ impl Renderer {
             variants: HashMap::new(),
             bind_groups: HashMap::new(),
             irradiance_map: None,
+            exact_pixels: compute::PixelSource::None,
+            per_pixel: false,
             depth: None,
             multisampled: None,
             sources: ShaderSources::embedded(),
@@ -343,7 +349,7 @@ impl Renderer {
             globals: &self.globals,
             sh: &self.sh_buffer,
             environment: self.environment.as_ref().map(|t| &t.view),
-            exact: self.exact.as_ref().map(|t| &t.view),
+            exact: if self.per_pixel { self.exact_pixels_view() } else { self.exact.as_ref().map(|t| &t.view) },
             placeholder: &self.black.as_ref()?.view,
         };
         Some(self.device.create_bind_group(&wgpu::BindGroupDescriptor {
@@ -410,6 +416,16 @@ impl Renderer {
             self.upload_sh(scene.order, scene.window);
         }
         self.write_globals(scene, width as f32 / height.max(1) as f32, (0, 0));
+        // The error view's exact E per pixel where compute allows (globals.counts.w = 1).
+        let per_pixel = self.update_exact_pixels(scene, width, height);
+        if per_pixel != self.per_pixel {
+            self.per_pixel = per_pixel;
+            self.bind_groups.clear();
+        }
+        if per_pixel {
+            let at = std::mem::offset_of!(GlobalsUniform, counts) as u64 + 12;
+            self.queue.write_buffer(&self.globals, at, bytemuck::bytes_of(&1u32));
+        }
         if !self.bind_groups.contains_key(&effects) {
             let group = self.bind_group(effects).expect("the variant was built and the placeholder made above");
             self.bind_groups.insert(effects, group);

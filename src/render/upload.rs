@@ -41,6 +41,7 @@ impl Uploaded {
         let exact = state.exact.is_some().then_some(id);
         if bindings.exact && self.exact != exact {
             renderer.set_exact_irradiance(state.exact.as_ref());
+            renderer.set_exact_probe((!state.coefficients_only).then_some(&state.probe));
             self.exact = exact;
         }
     }

@@ -14,9 +14,13 @@
 //! embedded like the scene's, and prefixed with constants from Rust.
 
 mod exact;
+mod pixels;
 mod project;
 
 pub use exact::GpuExactIrradiance;
+#[cfg(not(target_arch = "wasm32"))]
+pub use pixels::PixelReadback;
+pub use pixels::{ExactPixels, PixelSource};
 #[cfg(not(target_arch = "wasm32"))]
 pub use project::bench_rows;
 pub use project::{GpuProjector, MAX_GPU_ORDER};
@@ -80,6 +84,20 @@ fn check_limits(limits: &wgpu::Limits) -> Result<(), ComputeError> {
 /// "GPU (Vulkan, llvmpipe …)".
 pub fn backend_label(info: &wgpu::AdapterInfo) -> String {
     format!("GPU ({:?}, {})", info.backend, info.name)
+}
+
+/// What projects the app's probes, for the status line: the CPU (the
+/// loader's worker thread natively with its thread pool, the Web Worker
+/// in the browser). `shlab sh --gpu` and `shlab bench` use the GPU.
+pub fn projection_path() -> String {
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        format!("projection: CPU ({} threads)", rayon::current_num_threads())
+    }
+    #[cfg(target_arch = "wasm32")]
+    {
+        "projection: CPU (Web Worker)".to_string()
+    }
 }
 
 /// A device for compute alone (the CLI, the benchmark and the tests): the

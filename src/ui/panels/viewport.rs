@@ -85,7 +85,13 @@ impl Viewport {
         }
         let compiled = renderer.compiled_keys().len();
         ui.label(
-            egui::RichText::new(format!("{compiled} pipeline(s) compiled so far; backend {}", self.adapter)).small(),
+            egui::RichText::new(format!(
+                "{compiled} pipeline(s) compiled so far; backend {}; {}; {}",
+                self.adapter,
+                crate::render::compute::projection_path(),
+                renderer.exact_path()
+            ))
+            .small(),
         );
     }
 
