@@ -264,3 +264,42 @@ fn error_view_reads_the_exact_irradiance_of_each_pixel() {
     let after = renderer.read_exact_pixels().expect("readback").expect("ran").irradiance;
     assert_ne!(before, after, "E per pixel did not follow the probe rotation");
 }
+
+/// Mean |per-pixel − map| error-view colour, in 8-bit steps per channel:
+/// the 128×64 map's bilinear lookup is off by about 0.1% of E, a small
+/// shift of colour on a ±25% scale, so the pictures agree but for that.
+const PICTURE_MEAN_STEPS: f64 = 4.0;
+
+#[test]
+fn error_view_per_pixel_looks_like_the_map_but_is_not_it() {
+    use shlab::model::ProbeState;
+    use shlab::probe::LayoutChoice;
+    use shlab::render::upload::prepare;
+    use shlab::scene::{Effects, Scene};
+    let bytes = std::fs::read(format!("{}/assets/probes/sunrise.exr", env!("CARGO_MANIFEST_DIR"))).expect("probe");
+    let probe = Probe::decode("sunrise.exr", &bytes, LayoutChoice::Auto).expect("decodes");
+    let size = 160;
+    let scene = Scene { effects: Effects::ERROR_VIEW, order: 2, error_range: 0.25, ..Default::default() };
+    let mut state = ProbeState::new(probe);
+    // The map path: the headless device has no compute (WebGL2 limits).
+    let (device, queue, _) = shlab::render::headless_device().unwrap_or_else(|e| panic!("{e}"));
+    let mut map_renderer = shlab::render::Renderer::new(device, queue);
+    prepare(&mut map_renderer, &scene, &mut state, &|_| {});
+    let map = map_renderer.render_to_rgba8(&scene, size, size).expect("renders");
+    assert!(!map_renderer.exact_path().contains("per pixel"), "{}", map_renderer.exact_path());
+    let (device, queue, _) = compute_device().unwrap_or_else(|e| panic!("{e}"));
+    let mut pixel_renderer = shlab::render::Renderer::new(device, queue);
+    prepare(&mut pixel_renderer, &scene, &mut state, &|_| {});
+    let per_pixel = pixel_renderer.render_to_rgba8(&scene, size, size).expect("renders");
+    assert!(pixel_renderer.exact_path().contains("per pixel"), "{}", pixel_renderer.exact_path());
+    let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("gpu-compute");
+    std::fs::create_dir_all(&out).expect("tmp dir");
+    for (name, rgba) in [("error-map", &map), ("error-per-pixel", &per_pixel)] {
+        image::save_buffer(out.join(format!("{name}.png")), rgba, size, size, image::ExtendedColorType::Rgba8)
+            .expect("write");
+    }
+    let mean = map.iter().zip(&per_pixel).map(|(a, b)| a.abs_diff(*b) as f64).sum::<f64>() / map.len() as f64;
+    eprintln!("mean |per pixel − map| = {mean:.3} steps; pictures in {}", out.display());
+    assert!(mean > 0.0, "the per-pixel picture is the map's");
+    assert!(mean < PICTURE_MEAN_STEPS, "per pixel and map differ by {mean} steps on average");
+}

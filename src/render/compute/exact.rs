@@ -15,6 +15,10 @@
 //! the three prefix buffers fit the device's storage-buffer limit
 //! (a 2048×1024 probe needs 75 MB per half).
 
+// The blocking readbacks are native only; in the browser the app's
+// per-pixel pass needs none, so some of this is unused there.
+#![cfg_attr(target_arch = "wasm32", allow(dead_code, unused_imports))]
+
 use super::{ComputeError, WORKGROUP, check_limits, compile, compute_pipeline, storage_buffer};
 use crate::probe::{Layout, Probe};
 

@@ -12,6 +12,10 @@
 //! used as before. E is computed again only when what it depends on
 //! changes: the probe, its rotation, the camera, the mesh or the size.
 
+// The blocking readbacks are native only; in the browser the app's
+// per-pixel pass needs none, so some of this is unused there.
+#![cfg_attr(target_arch = "wasm32", allow(dead_code, unused_imports))]
+
 use super::GpuExactIrradiance;
 use crate::probe::Probe;
 use crate::render::{DEPTH_FORMAT, FLOAT_FORMAT, Renderer, shader, texture_2d};

@@ -10,6 +10,10 @@
 //! storage buffer are sent in batches whose workgroups continue the
 //! numbering, so batching changes nothing in the sums.
 
+// The blocking readbacks are native only; in the browser the app's
+// per-pixel pass needs none, so some of this is unused there.
+#![cfg_attr(target_arch = "wasm32", allow(dead_code, unused_imports))]
+
 use super::{ComputeError, WORKGROUP, check_limits, compile, compute_pipeline, storage_buffer};
 use crate::probe::Probe;
 use crate::sh::{Coefficients, ShBasis, coefficient_count};
