@@ -226,13 +226,15 @@ fn error_view_reads_the_exact_irradiance_of_each_pixel() {
     use shlab::scene::{Effects, Scene};
     let (device, queue, _) = compute_device().unwrap_or_else(|e| panic!("{e}"));
     let mut renderer = shlab::render::Renderer::new(device, queue);
+    // lavapipe is a CPU adapter: the app would keep the map there.
+    renderer.set_exact_per_pixel(Some(true));
     let probe = random_map(128, 64, 9);
     let mut state = ProbeState::new(probe.clone());
     let mut scene = Scene { effects: Effects::ERROR_VIEW, order: 4, ..Default::default() };
     prepare(&mut renderer, &scene, &mut state, &|_| {});
     let image = renderer.render_to_rgba8(&scene, 48, 48).expect("renders");
     assert_eq!(image.len(), 48 * 48 * 4);
-    assert!(renderer.exact_path().contains("per pixel"), "{}", renderer.exact_path());
+    assert!(renderer.exact_path().starts_with("exact E per pixel"), "{}", renderer.exact_path());
     let read = renderer.read_exact_pixels().expect("readback").expect("the per-pixel pass ran");
     let covered: Vec<usize> = (0..read.normals.len()).filter(|&i| read.normals[i][3] == 1.0).collect();
     assert!(covered.len() > 48 * 48 / 4, "the sphere covers {} pixels", covered.len());
@@ -286,12 +288,13 @@ fn error_view_per_pixel_looks_like_the_map_but_is_not_it() {
     let mut map_renderer = shlab::render::Renderer::new(device, queue);
     prepare(&mut map_renderer, &scene, &mut state, &|_| {});
     let map = map_renderer.render_to_rgba8(&scene, size, size).expect("renders");
-    assert!(!map_renderer.exact_path().contains("per pixel"), "{}", map_renderer.exact_path());
+    assert!(!map_renderer.exact_path().starts_with("exact E per pixel"), "{}", map_renderer.exact_path());
     let (device, queue, _) = compute_device().unwrap_or_else(|e| panic!("{e}"));
     let mut pixel_renderer = shlab::render::Renderer::new(device, queue);
+    pixel_renderer.set_exact_per_pixel(Some(true));
     prepare(&mut pixel_renderer, &scene, &mut state, &|_| {});
     let per_pixel = pixel_renderer.render_to_rgba8(&scene, size, size).expect("renders");
-    assert!(pixel_renderer.exact_path().contains("per pixel"), "{}", pixel_renderer.exact_path());
+    assert!(pixel_renderer.exact_path().starts_with("exact E per pixel"), "{}", pixel_renderer.exact_path());
     let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("gpu-compute");
     std::fs::create_dir_all(&out).expect("tmp dir");
     for (name, rgba) in [("error-map", &map), ("error-per-pixel", &per_pixel)] {

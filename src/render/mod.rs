@@ -139,6 +139,7 @@ pub struct Renderer {
     /// whether the scene pass reads it this frame (instead of `exact`).
     exact_pixels: compute::PixelSource,
     per_pixel: bool,
+    per_pixel_choice: Option<bool>,
     depth: Option<(wgpu::Texture, wgpu::TextureView, (u32, u32))>,
     /// The multisampled colour target the scene pass resolves from.
     multisampled: Option<(wgpu::Texture, wgpu::TextureView, (u32, u32))>,
@@ -209,6 +210,7 @@ impl Renderer {
             irradiance_map: None,
             exact_pixels: compute::PixelSource::None,
             per_pixel: false,
+            per_pixel_choice: None,
             depth: None,
             multisampled: None,
             sources: ShaderSources::embedded(),

@@ -14,6 +14,8 @@ pub struct Uploaded {
     radiance: Option<(ProbeId, ProbeRotation)>,
     environment: Option<ProbeId>,
     exact: Option<ProbeId>,
+    /// The probe the per-pixel exact irradiance sums (no need to wait for the map).
+    exact_probe: Option<ProbeId>,
 }
 
 impl Uploaded {
@@ -41,8 +43,11 @@ impl Uploaded {
         let exact = state.exact.is_some().then_some(id);
         if bindings.exact && self.exact != exact {
             renderer.set_exact_irradiance(state.exact.as_ref());
-            renderer.set_exact_probe((!state.coefficients_only).then_some(&state.probe));
             self.exact = exact;
+        }
+        if bindings.exact && self.exact_probe != Some(id) {
+            renderer.set_exact_probe((!state.coefficients_only).then_some(&state.probe));
+            self.exact_probe = Some(id);
         }
     }
 }

@@ -7,7 +7,9 @@
 //! bilinear lookup between map cells.
 //!
 //! It exists only while the error view is on (without bump mapping,
-//! whose normals the normal pass does not draw), on a device with compute
+//! whose normals the normal pass does not draw; and not on a CPU adapter
+//! such as lavapipe unless asked for, [`Renderer::set_exact_per_pixel`]),
+//! on a device with compute
 //! and for an equirect probe whose prefix sums fit; otherwise the map is
 //! used as before. E is computed again only when what it depends on
 //! changes: the probe, its rotation, the camera, the mesh or the size.
@@ -113,6 +115,14 @@ impl Renderer {
         self.bind_groups.clear();
     }
 
+    /// Whether the error view computes E per pixel: None (the default)
+    /// decides by the adapter, on for a real GPU and off for a CPU adapter
+    /// such as lavapipe, where one pass over a full viewport takes tens of
+    /// seconds on two cores; Some(on) forces it (the tests, on lavapipe).
+    pub fn set_exact_per_pixel(&mut self, choice: Option<bool>) {
+        self.per_pixel_choice = choice;
+    }
+
     /// What computes the exact irradiance the error view compares with,
     /// for the status line.
     pub fn exact_path(&self) -> String {
@@ -120,6 +130,9 @@ impl Renderer {
         match &self.exact_pixels {
             PixelSource::Ready(p) if p.computed.is_some() => format!("exact E per pixel on the {}", gpu()),
             PixelSource::Refused(why) => format!("exact E: CPU map, bilinear ({why})"),
+            _ if self.per_pixel_choice.is_none() && self.device.adapter_info().device_type == wgpu::DeviceType::Cpu => {
+                "exact E: CPU map, bilinear (a CPU adapter: E at every pixel would take seconds per view)".to_string()
+            }
             _ => "exact E: CPU map, bilinear".to_string(),
         }
     }
@@ -129,7 +142,9 @@ impl Renderer {
     /// pass should read it.
     pub(crate) fn update_exact_pixels(&mut self, scene: &Scene, width: u32, height: u32) -> bool {
         let wanted = scene.effects.contains(Effects::ERROR_VIEW) && !scene.effects.contains(Effects::BUMP);
-        if !wanted {
+        let allowed =
+            self.per_pixel_choice.unwrap_or_else(|| self.device.adapter_info().device_type != wgpu::DeviceType::Cpu);
+        if !wanted || !allowed {
             return false;
         }
         if let PixelSource::Pending(probe) = &self.exact_pixels {
