@@ -14,6 +14,8 @@ pub struct Uploaded {
     radiance: Option<(ProbeId, ProbeRotation)>,
     environment: Option<ProbeId>,
     exact: Option<ProbeId>,
+    /// The probe the per-pixel exact irradiance sums (no need to wait for the map).
+    exact_probe: Option<ProbeId>,
 }
 
 impl Uploaded {
@@ -42,6 +44,10 @@ impl Uploaded {
         if bindings.exact && self.exact != exact {
             renderer.set_exact_irradiance(state.exact.as_ref());
             self.exact = exact;
+        }
+        if bindings.exact && self.exact_probe != Some(id) {
+            renderer.set_exact_probe((!state.coefficients_only).then_some(&state.probe));
+            self.exact_probe = Some(id);
         }
     }
 }
