@@ -13,6 +13,7 @@
 //! order = 2                             # 0..=16
 //! window = "none"                       # none, hann, lanczos, sinc4, auto
 //! camera = [0.0, 0.0, 3.2]              # yaw°, pitch°, distance
+//! exposure = 1.5                       # image-based terms; else chosen for the picture
 //! spin = false                         # turn the probe slowly
 //! material = { ka = 0.15, m = 32.0 }    # k_a, k_d, k_s in 0..1, m in 1..10000
 //! controls = ["effects", "material"]    # panels this lesson shows
@@ -153,6 +154,9 @@ pub struct LessonScene {
     pub window: Option<WindowKind>,
     /// Yaw and pitch in degrees, distance.
     pub camera: Option<[f32; 3]>,
+    /// Linear exposure of the image-based terms; chosen for the picture
+    /// when left out.
+    pub exposure: Option<f32>,
     /// Turn the probe about the up axis while the lesson is shown.
     pub spin: bool,
     pub material: Option<LessonMaterial>,
@@ -169,6 +173,7 @@ struct SceneFile {
     order: Option<usize>,
     window: Option<String>,
     camera: Option<[f32; 3]>,
+    exposure: Option<f32>,
     #[serde(default)]
     spin: bool,
     material: Option<LessonMaterial>,
@@ -433,6 +438,7 @@ pub fn parse(file: &str, text: &str, known: &Vocabulary) -> Result<Lesson, Lesso
             order: s.order,
             window,
             camera: s.camera,
+            exposure: s.exposure.filter(|e| e.is_finite() && *e > 0.0),
             spin: s.spin,
             material: s.material,
         },

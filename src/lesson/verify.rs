@@ -120,7 +120,8 @@ fn settle(model: &mut Model) {
 }
 
 /// Opens `lesson` as a first visit does: a fresh scene, the lesson's own
-/// set-up, its probe loaded, an exposure that suits the probe.
+/// set-up, its probe loaded, its exposure or one chosen for the picture
+/// (as the app's lecture does).
 pub fn open(lesson: &Lesson, model: &mut Model) -> Result<(), String> {
     let seen = model.messages.len();
     model.scene = crate::scene::Scene {
@@ -129,7 +130,11 @@ pub fn open(lesson: &Lesson, model: &mut Model) -> Result<(), String> {
     };
     model.window_choice = lesson.apply(&mut model.scene);
     model.spin = lesson.scene.spin;
-    model.scene.exposure = crate::model::auto_exposure(&model.probe().radiance);
+    model.lesson_exposure = lesson.scene.exposure;
+    model.scene.exposure = lesson
+        .scene
+        .exposure
+        .unwrap_or_else(|| crate::model::picture_exposure(model.scene.effects, model.probe()));
     if let Some(probe) = &lesson.scene.probe {
         model.open_named_probe(probe);
         settle(model);

@@ -45,6 +45,9 @@ pub struct Model {
     pub window_choice: WindowKind,
     /// Turn the probe about the up axis (a lesson can ask for it).
     pub spin: bool,
+    /// An exposure the shown lesson fixes (its `[scene] exposure`): kept
+    /// when its probe arrives, instead of the one chosen for the picture.
+    pub lesson_exposure: Option<f32>,
     state: ProbeState,
     probe_id: ProbeId,
     pub derived: Derived,
@@ -96,6 +99,7 @@ impl Model {
             scene,
             window_choice,
             spin: false,
+            lesson_exposure: None,
             state,
             probe_id: 0,
             derived: Derived::default(),
@@ -145,7 +149,7 @@ impl Model {
         for warning in state.probe.report.warnings(&state.probe.name) {
             self.note(warning);
         }
-        self.scene.exposure = state::picture_exposure(self.scene.effects, &state);
+        self.scene.exposure = self.lesson_exposure.unwrap_or_else(|| state::picture_exposure(self.scene.effects, &state));
         if state.coefficients_only {
             self.scene.effects.set(self.exact_effects, false);
         }

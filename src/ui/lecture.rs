@@ -141,9 +141,14 @@ impl Lecture {
             model.window_choice = *window;
         } else {
             model.window_choice = lesson.apply(&mut model.scene);
-            // Exposed for this lesson's picture (again when its probe arrives).
-            model.scene.exposure = crate::model::picture_exposure(model.scene.effects, model.probe());
+            // Exposed for this lesson's picture (again when its probe
+            // arrives), unless the lesson fixes the exposure.
+            model.scene.exposure = lesson
+                .scene
+                .exposure
+                .unwrap_or_else(|| crate::model::picture_exposure(model.scene.effects, model.probe()));
         }
+        model.lesson_exposure = lesson.scene.exposure;
         model.spin = lesson.scene.spin;
         if let Some(probe) = &lesson.scene.probe {
             model.open_named_probe(probe);

@@ -536,3 +536,26 @@ fn the_error_ramp_is_viridis_and_the_shader_and_legend_share_it() {
         assert!((b[0] - 1.0).abs() + b[1] + (b[2] - 1.0).abs() > 0.8, "{b:?} near magenta");
     }
 }
+
+/// A lesson's `[scene] exposure` is what the picture is shown at, also
+/// after the probe it names has loaded (which otherwise re-chooses it).
+#[test]
+fn a_lesson_can_fix_its_exposure() {
+    const FIXED: f32 = 2.5;
+    let (_, mut app) = app(AppStart::default());
+    let text = format!(
+        "+++\nid = \"t\"\ntitle = \"T\"\nslide = \"S\"\n[scene]\neffects = [\"sh\"]\nexposure = {FIXED}\nprobe = \"night.exr\"\n+++\nText.\n"
+    );
+    let lesson = crate::lesson::parse("t.md", &text, &figures::vocabulary()).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(lesson.scene.exposure, Some(FIXED));
+    app.lecture.set_lessons(vec![lesson, lesson_with("", None)]);
+    app.lecture.go_to(0, &mut app.model);
+    assert_eq!(app.model.scene.exposure, FIXED, "on opening");
+    while app.model.probe().probe.name != "night.exr" {
+        std::thread::sleep(std::time::Duration::from_millis(5));
+        app.model.poll_jobs();
+    }
+    assert_eq!(app.model.scene.exposure, FIXED, "after its probe arrived");
+    app.lecture.go_to(1, &mut app.model);
+    assert_eq!(app.model.lesson_exposure, None, "a lesson without one chooses for the picture again");
+}
