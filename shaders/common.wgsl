@@ -22,7 +22,7 @@ struct Globals {
     albedo: vec4<f32>,
     // I_a
     ambient: vec4<f32>,
-    // exposure, -, bump strength, error range
+    // exposure, split view's divider (framebuffer x), bump strength, error range
     params: vec4<f32>,
     // light count, irradiance map width, height, -
     counts: vec4<u32>,
@@ -35,7 +35,7 @@ struct Globals {
 
 @group(0) @binding(0) var<uniform> globals: Globals;
 
-#ifdef EFFECT_SH || EFFECT_EXACT || EFFECT_ERROR || EFFECT_REFLECTION || EFFECT_BACKGROUND
+#ifdef EFFECT_SH || EFFECT_EXACT || EFFECT_ERROR || EFFECT_REFLECTION || EFFECT_BACKGROUND || EFFECT_RADIANCE || EFFECT_SPLIT
 // World (+Y up, −Z forward) to probe frame (z up): (x, y, z)_probe = (Z, −X, Y)_world.
 fn to_probe(world: vec3<f32>) -> vec3<f32> {
     return vec3<f32>(world.z, -world.x, world.y);

@@ -40,6 +40,25 @@ fn exact_irradiance(world_normal: vec3<f32>) -> vec3<f32> {
 }
 #endif
 
+#ifdef EFFECT_REFLECTION || EFFECT_BACKGROUND
+// What the background and the mirror show along a world direction, at
+// framebuffer column x: the probe, or in the radiance view its order-L
+// reconstruction (the turned coefficients, so no R⁻¹), clamped at 0 for
+// display; in the split view the probe stays left of the divider.
+fn seen_radiance(world_dir: vec3<f32>, x: f32) -> vec3<f32> {
+#ifdef EFFECT_RADIANCE
+#ifdef EFFECT_SPLIT
+    if (x < globals.params.y) {
+        return environment_radiance(world_dir);
+    }
+#endif
+    return max(sh_radiance(to_probe(normalize(world_dir))), vec3<f32>(0.0));
+#else
+    return environment_radiance(world_dir);
+#endif
+}
+#endif
+
 #ifdef EFFECT_ERROR
 // Relative error → colour: black (0) through blue, green, yellow to red at
 // params.w; negative SH irradiance (ringing) in magenta.
@@ -135,13 +154,19 @@ fn fs_mesh(in: VertexOut) -> @location(0) vec4<f32> {
 #endif
     }
 #endif
-#ifdef EFFECT_SH || EFFECT_ERROR
+#ifdef EFFECT_SH || EFFECT_ERROR || EFFECT_SPLIT
     // The normal is never turned: the coefficients are (rotated on the CPU).
     let n_probe = to_probe(n);
 #endif
     // The terms lit by the probe: the exposure (chosen for the probe's
     // brightness) scales these only, never the point and directional lights.
     var image_based = vec3<f32>(0.0);
+#ifdef EFFECT_SPLIT
+    // The split view: the exact irradiance left of the divider, E_L right
+    // (whichever of sh and exact is ticked).
+    let exact_side = in.clip.x < globals.params.y;
+    image_based = image_based + kd * albedo * select(sh_irradiance(n_probe), exact_irradiance(n), exact_side) / PI;
+#else
 #ifdef EFFECT_SH
     // Lambertian: radiance out = k_d E / π.
     image_based = image_based + kd * albedo * sh_irradiance(n_probe) / PI;
@@ -149,11 +174,19 @@ fn fs_mesh(in: VertexOut) -> @location(0) vec4<f32> {
 #ifdef EFFECT_EXACT
     image_based = image_based + kd * albedo * exact_irradiance(n) / PI;
 #endif
+#endif
 #ifdef EFFECT_REFLECTION
-    image_based = image_based + ks * environment_radiance(reflect(-view, n));
+    image_based = image_based + ks * seen_radiance(reflect(-view, n), in.clip.x);
 #endif
 #ifdef EFFECT_ERROR
-    return vec4<f32>(error_colour(sh_irradiance(n_probe), exact_irradiance(n)), 1.0);
+    var shown = error_colour(sh_irradiance(n_probe), exact_irradiance(n));
+#ifdef EFFECT_SPLIT
+    // The amplified difference on the SH side only.
+    if (exact_side) {
+        shown = colour + image_based * globals.params.x;
+    }
+#endif
+    return vec4<f32>(shown, 1.0);
 #else
     return vec4<f32>(colour + image_based * globals.params.x, 1.0);
 #endif
@@ -179,6 +212,6 @@ fn vs_background(@builtin(vertex_index) i: u32) -> BackgroundOut {
 fn fs_background(in: BackgroundOut) -> @location(0) vec4<f32> {
     let far = globals.inv_view_proj * vec4<f32>(in.ndc, 1.0, 1.0);
     let dir = far.xyz / far.w - globals.eye.xyz;
-    return vec4<f32>(environment_radiance(dir) * globals.params.x, 1.0);
+    return vec4<f32>(seen_radiance(dir, in.clip.x) * globals.params.x, 1.0);
 }
 #endif

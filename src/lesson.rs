@@ -35,7 +35,10 @@
 //! same path as the controls panel (`order`, `window`, `mesh`, `effects` (exactly
 //! these), `on`/`off` (checkboxes), `probe`, `rotation` (degrees), `spin`,
 //! `exposure`, `material`, `bump`, `light = { index = 1, kind, on, color,
-//! intensity, attenuation, position }`, `add_light`, `camera`), and every
+//! intensity, attenuation, position }`, `add_light`, `camera`, `split` (the
+//! split view's divider, 0..1), `coefficient = { l, m, value }` (a
+//! coefficient slider of a coefficient preset), `reset_coefficients`,
+//! `blend_probe` (a probe name, "" for none) and `blend` (t, 0..1)), and every
 //! `expect` is a check on a live measurement ([`crate::model::measurements`]):
 //! `NAME OP NUMBER` with `<`, `<=`, `>`, `>=`, or `~=` with its tolerance
 //! (`nrms ~= 0.02 +- 0.005`), or `NAME changes|unchanged|increases|decreases`
@@ -224,6 +227,25 @@ struct SetFile {
     add_light: bool,
     light: Option<LightFile>,
     camera: Option<[f32; 3]>,
+    /// The split view's divider, 0..1 of the width from the left.
+    split: Option<f32>,
+    /// A coefficient slider: `{ l = 1, m = 0, value = 0.8 }`.
+    coefficient: Option<CoefficientFile>,
+    #[serde(default)]
+    reset_coefficients: bool,
+    /// The blend's second probe (a probe name, or "" for none).
+    blend_probe: Option<String>,
+    /// The blend factor t, 0..1.
+    blend: Option<f32>,
+}
+
+/// `coefficient = { l, m, value }` in a step: L_lm's luminance.
+#[derive(Clone, Copy, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct CoefficientFile {
+    l: usize,
+    m: i32,
+    value: f64,
 }
 
 /// `light = { … }` in a step: index counts from 1 as the panel does.

@@ -23,7 +23,7 @@ fn every_key_composes_and_validates() {
         assert_eq!(declared, layout, "{key}");
         count += 1;
     }
-    assert_eq!(count, 1024);
+    assert_eq!(count, 4096, "twelve effects, every subset");
     shader::validate(&shader::irradiance_map_source().expect("composes")).expect("irradiance map shader validates");
 }
 
@@ -65,6 +65,15 @@ fn diffuse_only_binds_no_environment_and_is_smaller() {
     assert_eq!(binding_names(Effects::BACKGROUND), ["globals", "environment"]);
     assert_eq!(binding_names(Effects::EXACT_IRRADIANCE), ["globals", "exact_irradiance_map"]);
     assert_eq!(binding_names(Effects::ERROR_VIEW), ["globals", "sh", "exact_irradiance_map"]);
+    // The radiance view draws the reconstruction, not the probe: no
+    // environment, except for the split view's probe left of the divider.
+    let radiance = Effects::RADIANCE | Effects::BACKGROUND | Effects::REFLECTION;
+    assert_eq!(binding_names(radiance), ["globals", "sh"]);
+    assert_eq!(binding_names(radiance | Effects::SPLIT), ["globals", "sh", "environment", "exact_irradiance_map"]);
+    assert_eq!(binding_names(Effects::SPLIT), ["globals", "sh", "exact_irradiance_map"]);
+    let source = shader::scene_source(radiance).expect("composes");
+    assert!(source.contains("sh_radiance") && !source.contains("environment_radiance"), "{source}");
+    assert!(!shader::scene_source(Effects::SH_IRRADIANCE).expect("composes").contains("sh_radiance"));
 }
 
 #[test]

@@ -224,5 +224,41 @@ pub(super) fn settings(s: &SetFile, known: &Vocabulary) -> Result<(Vec<Setting>,
         // Dragging in the viewport: no control section needed.
         set.push(Setting::Camera(c));
     }
+    if let Some(x) = s.split {
+        if !(0.0..=1.0).contains(&x) {
+            return Err(format!("set.split: {x} is outside 0..1"));
+        }
+        set.push(Setting::Split(x));
+        need(Control::Effects, &mut needs);
+    }
+    if s.reset_coefficients {
+        set.push(Setting::ResetCoefficients);
+        need(Control::Probe, &mut needs);
+    }
+    if let Some(c) = s.coefficient {
+        let editable = crate::model::EDITABLE_ORDER;
+        if c.l > editable || c.m.unsigned_abs() as usize > c.l || !c.value.is_finite() {
+            return Err(format!(
+                "set.coefficient: L_{},{} = {} (l ≤ {editable}, |m| ≤ l, a finite value)",
+                c.l, c.m, c.value
+            ));
+        }
+        set.push(Setting::Coefficient { l: c.l, m: c.m, value: c.value });
+        need(Control::Probe, &mut needs);
+    }
+    if let Some(p) = &s.blend_probe {
+        if !p.is_empty() && !known.probes.contains(&p.as_str()) {
+            return Err(format!("set.blend_probe: unknown probe '{p}' ({})", known.probes.join(", ")));
+        }
+        set.push(Setting::BlendProbe((!p.is_empty()).then(|| p.clone())));
+        need(Control::Probe, &mut needs);
+    }
+    if let Some(t) = s.blend {
+        if !(0.0..=1.0).contains(&t) {
+            return Err(format!("set.blend: {t} is outside 0..1"));
+        }
+        set.push(Setting::Blend(t));
+        need(Control::Probe, &mut needs);
+    }
     Ok((set, needs))
 }

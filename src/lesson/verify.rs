@@ -129,6 +129,8 @@ pub fn open(lesson: &Lesson, model: &mut Model) -> Result<(), String> {
     };
     model.window_choice = lesson.apply(&mut model.scene);
     model.spin = lesson.scene.spin;
+    model.apply(&crate::model::Setting::BlendProbe(None));
+    model.apply(&crate::model::Setting::Blend(0.0));
     model.scene.exposure = crate::model::auto_exposure(&model.probe().radiance);
     if let Some(probe) = &lesson.scene.probe {
         model.open_named_probe(probe);

@@ -66,6 +66,9 @@ impl<K: PartialEq, V> Memo<K, V> {
     }
 }
 
+/// What a blend changes: (the blend probe's id, t's bits), None without one.
+pub type BlendKey = Option<(u64, u32)>;
+
 /// What the status line and the viewport read every frame.
 #[derive(Debug, Default)]
 pub struct Derived {
@@ -75,7 +78,8 @@ pub struct Derived {
     /// (probe, rotation) → the radiance coefficients turned by the probe
     /// rotation, at the maximum order: what M, the renderer and every
     /// export read.
-    pub radiance: Memo<(ProbeId, ProbeRotation), Coefficients>,
+    /// The blend (its probe's id, t's bits) is part of the key.
+    pub radiance: Memo<(ProbeId, ProbeRotation, BlendKey), Coefficients>,
     /// (probe, exact known, rotation) → the exact map looked up at
     /// R⁻¹·n, as the shader does (None while it is not computed).
     pub exact: Memo<(ProbeId, bool, ProbeRotation), Option<IrradianceMap>>,
@@ -83,7 +87,7 @@ pub struct Derived {
     /// SH against the turned exact map.
     pub error: Memo<(ProbeId, usize, Window, bool, ProbeRotation), Option<ErrorMetrics>>,
     /// (probe, order, window) → the lowest E_L per channel (ringing).
-    pub min_irradiance: Memo<(ProbeId, usize, Window), [f64; 3]>,
+    pub min_irradiance: Memo<(ProbeId, usize, Window, BlendKey), [f64; 3]>,
 }
 
 impl Derived {
@@ -104,6 +108,33 @@ impl Derived {
 pub fn probe_frame_rotation(turn: &ProbeRotation) -> Matrix3 {
     let w = rotation::matrix_of(crate::probe::world_to_probe);
     rotation::multiply(&rotation::multiply(&w, &turn.world_matrix()), &rotation::transpose(&w))
+}
+
+/// The probe as turned by `turn`, for figures: an equirect image of
+/// `height` rows whose texel at direction d shows the probe at R⁻¹·d
+/// (bilinear, as the shader looks the environment up). The identity is a
+/// plain equirect resample.
+pub fn turned_equirect(probe: &crate::probe::Probe, turn: &ProbeRotation, height: usize) -> crate::probe::Probe {
+    use crate::probe::{Geometry, Layout, Probe};
+    let equirect = if probe.layout() == Layout::Equirect && probe.height() == height {
+        probe.clone()
+    } else {
+        probe.resample(Layout::Equirect, height)
+    };
+    if turn.is_identity() {
+        return equirect;
+    }
+    let inverse = rotation::transpose(&probe_frame_rotation(turn));
+    let (w, h) = (equirect.width(), equirect.height());
+    let g = Geometry::new(Layout::Equirect, w, h);
+    let pixels = (0..h)
+        .flat_map(|r| (0..w).map(move |c| (r, c)))
+        .map(|(r, c)| {
+            let d = g.texel_direction(r, c).unwrap_or([0.0, 0.0, 1.0]);
+            probe.sample(rotation::apply(&inverse, d))
+        })
+        .collect();
+    Probe::from_pixels(&probe.name, Layout::Equirect, w, h, pixels).unwrap_or(equirect)
 }
 
 /// Radiance coefficients of the probe turned by `turn`: each band's 2l+1

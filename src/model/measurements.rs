@@ -53,6 +53,14 @@ pub const MEASUREMENTS: &[(&str, bool, &str)] = &[
         false,
         "largest |L_lm| difference (l ≤ 2) between the projection of the 128×64 copy the projection figure sums and the full probe, over |L_00|",
     ),
+    (
+        "radiance_nrms",
+        false,
+        "RMS error of the radiance rebuilt to order L, Σ_{l≤L} L_lm Y_lm, against the probe, relative (channel mean, Parseval)",
+    ),
+    ("irradiance_up", false, "E_L toward world up (+Y), channel mean, at this order and window"),
+    ("blend", false, "the blend factor t toward the second probe (0 without one)"),
+    ("split", false, "the split view's divider, as a fraction of the viewport's width"),
     ("image_mean", false, "mean of the viewport's RGB pixels, 0..1"),
     ("image", true, "the viewport's pixels"),
     ("matrices", true, "the three 4×4 irradiance matrices M (E = nᵀMn) at the window as used"),
@@ -240,6 +248,16 @@ impl Model {
                 let gap = from_copy.iter().zip(&radiance).map(|(a, b)| (mean(a) - mean(b)).abs()).fold(0.0, f64::max);
                 Number(gap / l00)
             }
+            "radiance_nrms" => {
+                // The probe's own radiance (blended, if a blend is chosen):
+                // truncation error by Parseval, rotation-invariant.
+                let mean: Vec<f64> = self.blended_radiance().iter().map(|c| channel_mean(*c)).collect();
+                let energy = self.radiance_energy();
+                Number(sh::truncation_nrms(&mean, energy, order))
+            }
+            "irradiance_up" => Number(channel_mean(sh::evaluate(&irradiance(), [0.0, 0.0, 1.0]))),
+            "blend" => Number(if self.blend_probe().is_some() { f64::from(self.blend_t) } else { 0.0 }),
+            "split" => Number(f64::from(self.scene.split)),
             "rotation" => Number(f64::from(self.scene.probe_rotation.yaw).to_degrees()),
             "lights" => Number(self.scene.lights.iter().filter(|l| l.enabled).count() as f64),
             "probe_texels" => Number((self.state.probe.width() * self.state.probe.height()) as f64),
@@ -265,6 +283,28 @@ impl Model {
             "irradiance_coefficients" => Value::List(irradiance().iter().flatten().copied().collect()),
             _ => return Err(format!("unknown measurement '{name}' ({})", names())),
         })
+    }
+
+    /// ∫ L̄(ω)² dω of the lighting's channel mean: over the probe's texels
+    /// (each by its exact solid angle), or for a coefficient table (whose
+    /// picture is only its clamped reconstruction) Σ L̄_lm², the table being
+    /// the function. With a blend, the two probes' pixels are not at hand,
+    /// so the blended coefficients at order 16 stand for the function.
+    fn radiance_energy(&self) -> f64 {
+        if self.state.coefficients_only || self.blend_probe().is_some() {
+            return self.blended_radiance().iter().map(|c| channel_mean(*c).powi(2)).sum();
+        }
+        let probe = &self.state.probe;
+        let g = probe.geometry;
+        let mut energy = 0.0;
+        for row in 0..g.height {
+            for col in 0..g.width {
+                let t = probe.texel(row, col);
+                let mean = (f64::from(t[0]) + f64::from(t[1]) + f64::from(t[2])) / 3.0;
+                energy += mean * mean * g.texel_solid_angle(row, col);
+            }
+        }
+        energy
     }
 
     /// Runs the brute force now if it is not there (none exists for a

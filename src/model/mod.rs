@@ -10,20 +10,22 @@
 //! dropped, and at most one runs per probe.
 
 pub mod derived;
+pub mod edit;
 pub mod jobs;
 pub mod measure;
 pub mod measurements;
 pub mod settings;
 pub mod state;
 
-pub use derived::{Derived, Memo, probe_frame_rotation, rotate_radiance};
+pub use derived::{Derived, Memo, probe_frame_rotation, rotate_radiance, turned_equirect};
+pub use edit::{BlendProbe, EDITABLE_ORDER};
 pub use jobs::{JobKind, JobResult, Jobs, Waker};
 pub use measure::{ResultRow, Timer};
 pub use measurements::{Pixels, Value};
 pub use settings::{LightChange, Setting};
 pub use state::{LoadError, ProbeState, SUN_PROBE_NAME, auto_exposure, picture_exposure, sun_probe};
 
-use crate::reference::ErrorMetrics;
+use crate::reference::{ErrorMetrics, IrradianceMap};
 use crate::scene::{Effects, Scene};
 use crate::sh::{Window, WindowKind};
 
@@ -67,6 +69,14 @@ pub struct Model {
     /// (natively, at most [`REMEMBERED_PROBES`]): returning to a lesson's
     /// probe decodes and projects nothing again.
     remembered: Vec<ProbeState>,
+    /// The blend's second probe ([`Setting::Blend`] moves toward it).
+    blend: Option<BlendProbe>,
+    /// The blend factor t: the lighting is (1 − t)·L_A + t·L_B.
+    pub blend_t: f32,
+    /// Blend probes chosen so far (each gets the next id).
+    blend_ids: u64,
+    /// The coefficient table (name, L_lm) before the first slider moved.
+    edited: Option<(String, crate::sh::Coefficients)>,
 }
 
 /// Named probes kept after they are replaced (about 7 MB each).
@@ -108,6 +118,10 @@ impl Model {
             render_ms: 0.0,
             exact_effects,
             remembered: Vec::new(),
+            blend: None,
+            blend_t: 0.0,
+            blend_ids: 0,
+            edited: None,
         };
         model.refresh();
         model
@@ -149,6 +163,7 @@ impl Model {
         }
         self.remember_probe(&state);
         self.state = state;
+        self.edited = None;
         self.probe_id += 1;
         self.jobs.stepping = None;
         self.refresh();
@@ -247,9 +262,12 @@ impl Model {
         let radiance = &self.state.radiance;
         let window = *self.derived.window.get((order, choice, id), || choice.resolve(radiance, order, None));
         self.scene.window = window;
-        let state = &self.state;
         let turn = self.scene.probe_rotation;
-        let turned = self.derived.radiance.get((id, turn), || derived::rotate_radiance(&state.radiance, &turn));
+        let blend = self.blend_key();
+        let blended = blend.map(|_| self.blended_radiance());
+        let state = &self.state;
+        let unturned = blended.as_ref().unwrap_or(&state.radiance);
+        let turned = self.derived.radiance.get((id, turn, blend), || derived::rotate_radiance(unturned, &turn));
         let known = state.exact.is_some();
         let exact = self.derived.exact.get((id, known, turn), || {
             let exact = state.exact.as_ref()?;
@@ -262,14 +280,21 @@ impl Model {
         });
         self.derived
             .min_irradiance
-            .get((id, order, window), || crate::sh::min_irradiance(&state.radiance, order, &window));
+            .get((id, order, window, blend), || crate::sh::min_irradiance(unturned, order, &window));
     }
 
-    /// Radiance coefficients L_lm of the probe as turned by the scene's
-    /// probe rotation, at the maximum order: M, the renderer and the
-    /// exports read these (as of the last [`Model::refresh`]).
+    /// Radiance coefficients L_lm of the probe (blended toward the blend
+    /// probe, if one is chosen) as turned by the scene's probe rotation, at
+    /// the maximum order: M, the renderer and the exports read these (as of
+    /// the last [`Model::refresh`]).
     pub fn radiance(&self) -> &crate::sh::Coefficients {
         self.derived.radiance.last().unwrap_or(&self.state.radiance)
+    }
+
+    /// The exact irradiance map as turned by the probe rotation (what the
+    /// viewport shows), once computed (as of the last [`Model::refresh`]).
+    pub fn turned_exact(&self) -> Option<&IrradianceMap> {
+        self.derived.exact.last().and_then(Option::as_ref).or(self.state.exact.as_ref())
     }
 
     /// The window as used for the shown order (resolved by [`Model::refresh`]).

@@ -59,6 +59,19 @@ pub enum Setting {
     /// The probe's layout menu: the shown probe file is read again as this
     /// layout (natively), and so is every probe opened after.
     Layout(crate::probe::LayoutChoice),
+    /// Dragging the split view's divider: its place as a fraction of the
+    /// viewport's width from the left (clamped to 0..1).
+    Split(f32),
+    /// A coefficient slider of a coefficient-only probe: L_lm (band l, m in
+    /// −l..=l, l ≤ 2) set to this luminance (channel mean), its colour kept.
+    Coefficient { l: usize, m: i32, value: f64 },
+    /// "reset coefficients": the table as it was before any slider moved.
+    ResetCoefficients,
+    /// The second probe of the blend (bundled, paper preset or generated,
+    /// by name), or None for no blend.
+    BlendProbe(Option<String>),
+    /// The blend slider t in 0..1: the lighting is (1 − t)·L_A + t·L_B.
+    Blend(f32),
 }
 
 impl Model {
@@ -144,6 +157,11 @@ impl Model {
                 self.jobs.layout = *choice;
                 self.reread_probe();
             }
+            Setting::Split(x) => scene.split = x.clamp(0.0, 1.0),
+            Setting::Coefficient { l, m, value } => self.edit_coefficient(*l, *m, *value),
+            Setting::ResetCoefficients => self.reset_coefficients(),
+            Setting::BlendProbe(name) => self.set_blend_probe(name.as_deref()),
+            Setting::Blend(t) => self.blend_t = t.clamp(0.0, 1.0),
             Setting::Camera([yaw, pitch, distance]) => {
                 let mut camera = crate::scene::Camera { yaw: yaw.to_radians(), ..Default::default() };
                 camera.orbit(0.0, pitch.to_radians());
@@ -188,6 +206,148 @@ mod tests {
         assert_eq!((m.scene.lights.len(), m.scene.lights[1].kind), (2, LightKind::Directional));
         m.apply(&Setting::Layout(LayoutChoice::Forced(Layout::MirrorBall)));
         assert_eq!(m.jobs.layout, LayoutChoice::Forced(Layout::MirrorBall));
+    }
+
+    type NoPixels =
+        fn(&crate::scene::Scene, &ProbeState, crate::model::ProbeId, &[[f64; 3]]) -> Result<Vec<u8>, String>;
+
+    fn number(m: &mut Model, name: &str) -> f64 {
+        let mut none: NoPixels = |_, _, _, _| Err("no GPU here".to_string());
+        match m.measure(name, &mut none) {
+            Ok(crate::model::Value::Number(v)) => v,
+            other => panic!("{name}: {other:?}"),
+        }
+    }
+
+    /// The divider setting is what the viewport's drag applies: clamped to the width.
+    #[test]
+    fn the_split_setting_moves_the_divider() {
+        let state = ProbeState::from_coefficients("Grace Cathedral (paper)", &crate::assets::PAPER_PRESETS[0].1);
+        let exact = Effects::EXACT_IRRADIANCE | Effects::ERROR_VIEW | Effects::SPLIT; // as the renderer's Bindings say
+        let scene = crate::scene::Scene::default();
+        let mut m = Model::new(state, scene, WindowKind::None, std::sync::Arc::new(|| {}), exact);
+        m.apply(&Setting::Effect(Effects::SPLIT, true));
+        assert!(!m.scene.effects.contains(Effects::SPLIT), "a coefficient table has no exact side to split");
+        m.apply(&Setting::Split(0.25));
+        assert_eq!(number(&mut m, "split"), 0.25);
+        m.apply(&Setting::Split(3.0));
+        assert_eq!(m.scene.split, 1.0, "clamped to the right edge");
+        m.apply(&Setting::Probe(crate::model::SUN_PROBE_NAME.to_string()));
+        m.apply(&Setting::Effect(Effects::SPLIT, true));
+        assert!(m.scene.effects.contains(Effects::SPLIT), "a probe image has both sides");
+    }
+
+    /// A coefficient slider sets L_lm's luminance and keeps its colour; the
+    /// lighting follows (raising L_1,0, the up term, brightens the top) and
+    /// the reset brings the table back exactly.
+    #[test]
+    fn a_coefficient_slider_edits_the_table_and_reset_restores_it() {
+        // f64 scaling of three numbers: round-off only.
+        const EDIT_TOLERANCE: f64 = 1e-12;
+        let mut m = model();
+        let before = m.probe().radiance.clone();
+        let up_before = number(&mut m, "irradiance_up");
+        m.apply(&Setting::Coefficient { l: 1, m: 0, value: 1.5 });
+        let after = m.probe().radiance.clone();
+        let c = after[2];
+        assert!(((c[0] + c[1] + c[2]) / 3.0 - 1.5).abs() < EDIT_TOLERANCE, "luminance set: {c:?}");
+        let ratio = c[0] / before[2][0];
+        for ch in 0..3 {
+            assert!((c[ch] - ratio * before[2][ch]).abs() < EDIT_TOLERANCE, "colour kept: {c:?}");
+        }
+        assert_eq!(&after[..2], &before[..2], "other coefficients untouched");
+        assert_eq!(&after[3..], &before[3..]);
+        assert!(m.probe().coefficients_only && m.edited_from() == Some("Grace Cathedral (paper)"));
+        let up_after = number(&mut m, "irradiance_up");
+        assert!(up_after > up_before, "the top brightens: {up_before} → {up_after}");
+        // The renderer reads Model::radiance: it follows the slider.
+        assert!((m.radiance()[2][0] - c[0]).abs() < EDIT_TOLERANCE);
+        m.apply(&Setting::ResetCoefficients);
+        assert_eq!(m.probe().radiance, before, "reset restores the table");
+        assert_eq!(m.probe().probe.name, "Grace Cathedral (paper)");
+        assert!(m.edited_from().is_none());
+        // A probe image has no sliders: refused, with a message.
+        m.apply(&Setting::Probe(crate::model::SUN_PROBE_NAME.to_string()));
+        let sun = m.probe().radiance.clone();
+        m.apply(&Setting::Coefficient { l: 0, m: 0, value: 9.0 });
+        assert_eq!(m.probe().radiance, sun);
+        assert!(m.messages.iter().any(|w| w.contains("coefficient preset")), "{:?}", m.messages);
+    }
+
+    /// Choosing a blend probe and t lights the scene by (1 − t)·L_A + t·L_B:
+    /// what the renderer reads (Model::radiance) at t = 0, ½, 1, and the
+    /// irradiance toward up moves linearly in t.
+    #[test]
+    fn the_blend_settings_light_the_scene_by_the_blended_coefficients() {
+        // A few f64 multiply-adds: round-off only.
+        const BLEND_TOLERANCE: f64 = 1e-12;
+        let mut m = model();
+        let a = m.probe().radiance.clone();
+        let (name, table) = &crate::assets::PAPER_PRESETS[2];
+        let b = ProbeState::from_coefficients(name, table).radiance;
+        m.apply(&Setting::BlendProbe(Some(name.to_string())));
+        let mut ups = Vec::new();
+        for t in [0.0f32, 0.5, 1.0] {
+            m.apply(&Setting::Blend(t));
+            let shown = m.radiance().clone();
+            for k in 0..9 {
+                for ch in 0..3 {
+                    let want = (1.0 - f64::from(t)) * a[k][ch] + f64::from(t) * b[k][ch];
+                    assert!((shown[k][ch] - want).abs() < BLEND_TOLERANCE, "t = {t}, k = {k}");
+                }
+            }
+            assert_eq!(number(&mut m, "blend"), f64::from(t));
+            ups.push(number(&mut m, "irradiance_up"));
+        }
+        assert!((ups[1] - 0.5 * (ups[0] + ups[2])).abs() < BLEND_TOLERANCE, "linear in t: {ups:?}");
+        assert!((ups[0] - ups[2]).abs() > 0.01, "the two presets differ toward up: {ups:?}");
+        m.apply(&Setting::Blend(7.0));
+        assert_eq!(m.blend_t, 1.0, "clamped to the slider");
+        m.apply(&Setting::BlendProbe(None));
+        assert_eq!(m.radiance(), &a, "no blend: the probe's own coefficients");
+        m.apply(&Setting::BlendProbe(Some("no-such-probe".to_string())));
+        assert!(m.blend_probe().is_none() && m.messages.iter().any(|w| w.contains("no-such-probe")));
+    }
+
+    /// The radiance view's measurement: the order-L reconstruction's RMS
+    /// error against the probe falls band by band, and equals the error
+    /// summed texel by texel over the probe (Parseval, up to quadrature).
+    #[test]
+    fn radiance_nrms_falls_with_the_order_and_matches_a_direct_sum() {
+        // Parseval against a texel sum: the projection's quadrature makes
+        // the sampled Y_lm orthonormal only to about this on 256×128.
+        const PARSEVAL_GAP: f64 = 0.02;
+        let mut m = model();
+        m.apply(&Setting::Probe(crate::model::SUN_PROBE_NAME.to_string()));
+        m.apply(&Setting::Effect(Effects::RADIANCE, true));
+        assert!(m.scene.effects.contains(Effects::RADIANCE));
+        let mut last = f64::INFINITY;
+        for order in 0..=4 {
+            m.apply(&Setting::Order(order));
+            let nrms = number(&mut m, "radiance_nrms");
+            assert!(nrms < last, "order {order}: {nrms} after {last}");
+            last = nrms;
+            let probe = m.probe().probe.clone();
+            let radiance = &m.probe().radiance;
+            let basis = crate::sh::ShBasis::<f64>::new(order);
+            let mut scratch = vec![0.0; basis.len()];
+            let g = probe.geometry;
+            let (mut err, mut total) = (0.0, 0.0);
+            for row in 0..g.height {
+                for col in 0..g.width {
+                    let d = g.texel_direction(row, col).expect("equirect texels all have a direction");
+                    let w = g.texel_solid_angle(row, col);
+                    let t = probe.texel(row, col);
+                    let truth = (f64::from(t[0]) + f64::from(t[1]) + f64::from(t[2])) / 3.0;
+                    let c = crate::sh::evaluate_with(&basis, &radiance[..basis.len()], d, &mut scratch);
+                    let rebuilt = (c[0] + c[1] + c[2]) / 3.0;
+                    err += w * (rebuilt - truth).powi(2);
+                    total += w * truth * truth;
+                }
+            }
+            let direct = (err / total).sqrt();
+            assert!((nrms - direct).abs() < PARSEVAL_GAP, "order {order}: Parseval {nrms} vs texels {direct}");
+        }
     }
 
     #[test]
@@ -236,6 +396,10 @@ mod tests {
             "Setting::Light(",
             "Setting::AddLight",
             "Setting::Layout",
+            "Setting::Coefficient",
+            "Setting::ResetCoefficients",
+            "Setting::BlendProbe",
+            "Setting::Blend(",
         ] {
             assert!(text.contains(used), "controls.rs never applies {used}");
         }

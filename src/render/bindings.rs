@@ -5,9 +5,9 @@
 //! | binding | resource | present for |
 //! |---|---|---|
 //! | 0 | `Globals` uniform: camera, material, lights, exposure | every key |
-//! | 1 | `ShCoefficients` uniform: E_lm = Â_l w_l L_lm, order | sh, error |
-//! | 2 | environment, equirect rgba32float | reflection, background |
-//! | 3 | exact irradiance map, equirect rgba32float | exact, error |
+//! | 1 | `ShCoefficients` uniform: E_lm = Â_l w_l L_lm, L_lm, order | sh, error, radiance, split |
+//! | 2 | environment, equirect rgba32float | reflection, background (not with radiance, unless split) |
+//! | 3 | exact irradiance map, equirect rgba32float | exact, error, split |
 //!
 //! Many effect keys share one `Bindings` key (diffuse and Phong bind the
 //! same single uniform), so layouts could be shared by it.
@@ -35,9 +35,19 @@ impl Bindings {
     /// What `effects` read: the only place that says so.
     pub const fn of(effects: Effects) -> Bindings {
         Bindings {
-            sh: effects.intersects(either(Effects::SH_IRRADIANCE, Effects::ERROR_VIEW)),
-            environment: effects.intersects(either(Effects::REFLECTION, Effects::BACKGROUND)),
-            exact: effects.intersects(either(Effects::EXACT_IRRADIANCE, Effects::ERROR_VIEW)),
+            sh: effects.intersects(Effects::from_bits(
+                Effects::SH_IRRADIANCE.bits()
+                    | Effects::ERROR_VIEW.bits()
+                    | Effects::RADIANCE.bits()
+                    | Effects::SPLIT.bits(),
+            )),
+            // The radiance view replaces the probe by its reconstruction,
+            // except left of the split view's divider.
+            environment: effects.intersects(either(Effects::REFLECTION, Effects::BACKGROUND))
+                && (!effects.contains(Effects::RADIANCE) || effects.contains(Effects::SPLIT)),
+            exact: effects.intersects(Effects::from_bits(
+                Effects::EXACT_IRRADIANCE.bits() | Effects::ERROR_VIEW.bits() | Effects::SPLIT.bits(),
+            )),
         }
     }
 

@@ -76,6 +76,9 @@ const SH_COEFFICIENTS: usize = sh::coefficient_count(MAX_ORDER);
 struct ShUniform {
     /// rgb: E_lm = Â_l w_l L_lm, by k.
     values: [[f32; 4]; SH_COEFFICIENTS],
+    /// rgb: L_lm up to the order shown (zero above it), not windowed: the
+    /// radiance view's reconstruction L_L(ω) = Σ_{l≤L} L_lm Y_lm(ω).
+    radiance: [[f32; 4]; SH_COEFFICIENTS],
     /// `sh::ShBasis::packed()`: the recurrence constants the shader would
     /// otherwise take square roots for per pixel; written once.
     basis: [[f32; 4]; SH_COEFFICIENTS],
@@ -182,8 +185,12 @@ impl Renderer {
         let globals = buffer("globals", std::mem::size_of::<GlobalsUniform>() as u64);
         let sh_buffer = buffer("sh coefficients", std::mem::size_of::<ShUniform>() as u64);
         // The recurrence constants depend on (l, m) only: up once, for every order.
-        let mut uniform =
-            ShUniform { values: [[0.0; 4]; SH_COEFFICIENTS], basis: [[0.0; 4]; SH_COEFFICIENTS], order: [0; 4] };
+        let mut uniform = ShUniform {
+            values: [[0.0; 4]; SH_COEFFICIENTS],
+            radiance: [[0.0; 4]; SH_COEFFICIENTS],
+            basis: [[0.0; 4]; SH_COEFFICIENTS],
+            order: [0; 4],
+        };
         for (dst, b) in uniform.basis.iter_mut().zip(sh::ShBasis::<f32>::new(MAX_ORDER).packed()) {
             *dst = b;
         }
@@ -290,14 +297,21 @@ impl Renderer {
         for (dst, c) in values.iter_mut().zip(&e) {
             *dst = [c[0] as f32, c[1] as f32, c[2] as f32, 0.0];
         }
-        // Values and order only: the basis constants stay as written at creation.
+        let mut radiance = [[0.0f32; 4]; SH_COEFFICIENTS];
+        for (dst, c) in radiance.iter_mut().zip(&self.radiance).take(sh::coefficient_count(order)) {
+            *dst = [c[0] as f32, c[1] as f32, c[2] as f32, 0.0];
+        }
+        // Values, radiance and order only: the basis constants stay as written at creation.
         self.queue.write_buffer(&self.sh_buffer, 0, bytemuck::cast_slice(&values));
+        let at = std::mem::offset_of!(ShUniform, radiance) as u64;
+        self.queue.write_buffer(&self.sh_buffer, at, bytemuck::cast_slice(&radiance));
         let at = std::mem::offset_of!(ShUniform, order) as u64;
         self.queue.write_buffer(&self.sh_buffer, at, bytemuck::bytes_of(&[order as u32, 0, 0, 0]));
         self.uploaded_sh = Some((order, window));
     }
 
-    fn write_globals(&self, scene: &Scene, aspect: f32, map_size: (u32, u32)) {
+    fn write_globals(&self, scene: &Scene, (width, height): (u32, u32), map_size: (u32, u32)) {
+        let aspect = width as f32 / height.max(1) as f32;
         let vp = scene.camera.view_projection(aspect);
         let mut lights =
             [LightUniform { position: [0.0; 4], color: [0.0; 4], attenuation: [1.0, 0.0, 0.0, 0.0] }; MAX_LIGHTS];
@@ -317,7 +331,13 @@ impl Renderer {
             material: [m.ka, m.kd, m.ks, m.shininess.clamp(1.0, crate::scene::MAX_SHININESS)],
             albedo: [m.color[0], m.color[1], m.color[2], 1.0],
             ambient: [scene.ambient[0], scene.ambient[1], scene.ambient[2], 0.0],
-            params: [scene.exposure, 0.0, scene.bump_strength, scene.error_range],
+            // The split view's divider in framebuffer pixels from the left.
+            params: [
+                scene.exposure,
+                scene.split.clamp(0.0, 1.0) * width as f32,
+                scene.bump_strength,
+                scene.error_range,
+            ],
             counts: [scene.lights.len().min(MAX_LIGHTS) as u32, map_size.0, map_size.1, 0],
             probe_inverse: probe_inverse_columns(&scene.probe_rotation),
             lights,
@@ -408,7 +428,7 @@ impl Renderer {
         if Bindings::of(effects).sh {
             self.upload_sh(scene.order, scene.window);
         }
-        self.write_globals(scene, width as f32 / height.max(1) as f32, (0, 0));
+        self.write_globals(scene, (width, height), (0, 0));
         if !self.bind_groups.contains_key(&effects) {
             let group = self.bind_group(effects).expect("the variant was built and the placeholder made above");
             self.bind_groups.insert(effects, group);

@@ -35,7 +35,7 @@ impl Renderer {
             self.irradiance_map = Some(pipelines::build_irradiance_map(&self.device, &self.sources)?);
         }
         self.upload_sh(order, window);
-        self.write_globals(&Scene::default(), 1.0, (width, height));
+        self.write_globals(&Scene::default(), (1, 1), (width, height));
         let (layout, pipeline) = self.irradiance_map.as_ref().expect("built above");
         let bind_group = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("irradiance map"),

@@ -11,7 +11,9 @@ use crate::scene::{Effects, ProbeRotation, Scene};
 /// coefficients, at which probe rotation: they are the turned ones).
 #[derive(Debug, Default)]
 pub struct Uploaded {
-    radiance: Option<(ProbeId, ProbeRotation)>,
+    /// The coefficients as uploaded: a blend or a coefficient slider
+    /// changes them with neither the probe nor the rotation.
+    radiance: Option<(ProbeId, ProbeRotation, Vec<[f64; 3]>)>,
     environment: Option<ProbeId>,
     exact: Option<ProbeId>,
 }
@@ -30,9 +32,9 @@ impl Uploaded {
         turned: (ProbeRotation, &[[f64; 3]]),
     ) {
         let bindings = Bindings::of(effects);
-        if self.radiance != Some((id, turned.0)) {
+        if self.radiance.as_ref().is_none_or(|(i, r, c)| *i != id || *r != turned.0 || c.as_slice() != turned.1) {
             renderer.set_radiance(turned.1);
-            self.radiance = Some((id, turned.0));
+            self.radiance = Some((id, turned.0, turned.1.to_vec()));
         }
         if bindings.environment && self.environment != Some(id) {
             renderer.set_environment(&state.probe);

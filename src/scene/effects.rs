@@ -40,6 +40,14 @@ effects! {
     BUMP = 8, "bump";
     /// The probe drawn behind the object.
     BACKGROUND = 9, "background";
+    /// The radiance view: the background and the reflections show the
+    /// order-L reconstruction L_L(ω) = Σ_{l≤L} L_lm Y_lm(ω) of the probe (not
+    /// convolved, clamped at 0 for display) instead of the probe itself.
+    RADIANCE = 10, "radiance";
+    /// The split view: exact on the left of a divider, SH on the right
+    /// (irradiance on the object; with `radiance`, the probe against its
+    /// reconstruction behind it; with `error`, the error on the right).
+    SPLIT = 11, "split";
 }
 
 impl Effects {

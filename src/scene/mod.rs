@@ -220,6 +220,9 @@ pub struct Scene {
     pub bump_strength: f32,
     /// Error view: relative error mapped to the top of the colour scale.
     pub error_range: f32,
+    /// Split view: where the divider stands, as a fraction of the
+    /// viewport's width from its left edge (exact to the left, SH to the right).
+    pub split: f32,
 }
 
 /// Highest order the app shows and the GPU evaluates.
@@ -239,6 +242,7 @@ impl Default for Scene {
             probe_rotation: ProbeRotation::default(),
             exposure: 1.0,
             bump_strength: 0.5,
+            split: 0.5,
             error_range: 0.25,
         }
     }

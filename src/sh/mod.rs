@@ -26,11 +26,13 @@
 //! and imaginary part of (x + iy)^m. Nothing divides by sin θ, so the poles
 //! are ordinary points, and the cost is O(L²) multiply-adds per direction.
 
+pub mod arithmetic;
 mod certify;
 mod dering;
 pub mod rotation;
 mod window;
 
+pub use arithmetic::{blend, truncation_nrms};
 pub use certify::{CERTIFIED_TOLERANCE, CertifiedMinimum, Certifier, Sign, certified_minimum, certify_non_negative};
 pub use dering::{OPTIMAL_ROUNDS, band2_bound, optimal_window, sloan_lower_bound, sloan_window};
 pub use rotation::{Matrix3, ShRotation};

@@ -3,7 +3,7 @@
 //! names; bad values are skipped with a warning, never a crash.
 
 use crate::model::ProbeState;
-use crate::scene::{Effects, MAX_ORDER, MeshKind, Scene};
+use crate::scene::{Effects, MAX_ORDER, MeshKind, ProbeRotation, Scene};
 use crate::sh::WindowKind;
 
 /// How the app opens: a probe and a scene to start from (a lecturer's
@@ -18,6 +18,8 @@ pub struct AppStart {
     pub window: Option<WindowKind>,
     /// Camera yaw and pitch in degrees, and distance.
     pub camera: Option<(f32, f32, f32)>,
+    /// The probe turn (`turn=yaw,pitch,roll` in degrees): the lighting's rotation.
+    pub turn: Option<ProbeRotation>,
     /// Lesson id to open (deep link `lesson=`).
     pub lesson: Option<String>,
     /// Natively: read lessons from this folder and reload on change.
@@ -25,7 +27,9 @@ pub struct AppStart {
 }
 
 /// The deep link of a scene, the inverse of [`AppStart::from_hash`]: order,
-/// window, effects, mesh, camera, and the probe when it is a bundled one.
+/// window, effects, mesh, camera, the probe turn when the probe is turned
+/// (yaw, pitch, roll in degrees, to 0.01°), and the probe when it is a
+/// bundled one.
 pub fn link_hash(scene: &Scene, window: WindowKind, probe: Option<&str>) -> String {
     let window = window.name();
     let c = &scene.camera;
@@ -38,6 +42,11 @@ pub fn link_hash(scene: &Scene, window: WindowKind, probe: Option<&str>) -> Stri
         c.pitch.to_degrees(),
         c.distance
     );
+    let t = &scene.probe_rotation;
+    if !t.is_identity() {
+        let [y, p, r] = [t.yaw, t.pitch, t.roll].map(f32::to_degrees);
+        hash.push_str(&format!("&turn={y:.2},{p:.2},{r:.2}"));
+    }
     let name = probe.and_then(|p| p.rsplit('/').next()).unwrap_or("");
     if crate::assets::BUNDLED_PROBE_NAMES.contains(&name) {
         hash.push_str(&format!("&probe={name}"));
@@ -64,6 +73,15 @@ impl AppStart {
                     let ok = v.len() == 3 && v.iter().all(|x| x.is_finite());
                     if ok {
                         start.camera = Some((v[0], v[1], v[2]));
+                    }
+                    ok
+                }
+                "turn" => {
+                    let v: Vec<f32> = value.split(',').filter_map(|x| x.trim().parse().ok()).collect();
+                    let ok = v.len() == 3 && v.iter().all(|x| x.is_finite());
+                    if ok {
+                        let [yaw, pitch, roll] = [v[0], v[1], v[2]].map(f32::to_radians);
+                        start.turn = Some(ProbeRotation { yaw, pitch, roll }.wrapped());
                     }
                     ok
                 }
@@ -149,5 +167,24 @@ mod tests {
             !link_hash(&scene, WindowKind::None, Some("my-own.exr")).contains("probe="),
             "only bundled probes can be linked"
         );
+        assert!(!hash.contains("turn="), "an unturned probe adds nothing: {hash}");
+    }
+
+    /// The probe turn round-trips through the link to the 0.01° it is
+    /// written with; a bad turn is skipped.
+    #[test]
+    fn the_probe_turn_round_trips_through_the_link() {
+        // Written with two decimals of a degree.
+        const TURN_TOLERANCE_DEG: f32 = 0.005;
+        let turn = ProbeRotation { yaw: 1.234, pitch: -0.5, roll: 2.9 };
+        let scene = Scene { probe_rotation: turn, ..Default::default() };
+        let hash = link_hash(&scene, WindowKind::None, None);
+        assert!(hash.contains("&turn=70.70,-28.65,166.16"), "{hash}");
+        let back = AppStart::from_hash(&hash).turn.expect("the turn is read back");
+        for (a, b) in [(back.yaw, turn.yaw), (back.pitch, turn.pitch), (back.roll, turn.roll)] {
+            assert!((a - b).to_degrees().abs() < TURN_TOLERANCE_DEG, "{back:?} vs {turn:?}");
+        }
+        assert!(AppStart::from_hash("#turn=1,2").turn.is_none(), "three angles or none");
+        assert!(AppStart::from_hash("#turn=1,inf,2").turn.is_none());
     }
 }

@@ -145,6 +145,9 @@ impl Lecture {
             model.scene.exposure = crate::model::picture_exposure(model.scene.effects, model.probe());
         }
         model.spin = lesson.scene.spin;
+        // A blend belongs to the step that chose it, not to the next lesson.
+        model.apply(&crate::model::Setting::BlendProbe(None));
+        model.apply(&crate::model::Setting::Blend(0.0));
         if let Some(probe) = &lesson.scene.probe {
             model.open_named_probe(probe);
         }

@@ -163,6 +163,10 @@ impl ShLabApp {
         {
             model.messages.push(format!("no lesson '{id}' (ignored)"));
         }
+        // After the lesson: a link's turn is the student's, on top of its set-up.
+        if let Some(turn) = start.turn {
+            model.apply(&crate::model::Setting::Turn(turn));
+        }
         ShLabApp {
             model,
             lecture,

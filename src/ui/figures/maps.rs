@@ -10,14 +10,15 @@ use super::{Action, Figure};
 use crate::lesson::FigureId;
 use crate::model::{Memo, Model, Needs, ProbeId};
 use crate::probe::{Geometry, Layout};
+use crate::scene::ProbeRotation;
 use crate::sh::{self, Window};
 use eframe::egui;
 
 /// Size of the maps drawn.
 const MAP: (usize, usize) = (128, 64);
 
-/// (probe, order, window, exact known): what the images show.
-type Key = (ProbeId, usize, Window, bool);
+/// (probe, order, window, exact known, probe turn): what the images show.
+type Key = (ProbeId, usize, Window, bool, ProbeRotation);
 
 pub struct Maps {
     /// The directional-source figure, or the precomputed-map one.
@@ -64,7 +65,8 @@ impl Figure for Maps {
     fn ui(&mut self, ui: &mut egui::Ui, model: &Model) -> Option<Action> {
         let ctx = ui.ctx().clone();
         let state = model.probe();
-        let key = (model.probe_id(), model.scene.order, model.window(), state.exact.is_some());
+        let key =
+            (model.probe_id(), model.scene.order, model.window(), state.exact.is_some(), model.scene.probe_rotation);
         let directional = self.directional;
         let images = self.images.get(key, || images(&ctx, model, directional));
         // The brute force's map is still coming: hold its place.
@@ -119,9 +121,13 @@ fn images(ctx: &egui::Context, model: &Model, directional: bool) -> Vec<(String,
         });
         images.push(("its irradiance: max(0, n·s)".to_string(), ctx.load_texture("dir-E", lit, LINEAR)));
     }
-    let radiance = state.small.resample(Layout::Equirect, h);
+    // As the probe rotation turned it, like the viewport (the directional
+    // figure explains the brute force on the probe as loaded).
+    let turn = if directional { ProbeRotation::default() } else { model.scene.probe_rotation };
+    let radiance = crate::model::turned_equirect(&state.small, &turn, h);
     images.push(("natural illumination L (the probe)".to_string(), probe_texture(ctx, "nat-L", &radiance, exposure)));
-    if let Some(exact) = &state.exact {
+    let exact = if directional { state.exact.as_ref() } else { model.turned_exact() };
+    if let Some(exact) = exact {
         let label = "irradiance E (brute force)";
         images.push((label.to_string(), irradiance_texture(ctx, label, exact, exposure)));
     }
@@ -133,7 +139,7 @@ fn images(ctx: &egui::Context, model: &Model, directional: bool) -> Vec<(String,
     }
     if !directional {
         let order = model.scene.order;
-        let e = sh::irradiance_coefficients(&state.radiance, order, &model.window());
+        let e = sh::irradiance_coefficients(model.radiance(), order, &model.window());
         let map = crate::reference::sh_irradiance(&e, w, h);
         let label = format!("irradiance E_{order} (SH, {} terms)", sh::coefficient_count(order));
         images.push((label.clone(), irradiance_texture(ctx, &label, &map, exposure)));

@@ -29,7 +29,7 @@ pub struct Projection {
     playing: bool,
     /// Rows summed so far (fractional while playing); None: all of them.
     rows_shown: Option<f32>,
-    sums: Memo<(ProbeId, usize, i32), Sums>,
+    sums: Memo<(ProbeId, usize, i32, crate::scene::ProbeRotation), Sums>,
 }
 
 impl Figure for Projection {
@@ -59,7 +59,9 @@ impl Figure for Projection {
         let (l, m) = self.lm;
         let exposure = model.scene.exposure;
         let small = &model.probe().small;
-        let sums = self.sums.get((model.probe_id(), l, m), || sums(&ctx, small, l, m, exposure));
+        // The probe as the probe rotation turned it, and the turned L_lm.
+        let turn = model.scene.probe_rotation;
+        let sums = self.sums.get((model.probe_id(), l, m, turn), || sums(&ctx, small, &turn, l, m, exposure));
         let rows = sums.partial.len();
         if play {
             self.playing = !self.playing;
@@ -76,7 +78,7 @@ impl Figure for Projection {
         let shown = self.rows_shown.map_or(rows, |r| r as usize).clamp(1, rows);
         let mean = |c: [f64; 3]| (c[0] + c[1] + c[2]) / 3.0;
         let sum = mean(sums.partial[shown - 1]);
-        let full = mean(model.probe().radiance.get(sh::index(l, m)).copied().unwrap_or([0.0; 3]));
+        let full = mean(model.radiance().get(sh::index(l, m)).copied().unwrap_or([0.0; 3]));
         ui.label(format!(
             "L_{l}^{m} after {shown} of {rows} rows: {sum:.5}; the full-resolution projection gives {full:.5}."
         ));
@@ -114,8 +116,16 @@ impl Figure for Projection {
     }
 }
 
-fn sums(ctx: &egui::Context, small: &crate::probe::Probe, l: usize, m: i32, exposure: f32) -> Sums {
+fn sums(
+    ctx: &egui::Context,
+    small: &crate::probe::Probe,
+    turn: &crate::scene::ProbeRotation,
+    l: usize,
+    m: i32,
+    exposure: f32,
+) -> Sums {
     let small = small.downsampled_to(TEXELS);
+    let small = if turn.is_identity() { small } else { crate::model::turned_equirect(&small, turn, small.height()) };
     let weights = crate::project::weight_image(&small, l, m);
     let partial = crate::project::row_partial_sums(&small, &weights);
     let max_w = weights.iter().fold(0.0f64, |a, w| a.max(w.abs())).max(1e-300);

@@ -103,6 +103,71 @@ fn probe_ui(ui: &mut egui::Ui, model: &mut Model, prefs: &mut Prefs) {
     ui.label(egui::RichText::new("or drop a .exr/.hdr/.png/.jpg onto the window").small());
     paste_coefficients_ui(ui, model, prefs);
     probe_rotation_ui(ui, model);
+    if model.probe().coefficients_only {
+        coefficients_ui(ui, model);
+    }
+    blend_ui(ui, model);
+}
+
+/// The coefficient sliders of a coefficient-only probe: L_lm for l ≤ 2 as
+/// a luminance (the channel mean), each keeping its colour; a reset.
+fn coefficients_ui(ui: &mut egui::Ui, model: &mut Model) {
+    egui::CollapsingHeader::new("coefficient sliders (L_lm as luminance, colour kept)").default_open(true).show(
+        ui,
+        |ui| {
+            let radiance = model.probe().radiance.clone();
+            let scale = radiance.first().map_or(1.0, |c| (c[0] + c[1] + c[2]).abs() / 3.0).max(0.1);
+            for l in 0..=crate::model::EDITABLE_ORDER {
+                for m in -(l as i32)..=(l as i32) {
+                    let k = (l * (l + 1)) as i64 + i64::from(m);
+                    let c = radiance.get(k as usize).copied().unwrap_or([0.0; 3]);
+                    let mut value = (c[0] + c[1] + c[2]) / 3.0;
+                    let range = -2.0 * scale..=2.0 * scale;
+                    let slider = egui::Slider::new(&mut value, range).text(format!("L_{l},{m}")).fixed_decimals(3);
+                    if ui.add(slider).changed() {
+                        model.apply(&Setting::Coefficient { l, m, value });
+                    }
+                }
+            }
+            let edited = model.edited_from().is_some();
+            if ui.add_enabled(edited, egui::Button::new("reset coefficients")).clicked() {
+                model.apply(&Setting::ResetCoefficients);
+            }
+        },
+    );
+}
+
+/// The games slide's blend: a second probe and t, the lighting being
+/// (1 − t)·L_A + t·L_B (coefficients; background and reflection stay A's).
+fn blend_ui(ui: &mut egui::Ui, model: &mut Model) {
+    let current = model.blend_probe().map(|b| b.name.clone());
+    let mut chosen = current.clone();
+    let label = |n: &Option<String>| n.clone().unwrap_or_else(|| "no blend".to_string());
+    egui::ComboBox::from_label("blend toward").selected_text(label(&chosen)).show_ui(ui, |ui| {
+        ui.selectable_value(&mut chosen, None, "no blend");
+        #[cfg(not(target_arch = "wasm32"))]
+        for (name, _) in crate::assets::BUNDLED_PROBES {
+            ui.selectable_value(&mut chosen, Some(name.to_string()), name.to_string());
+        }
+        #[cfg(target_arch = "wasm32")]
+        ui.selectable_value(
+            &mut chosen,
+            Some(crate::assets::DEFAULT_PROBE_NAME.to_string()),
+            crate::assets::DEFAULT_PROBE_NAME,
+        );
+        for (name, _) in crate::assets::PAPER_PRESETS {
+            ui.selectable_value(&mut chosen, Some(name.to_string()), name);
+        }
+    });
+    if chosen != current {
+        model.apply(&Setting::BlendProbe(chosen));
+    }
+    if model.blend_probe().is_some() {
+        let mut t = model.blend_t;
+        if ui.add(egui::Slider::new(&mut t, 0.0..=1.0).text("blend t")).changed() {
+            model.apply(&Setting::Blend(t));
+        }
+    }
 }
 
 /// Another engine's SH text, pasted and read back as a coefficient-only

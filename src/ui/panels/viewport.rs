@@ -32,6 +32,8 @@ pub struct Viewport {
     pub frames_drawn: u64,
     /// Where the picture was drawn in the last frame.
     pub rect: Option<egui::Rect>,
+    /// A drag that began on the split view's divider moves it, not the camera.
+    dragging_divider: bool,
 }
 
 impl std::fmt::Debug for Viewport {
@@ -62,6 +64,7 @@ impl Viewport {
             hover: None,
             frames_drawn: 0,
             rect: None,
+            dragging_divider: false,
         }
     }
 
@@ -96,8 +99,23 @@ impl Viewport {
         let size = ui.available_size();
         let (rect, response) = ui.allocate_exact_size(size, egui::Sense::click_and_drag());
         self.rect = Some(rect);
+        let split = model.scene.effects.contains(Effects::SPLIT);
+        if response.drag_started() {
+            let near = |p: egui::Pos2| (p.x - divider_x(rect, model.scene.split)).abs() <= DIVIDER_GRAB;
+            self.dragging_divider = split && response.interact_pointer_pos().is_some_and(near);
+        }
+        if self.dragging_divider
+            && response.dragged()
+            && let Some(p) = response.interact_pointer_pos()
+        {
+            let x = (p.x - rect.left()) / rect.width().max(1.0);
+            model.apply(&crate::model::Setting::Split(x));
+        }
+        if response.drag_stopped() {
+            self.dragging_divider = false;
+        }
         let scene = &mut model.scene;
-        if response.dragged() {
+        if response.dragged() && !self.dragging_divider {
             let d = response.drag_delta();
             let modifiers = ui.input(|i| i.modifiers);
             if !turn_probe_by_drag(&mut scene.probe_rotation, modifiers, d) {
@@ -190,6 +208,9 @@ impl Viewport {
         if effects.contains(Effects::ERROR_VIEW) {
             error_legend(ui, rect, model.scene.error_range);
         }
+        if effects.contains(Effects::SPLIT) {
+            split_divider(ui, rect, model);
+        }
         let progress = progress_lines(model);
         if !progress.is_empty() {
             let at = rect.center_bottom() - egui::vec2(0.0, 16.0);
@@ -200,6 +221,35 @@ impl Viewport {
             boxed_text(ui, rect.left_top() + egui::vec2(8.0, 8.0), egui::Align2::LEFT_TOP, &lines.join("\n"));
         }
     }
+}
+
+/// How close to the divider (points) a drag grabs it.
+const DIVIDER_GRAB: f32 = 12.0;
+
+/// The split view's divider in screen points.
+fn divider_x(rect: egui::Rect, split: f32) -> f32 {
+    rect.left() + rect.width() * split.clamp(0.0, 1.0)
+}
+
+/// The split view's divider line with a grip, and what each side shows.
+fn split_divider(ui: &egui::Ui, rect: egui::Rect, model: &Model) {
+    let x = divider_x(rect, model.scene.split);
+    let painter = ui.painter();
+    painter.vline(x, rect.y_range(), egui::Stroke::new(2.0, egui::Color32::WHITE));
+    let grip = egui::Rect::from_center_size(egui::pos2(x, rect.center().y), egui::vec2(10.0, 36.0));
+    painter.rect_filled(grip, 3.0, egui::Color32::WHITE);
+    let effects = model.scene.effects;
+    let right = if effects.contains(Effects::ERROR_VIEW) {
+        format!("SH order {}: error |E_L − E|/E", model.scene.order)
+    } else {
+        format!("SH order {}", model.scene.order)
+    };
+    let radiance = effects.contains(Effects::RADIANCE);
+    let left = if radiance { "exact (probe behind)" } else { "exact" };
+    let right = if radiance { format!("{right} (L_L behind)") } else { right };
+    let y = rect.top() + 8.0;
+    boxed_text(ui, egui::pos2(x - 8.0, y), egui::Align2::RIGHT_TOP, left);
+    boxed_text(ui, egui::pos2(x + 8.0, y), egui::Align2::LEFT_TOP, &right);
 }
 
 /// Shift+drag turns the probe (horizontal: yaw, vertical: pitch), Alt+drag
