@@ -536,3 +536,12 @@ fn the_error_ramp_is_viridis_and_the_shader_and_legend_share_it() {
         assert!((b[0] - 1.0).abs() + b[1] + (b[2] - 1.0).abs() > 0.8, "{b:?} near magenta");
     }
 }
+
+/// Drawing the coefficient sliders edits nothing (no rounding or clamping
+/// of the shown value writes back): only a student's move does.
+#[test]
+fn coefficient_sliders_edit_nothing_until_moved() {
+    let (_ctx, app) = settled("during-rendering", false, egui::vec2(1400.0, 900.0));
+    assert!(app.model.probe().coefficients_only, "the lesson's preset: {}", app.model.probe().probe.name);
+    assert!(app.model.edited_from().is_none(), "edited on sight: {}", app.model.probe().probe.name);
+}

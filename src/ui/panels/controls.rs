@@ -121,10 +121,17 @@ fn coefficients_ui(ui: &mut egui::Ui, model: &mut Model) {
                 for m in -(l as i32)..=(l as i32) {
                     let k = (l * (l + 1)) as i64 + i64::from(m);
                     let c = radiance.get(k as usize).copied().unwrap_or([0.0; 3]);
-                    let mut value = (c[0] + c[1] + c[2]) / 3.0;
+                    let shown = (c[0] + c[1] + c[2]) / 3.0;
+                    let mut value = shown;
                     let range = -2.0 * scale..=2.0 * scale;
-                    let slider = egui::Slider::new(&mut value, range).text(format!("L_{l},{m}")).fixed_decimals(3);
-                    if ui.add(slider).changed() {
+                    let slider = egui::Slider::new(&mut value, range).text(format!("L_{l},{m}"));
+                    // Only a move by the student edits the table (never a
+                    // redraw that rounds or clamps what is shown).
+                    let response = ui.add(slider);
+                    if response.changed()
+                        && (response.dragged() || response.has_focus() || response.clicked())
+                        && value != shown
+                    {
                         model.apply(&Setting::Coefficient { l, m, value });
                     }
                 }
