@@ -467,6 +467,9 @@ fn exact_views_show_the_sh_result_until_the_brute_force_is_done() {
     assert_eq!(while_computing(exact | Effects::BACKGROUND, false), sh | Effects::BACKGROUND);
     assert_eq!(while_computing(error, true), error, "once known, the view is what was asked for");
     assert_eq!(while_computing(sh | Effects::DIFFUSE, false), sh | Effects::DIFFUSE, "nothing to wait for");
+    let split = Effects::SPLIT | Effects::RADIANCE | Effects::BACKGROUND;
+    assert_eq!(while_computing(split, false), sh | Effects::RADIANCE | Effects::BACKGROUND, "no black exact half");
+    assert_eq!(while_computing(split, true), split);
 }
 
 /// The first frames of an error-view app: the overlay names what is

@@ -272,10 +272,11 @@ pub fn turn_probe_by_drag(
 }
 
 /// The effects the viewport draws: while the exact irradiance is not yet
-/// known, the exact and error views fall back to the SH irradiance (what is
-/// already true) instead of a black or uniformly red sphere.
+/// known, the exact, error and split views fall back to the SH irradiance
+/// (what is already true) instead of a black or uniformly red sphere (or a
+/// black exact half).
 pub fn while_computing(effects: Effects, exact_ready: bool) -> Effects {
-    let waiting = Effects::EXACT_IRRADIANCE | Effects::ERROR_VIEW;
+    let waiting = Effects::EXACT_IRRADIANCE | Effects::ERROR_VIEW | Effects::SPLIT;
     if exact_ready || !effects.intersects(waiting) {
         return effects;
     }
