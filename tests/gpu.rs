@@ -454,6 +454,12 @@ fn mean_luminance(rgba: &[u8]) -> f64 {
 const LESSON_MIN_LUMINANCE: f64 = 0.03;
 /// Above this the picture is mostly blown-out white (sRGB about 225 of 255 everywhere).
 const LESSON_MAX_LUMINANCE: f64 = 0.75;
+/// The error view is a false-colour map whose low end (viridis, dark
+/// violet) is dark by design: there, a picture is "not black" when at least
+/// ERROR_VIEW_MIN_SHOWN of its pixels have a channel at or above this level.
+const ERROR_VIEW_VISIBLE_LEVEL: u8 = 40;
+/// The object fills more than this share of a lesson's 160×90 viewport.
+const ERROR_VIEW_MIN_SHOWN: f64 = 0.1;
 /// At most this share of pixels may be clipped white (all channels at 255):
 /// a bright window or sun in the background may be, the lit object may not.
 const LESSON_MAX_CLIPPED_SHARE: f64 = 0.25;
@@ -470,15 +476,29 @@ fn every_lesson_renders_neither_black_nor_blown_out() {
         let (w, h) = (160, 90);
         let frames = shlab::ui::headless::render_lesson_steps(&l.id, w, h).unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(frames.len(), l.steps.len() + 1, "{}: one picture as it opens and one per step", l.id);
-        for (step, rgba) in frames.iter().enumerate() {
+        for (step, (effects, rgba)) in frames.iter().enumerate() {
             let mean = mean_luminance(rgba);
             let clipped = rgba.chunks_exact(4).filter(|p| p[..3] == [255, 255, 255]).count() as f64 / (w * h) as f64;
-            eprintln!("{} after {step} step(s): mean luminance {mean:.3}, clipped {:.1}%", l.id, 100.0 * clipped);
-            if !(LESSON_MIN_LUMINANCE..=LESSON_MAX_LUMINANCE).contains(&mean) || clipped > LESSON_MAX_CLIPPED_SHARE {
+            let shown = rgba.chunks_exact(4).filter(|p| p[..3].iter().any(|&c| c >= ERROR_VIEW_VISIBLE_LEVEL)).count()
+                as f64
+                / (w * h) as f64;
+            eprintln!(
+                "{} after {step} step(s): mean luminance {mean:.3}, clipped {:.1}%, shown {:.0}%",
+                l.id,
+                100.0 * clipped,
+                100.0 * shown
+            );
+            let dark = if effects.contains(shlab::scene::Effects::ERROR_VIEW) {
+                shown < ERROR_VIEW_MIN_SHOWN
+            } else {
+                mean < LESSON_MIN_LUMINANCE
+            };
+            if dark || mean > LESSON_MAX_LUMINANCE || clipped > LESSON_MAX_CLIPPED_SHARE {
                 failures.push(format!(
-                    "{} after {step} step(s): mean luminance {mean:.3}, clipped {:.1}%",
+                    "{} after {step} step(s) ({effects}): mean luminance {mean:.3}, clipped {:.1}%, shown {:.0}%",
                     l.id,
-                    100.0 * clipped
+                    100.0 * clipped,
+                    100.0 * shown
                 ));
             }
             pictures += 1;

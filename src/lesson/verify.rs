@@ -130,11 +130,11 @@ pub fn open(lesson: &Lesson, model: &mut Model) -> Result<(), String> {
     };
     model.window_choice = lesson.apply(&mut model.scene);
     model.spin = lesson.scene.spin;
+    model.apply(&crate::model::Setting::BlendProbe(None));
+    model.apply(&crate::model::Setting::Blend(0.0));
     model.lesson_exposure = lesson.scene.exposure;
-    model.scene.exposure = lesson
-        .scene
-        .exposure
-        .unwrap_or_else(|| crate::model::picture_exposure(model.scene.effects, model.probe()));
+    model.scene.exposure =
+        lesson.scene.exposure.unwrap_or_else(|| crate::model::picture_exposure(model.scene.effects, model.probe()));
     if let Some(probe) = &lesson.scene.probe {
         model.open_named_probe(probe);
         settle(model);

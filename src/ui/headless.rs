@@ -75,15 +75,17 @@ pub fn render_lesson(id: &str, steps: usize, width: u32, height: u32) -> Result<
 }
 
 /// Lesson `id`'s viewport as it opens and after each of its steps, in
-/// order, at `width`×`height`, RGBA8 (sRGB): what a student stepping
-/// through it sees at every point.
-pub fn render_lesson_steps(id: &str, width: u32, height: u32) -> Result<Vec<Vec<u8>>, String> {
+/// order, at `width`×`height`, RGBA8 (sRGB), each with the effects it was
+/// drawn with: what a student stepping through it sees at every point.
+pub fn render_lesson_steps(id: &str, width: u32, height: u32) -> Result<Vec<(crate::scene::Effects, Vec<u8>)>, String> {
     let (mut model, lecture) = open_lesson(id, 0)?;
     let steps: Vec<_> = lecture.current().map(|l| l.steps.iter().map(|s| s.set.clone()).collect()).unwrap_or_default();
     let mut frames = Vec::new();
     let render = |model: &Model| {
         let mut state = model.probe().clone();
-        crate::render::upload::render_offscreen(&model.scene, &mut state, width, height).map_err(|e| e.to_string())
+        crate::render::upload::render_offscreen(&model.scene, &mut state, width, height)
+            .map(|image| (model.scene.effects, image))
+            .map_err(|e| e.to_string())
     };
     frames.push(render(&model)?);
     for (i, settings) in steps.iter().enumerate() {

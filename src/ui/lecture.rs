@@ -150,6 +150,9 @@ impl Lecture {
         }
         model.lesson_exposure = lesson.scene.exposure;
         model.spin = lesson.scene.spin;
+        // A blend belongs to the step that chose it, not to the next lesson.
+        model.apply(&crate::model::Setting::BlendProbe(None));
+        model.apply(&crate::model::Setting::Blend(0.0));
         if let Some(probe) = &lesson.scene.probe {
             model.open_named_probe(probe);
         }

@@ -467,6 +467,9 @@ fn exact_views_show_the_sh_result_until_the_brute_force_is_done() {
     assert_eq!(while_computing(exact | Effects::BACKGROUND, false), sh | Effects::BACKGROUND);
     assert_eq!(while_computing(error, true), error, "once known, the view is what was asked for");
     assert_eq!(while_computing(sh | Effects::DIFFUSE, false), sh | Effects::DIFFUSE, "nothing to wait for");
+    let split = Effects::SPLIT | Effects::RADIANCE | Effects::BACKGROUND;
+    assert_eq!(while_computing(split, false), sh | Effects::RADIANCE | Effects::BACKGROUND, "no black exact half");
+    assert_eq!(while_computing(split, true), split);
 }
 
 /// The first frames of an error-view app: the overlay names what is
@@ -558,4 +561,13 @@ fn a_lesson_can_fix_its_exposure() {
     assert_eq!(app.model.scene.exposure, FIXED, "after its probe arrived");
     app.lecture.go_to(1, &mut app.model);
     assert_eq!(app.model.lesson_exposure, None, "a lesson without one chooses for the picture again");
+}
+
+/// Drawing the coefficient sliders edits nothing (no rounding or clamping
+/// of the shown value writes back): only a student's move does.
+#[test]
+fn coefficient_sliders_edit_nothing_until_moved() {
+    let (_ctx, app) = settled("during-rendering", false, egui::vec2(1400.0, 900.0));
+    assert!(app.model.probe().coefficients_only, "the lesson's preset: {}", app.model.probe().probe.name);
+    assert!(app.model.edited_from().is_none(), "edited on sight: {}", app.model.probe().probe.name);
 }
