@@ -158,16 +158,19 @@ impl Model {
 
     /// Shows `state`: a new id, its warnings, an exposure that suits it. A
     /// coefficient table has no exact view, so the effects that read the
-    /// brute force are turned off for it.
+    /// brute force are turned off for it and the SH irradiance shown instead.
     fn show(&mut self, state: ProbeState) {
         for warning in state.probe.report.warnings(&state.probe.name) {
             self.note(warning);
         }
+        if state.coefficients_only && self.scene.effects.intersects(self.exact_effects) {
+            // What the student looked at becomes the SH irradiance, not an
+            // unlit object.
+            self.scene.effects.set(self.exact_effects, false);
+            self.scene.effects.set(Effects::SH_IRRADIANCE, true);
+        }
         self.scene.exposure =
             self.lesson_exposure.unwrap_or_else(|| state::picture_exposure(self.scene.effects, &state));
-        if state.coefficients_only {
-            self.scene.effects.set(self.exact_effects, false);
-        }
         self.remember_probe(&state);
         self.state = state;
         self.edited = None;
