@@ -78,7 +78,7 @@ impl Renderer {
         }
         self.queue.submit([encoder.finish()]);
         let bytes = self.read_texture(&texture, width, height, 16)?;
-        Ok(bytemuck::cast_slice::<u8, [f32; 4]>(&bytes).to_vec())
+        Ok(bytemuck::pod_collect_to_vec::<u8, [f32; 4]>(&bytes))
     }
 
     fn read_texture(

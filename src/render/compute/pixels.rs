@@ -255,35 +255,9 @@ impl Renderer {
         let Some(t) = p.targets.as_ref() else { return Ok(None) };
         let (width, height) = t.size;
         let read = |texture: &wgpu::Texture| -> Result<Vec<[f32; 4]>, super::ComputeError> {
-            let row = width * 16;
-            let padded = row.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-            let buffer = self.device.create_buffer(&wgpu::BufferDescriptor {
-                label: Some("exact pixels"),
-                size: (padded * height) as u64,
-                usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::COPY_SRC,
-                mapped_at_creation: false,
-            });
-            let mut encoder = self.device.create_command_encoder(&Default::default());
-            encoder.copy_texture_to_buffer(
-                texture.as_image_copy(),
-                wgpu::TexelCopyBufferInfo {
-                    buffer: &buffer,
-                    layout: wgpu::TexelCopyBufferLayout {
-                        offset: 0,
-                        bytes_per_row: Some(padded),
-                        rows_per_image: Some(height),
-                    },
-                },
-                wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
-            );
-            self.queue.submit([encoder.finish()]);
-            let bytes = super::read_buffer(&self.device, &self.queue, &buffer)?;
-            let mut out = Vec::with_capacity((width * height) as usize);
-            for r in 0..height as usize {
-                let start = r * padded as usize;
-                out.extend_from_slice(bytemuck::cast_slice::<u8, [f32; 4]>(&bytes[start..start + row as usize]));
-            }
-            Ok(out)
+            let bytes = crate::render::readback::read_texture(&self.device, &self.queue, texture, width, height, 16)
+                .map_err(|e| super::ComputeError::Device { reason: e.to_string() })?;
+            Ok(bytemuck::pod_collect_to_vec::<u8, [f32; 4]>(&bytes))
         };
         Ok(Some(PixelReadback {
             width,
