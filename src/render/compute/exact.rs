@@ -173,7 +173,7 @@ impl GpuExactIrradiance {
             }
             queue.submit([encoder.finish()]);
             let bytes = super::read_buffer(&device, &queue, &out)?;
-            let values: &[[f32; 4]] = bytemuck::cast_slice(&bytes);
+            let values: Vec<[f32; 4]> = bytemuck::pod_collect_to_vec(&bytes);
             Ok(values.iter().map(|v| [v[0] as f64, v[1] as f64, v[2] as f64]).collect())
         })
     }
