@@ -107,6 +107,27 @@ pub struct Step {
     pub line: usize,
 }
 
+impl Step {
+    /// Performs this step as its step button does: each control move through
+    /// [`crate::model::Model::apply`], each followed by every computation
+    /// it starts (natively: loads on worker threads) and those `needs`
+    /// asks for. Fails when a probe the step names did not load.
+    pub fn perform(&self, model: &mut crate::model::Model, needs: crate::model::Needs) -> Result<(), String> {
+        let seen = model.messages.len();
+        for setting in &self.set {
+            model.apply(setting);
+            model.settle(needs, super::SETTLE_SECONDS)?;
+            if let crate::model::Setting::Probe(name) = setting
+                && model.probe().probe.name != *name
+            {
+                let why = model.messages.get(seen..).map(|m| m.join("; ")).unwrap_or_default();
+                return Err(format!("probe '{name}' did not load: {why}"));
+            }
+        }
+        Ok(())
+    }
+}
+
 /// A prediction the student types in, checked against a live measurement.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Question {

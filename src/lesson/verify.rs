@@ -10,7 +10,7 @@
 //! fails: the student could not do it.
 
 use super::{Claim, Control, Lesson, Op, Trend};
-use crate::model::{Model, Pixels, Value};
+use crate::model::{Model, Needs, Pixels, Value};
 use std::collections::HashMap;
 use std::fmt;
 
@@ -108,43 +108,10 @@ fn difference(name: &str, before: &Value, after: &Value) -> (f64, bool) {
     }
 }
 
-/// Waits for the model's loads (natively: a probe is decoded on a worker).
-fn settle(model: &mut Model) {
-    model.poll_jobs();
-    #[cfg(not(target_arch = "wasm32"))]
-    while model.busy() {
-        std::thread::sleep(std::time::Duration::from_millis(5));
-        model.poll_jobs();
-    }
-    model.refresh();
-}
-
-/// Opens `lesson` as a first visit does: a fresh scene, the lesson's own
-/// set-up, its probe loaded, its exposure or one chosen for the picture
-/// (as the app's lecture does).
+/// Opens `lesson` as a first visit does ([`Lesson::open`]) and waits for
+/// its probe and what its scene computes.
 pub fn open(lesson: &Lesson, model: &mut Model) -> Result<(), String> {
-    let seen = model.messages.len();
-    model.scene = crate::scene::Scene {
-        material: crate::scene::Material { ka: 0.0, ..Default::default() },
-        ..Default::default()
-    };
-    model.window_choice = lesson.apply(&mut model.scene);
-    model.spin = lesson.scene.spin;
-    model.apply(&crate::model::Setting::BlendProbe(None));
-    model.apply(&crate::model::Setting::Blend(0.0));
-    model.lesson_exposure = lesson.scene.exposure;
-    model.scene.exposure =
-        lesson.scene.exposure.unwrap_or_else(|| crate::model::picture_exposure(model.scene.effects, model.probe()));
-    if let Some(probe) = &lesson.scene.probe {
-        model.open_named_probe(probe);
-        settle(model);
-        if model.probe().probe.name != *probe {
-            let why = model.messages.get(seen..).map(|m| m.join("; ")).unwrap_or_default();
-            return Err(format!("probe '{probe}' did not load: {why}"));
-        }
-    }
-    model.refresh();
-    Ok(())
+    lesson.open_settled(model, Needs::default())
 }
 
 /// Performs every step of `lesson` from its opening state, then measures
@@ -181,16 +148,8 @@ pub fn run_lesson(lesson: &Lesson, model: &mut Model, pixels: &mut Pixels<'_>) -
             };
             before.insert(check.name.clone(), value);
         }
-        let seen = model.messages.len();
-        for setting in &step.set {
-            model.apply(setting);
-            settle(model);
-            if let crate::model::Setting::Probe(name) = setting
-                && model.probe().probe.name != *name
-            {
-                let why = model.messages.get(seen..).map(|m| m.join("; ")).unwrap_or_default();
-                r.error = Some(format!("probe '{name}' did not load: {why}"));
-            }
+        if let Err(e) = step.perform(model, Needs::default()) {
+            r.error = Some(e);
         }
         now.clear();
         for check in &step.expect {

@@ -265,6 +265,31 @@ impl Model {
         }
     }
 
+    /// Runs the model's frames until nothing is being computed: polls the
+    /// jobs, asks for what `needs` and the scene's effects need (the exact
+    /// map for an exact view), steps the browser's stepped work, then
+    /// refreshes. For the headless paths (`lessons --verify`, `shlab render
+    /// --lesson`); the app does the same once per frame. Fails after
+    /// `limit_seconds`, naming what still runs.
+    pub fn settle(&mut self, needs: Needs, limit_seconds: f64) -> Result<(), String> {
+        let timer = Timer::start();
+        loop {
+            self.poll_jobs();
+            let exact = needs.exact || self.scene.effects.intersects(self.exact_effects);
+            self.ensure(Needs { exact });
+            self.step(1.0);
+            if !self.busy() {
+                self.refresh();
+                return Ok(());
+            }
+            if timer.seconds() > limit_seconds {
+                return Err(format!("still computing after {limit_seconds} s: {:?}", self.jobs));
+            }
+            #[cfg(not(target_arch = "wasm32"))]
+            std::thread::sleep(std::time::Duration::from_millis(5));
+        }
+    }
+
     /// Resolves the window and the numbers the status line shows, each
     /// only when what it depends on changed.
     pub fn refresh(&mut self) {

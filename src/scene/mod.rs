@@ -228,6 +228,15 @@ pub struct Scene {
 /// Highest order the app shows and the GPU evaluates.
 pub const MAX_ORDER: usize = 16;
 
+impl Scene {
+    /// The scene SH Lab starts on and every lesson opens on before its own
+    /// `[scene]`: the defaults without the ambient term (k_a = 0: with a
+    /// probe, the probe's lighting is the ambient).
+    pub fn fresh() -> Scene {
+        Scene { material: Material { ka: 0.0, ..Material::default() }, ..Scene::default() }
+    }
+}
+
 impl Default for Scene {
     fn default() -> Self {
         Scene {

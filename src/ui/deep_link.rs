@@ -187,4 +187,33 @@ mod tests {
         assert!(AppStart::from_hash("#turn=1,2").turn.is_none(), "three angles or none");
         assert!(AppStart::from_hash("#turn=1,inf,2").turn.is_none());
     }
+
+    /// A link copied inside a lesson opens that lesson with what the
+    /// student changed on top of its set-up, not the bare lesson.
+    #[test]
+    fn a_lesson_link_keeps_what_the_student_changed() {
+        let open = |hash: &str| {
+            let ctx = eframe::egui::Context::default();
+            let cc = eframe::CreationContext::_new_kittest(ctx);
+            crate::ui::ShLabApp::new(&cc, AppStart::from_hash(hash))
+        };
+        let mut app = open("#lesson=sh-introduction");
+        let lesson_order = app.model.scene.order;
+        let order = if lesson_order == 7 { 5 } else { 7 };
+        app.model.apply(&crate::model::Setting::Order(order));
+        app.model.apply(&crate::model::Setting::Mesh(MeshKind::Torus));
+        app.model.apply(&crate::model::Setting::Camera([40.0, -20.0, 4.0]));
+        let link = super::super::link_of(&app.model, &app.lecture);
+        let reopened = open(&format!("#{link}"));
+        assert_eq!(reopened.lecture.current().map(|l| l.id.as_str()), Some("sh-introduction"));
+        assert_eq!((reopened.model.scene.order, reopened.model.scene.mesh), (order, MeshKind::Torus), "{link}");
+        assert_eq!(reopened.model.scene.effects, app.model.scene.effects, "{link}");
+        // The link writes angles to 1° and the distance to 0.01; these are whole.
+        const CAMERA_TOLERANCE: f32 = 1e-3;
+        let (a, b) = (&reopened.model.scene.camera, &app.model.scene.camera);
+        assert!(
+            (a.yaw - b.yaw).abs() < CAMERA_TOLERANCE && (a.distance - b.distance).abs() < CAMERA_TOLERANCE,
+            "{link}"
+        );
+    }
 }

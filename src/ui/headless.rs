@@ -5,66 +5,46 @@
 //! lesson's figure alone (`--figure`), for lecturers' slides and for tests.
 
 use super::lecture::Lecture;
-use crate::model::{Model, Needs, ProbeState};
+use crate::lesson::SETTLE_SECONDS;
+use crate::model::{Model, ProbeState};
 use crate::render::bindings::Bindings;
 use crate::scene::Scene;
 use crate::sh::WindowKind;
 use eframe::egui;
 use eframe::egui_wgpu;
 
-/// How long a lesson may take to load its probe and run its brute force.
-const WAIT_SECONDS: f64 = 600.0;
 /// Frames a figure is drawn before it is captured: its memos fill and its
 /// layout settles (egui sizes some widgets on the second pass).
 const FIGURE_FRAMES: usize = 4;
 
 /// The model and lecture after opening lesson `id` the way the app does
 /// and performing its first `steps` steps (all of them when more are
-/// asked), with every job they started (loading, the brute force) finished.
+/// asked), with every job they started (loading, the exact map for an
+/// exact view or the figure) finished.
 pub fn open_lesson(id: &str, steps: usize) -> Result<(Model, Lecture), String> {
-    let state = ProbeState::new(crate::assets::default_probe());
-    let scene = Scene {
-        exposure: crate::model::auto_exposure(&state.radiance),
-        material: crate::scene::Material { ka: 0.0, ..Default::default() },
-        ..Default::default()
-    };
-    let mut model = Model::new(state, scene, WindowKind::None, std::sync::Arc::new(|| {}), Bindings::exact_effects());
+    let mut model = fresh_model();
     let mut lecture = Lecture::new(None, &mut model);
     if !lecture.open(id, &mut model) {
         let ids: Vec<&str> = lecture.lessons().iter().map(|l| l.id.as_str()).collect();
         return Err(format!("no lesson '{id}' (the lessons: {})", ids.join(", ")));
     }
-    settle(id, &mut model, &lecture)?;
-    let settings: Vec<_> =
-        lecture.current().map(|l| l.steps.iter().take(steps).flat_map(|s| s.set.clone()).collect()).unwrap_or_default();
-    for setting in &settings {
-        model.apply(setting);
-        settle(id, &mut model, &lecture)?;
+    let lesson = lecture.current().cloned().ok_or_else(|| format!("lesson '{id}' did not open"))?;
+    let failed = |e: String| format!("lesson '{id}': {e}");
+    model.settle(lecture.needs(), SETTLE_SECONDS).map_err(failed)?;
+    for step in lesson.steps.iter().take(steps) {
+        step.perform(&mut model, lecture.needs()).map_err(failed)?;
     }
     if let Some(e) = model.errors.first() {
-        return Err(format!("lesson '{id}': {e}"));
+        return Err(failed(e.clone()));
     }
-    model.refresh();
     Ok((model, lecture))
 }
 
-/// Polls and steps the model until nothing it or the figure needs is
-/// still being computed.
-fn settle(id: &str, model: &mut Model, lecture: &Lecture) -> Result<(), String> {
-    let timer = crate::model::Timer::start();
-    loop {
-        model.poll_jobs();
-        let exact = Bindings::of(model.scene.effects).exact || lecture.needs().exact;
-        model.ensure(Needs { exact });
-        model.step(1.0);
-        if !model.busy() {
-            return Ok(());
-        }
-        if timer.seconds() > WAIT_SECONDS {
-            return Err(format!("lesson '{id}': its computations did not finish in {WAIT_SECONDS} s"));
-        }
-        std::thread::sleep(std::time::Duration::from_millis(20));
-    }
+/// The model the app starts with: the default probe on a fresh scene.
+fn fresh_model() -> Model {
+    let state = ProbeState::new(crate::assets::default_probe());
+    let scene = Scene { exposure: crate::model::auto_exposure(&state.radiance), ..Scene::fresh() };
+    Model::new(state, scene, WindowKind::None, std::sync::Arc::new(|| {}), Bindings::exact_effects())
 }
 
 /// Lesson `id`'s viewport after `steps` steps at `width`×`height`, RGBA8 (sRGB).
@@ -79,7 +59,7 @@ pub fn render_lesson(id: &str, steps: usize, width: u32, height: u32) -> Result<
 /// drawn with: what a student stepping through it sees at every point.
 pub fn render_lesson_steps(id: &str, width: u32, height: u32) -> Result<Vec<(crate::scene::Effects, Vec<u8>)>, String> {
     let (mut model, lecture) = open_lesson(id, 0)?;
-    let steps: Vec<_> = lecture.current().map(|l| l.steps.iter().map(|s| s.set.clone()).collect()).unwrap_or_default();
+    let steps = lecture.current().map(|l| l.steps.clone()).unwrap_or_default();
     let mut frames = Vec::new();
     let render = |model: &Model| {
         let mut state = model.probe().clone();
@@ -88,12 +68,8 @@ pub fn render_lesson_steps(id: &str, width: u32, height: u32) -> Result<Vec<(cra
             .map_err(|e| e.to_string())
     };
     frames.push(render(&model)?);
-    for (i, settings) in steps.iter().enumerate() {
-        for setting in settings {
-            model.apply(setting);
-            settle(id, &mut model, &lecture)?;
-        }
-        model.refresh();
+    for (i, step) in steps.iter().enumerate() {
+        step.perform(&mut model, lecture.needs()).map_err(|e| format!("lesson '{id}' step {}: {e}", i + 1))?;
         frames.push(render(&model).map_err(|e| format!("lesson '{id}' after step {}: {e}", i + 1))?);
     }
     Ok(frames)
@@ -126,8 +102,8 @@ pub fn render_figure(id: &str, steps: usize, width: u32, height: u32, presenter:
         model.poll_jobs();
         model.ensure(lecture.needs());
         model.step(1.0);
-        if timer.seconds() > WAIT_SECONDS {
-            return Err(format!("lesson '{id}': its figure's computations did not finish in {WAIT_SECONDS} s"));
+        if timer.seconds() > SETTLE_SECONDS {
+            return Err(format!("lesson '{id}': its figure's computations did not finish in {SETTLE_SECONDS} s"));
         }
         if model.busy() || lecture.figure_measuring() {
             settled = 0;

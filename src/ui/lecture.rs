@@ -139,22 +139,9 @@ impl Lecture {
         if let Some((scene, window)) = self.states.get(&i) {
             model.scene = scene.clone();
             model.window_choice = *window;
+            lesson.enter(model);
         } else {
-            model.window_choice = lesson.apply(&mut model.scene);
-            // Exposed for this lesson's picture (again when its probe
-            // arrives), unless the lesson fixes the exposure.
-            model.scene.exposure = lesson
-                .scene
-                .exposure
-                .unwrap_or_else(|| crate::model::picture_exposure(model.scene.effects, model.probe()));
-        }
-        model.lesson_exposure = lesson.scene.exposure;
-        model.spin = lesson.scene.spin;
-        // A blend belongs to the step that chose it, not to the next lesson.
-        model.apply(&crate::model::Setting::BlendProbe(None));
-        model.apply(&crate::model::Setting::Blend(0.0));
-        if let Some(probe) = &lesson.scene.probe {
-            model.open_named_probe(probe);
+            lesson.open(model);
         }
     }
 
@@ -323,5 +310,60 @@ impl Lecture {
         self.lessons = lessons;
         self.current = None;
         self.states.clear();
+    }
+}
+
+#[cfg(test)]
+mod opening {
+    use super::Lecture;
+    use crate::model::{Model, ProbeState, Setting};
+    use crate::render::Bindings;
+    use crate::scene::{MeshKind, ProbeRotation, Scene};
+    use crate::sh::WindowKind;
+
+    fn model() -> Model {
+        let state = ProbeState::new(crate::assets::default_probe());
+        Model::new(state, Scene::fresh(), WindowKind::None, std::sync::Arc::new(|| {}), Bindings::exact_effects())
+    }
+
+    /// A lesson that sets only its effects: everything else is whatever
+    /// its first visit starts from.
+    fn lesson(id: &str) -> crate::lesson::Lesson {
+        let text =
+            format!("+++\nid = \"{id}\"\ntitle = \"T\"\nslide = \"S\"\n[scene]\neffects = [\"sh\"]\n+++\nText.\n");
+        crate::lesson::parse("t.md", &text, &crate::ui::figures::vocabulary()).unwrap_or_else(|e| panic!("{e}"))
+    }
+
+    /// `lessons --verify` opens each lesson on a fresh model; the app opens
+    /// it after whatever the student did. A first visit must show the same
+    /// scene, or a claim verify proved can be false in front of the class.
+    /// A return shows the scene the student left.
+    #[test]
+    fn a_first_visit_shows_the_scene_verify_checks_whatever_came_before() {
+        let mut app = model();
+        let mut lecture = Lecture::new(None, &mut app);
+        lecture.set_lessons(vec![lesson("a"), lesson("b")]);
+        assert!(lecture.open("a", &mut app));
+        let played = [
+            Setting::Order(9),
+            Setting::Mesh(MeshKind::Teapot),
+            Setting::Material { ka: Some(0.7), kd: None, ks: Some(0.0), m: None },
+            Setting::Turn(ProbeRotation { yaw: 1.0, pitch: 0.5, roll: 0.0 }),
+            Setting::Split(0.1),
+            Setting::Window(crate::sh::WindowKind::Hann),
+        ];
+        for s in &played {
+            app.apply(s);
+        }
+        let left = app.scene.clone();
+        assert!(lecture.open("b", &mut app));
+
+        let mut checked = model();
+        crate::lesson::verify::open(&lesson("b"), &mut checked).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(app.scene, checked.scene, "a first visit opens on the scene verify checks");
+        assert_eq!(app.window_choice, checked.window_choice);
+
+        assert!(lecture.open("a", &mut app));
+        assert_eq!(app.scene, left, "a return shows the scene the student left");
     }
 }

@@ -147,8 +147,7 @@ impl ShLabApp {
             effects: start.effects.unwrap_or(default_effects),
             mesh: start.mesh.unwrap_or(MeshKind::Sphere),
             order: start.order.unwrap_or(2).min(MAX_ORDER),
-            material: crate::scene::Material { ka: 0.0, ..Default::default() },
-            ..Default::default()
+            ..Scene::fresh()
         };
         let wake = recovery::WakeTarget::new(&cc.egui_ctx);
         let waker = {
@@ -163,7 +162,21 @@ impl ShLabApp {
         {
             model.messages.push(format!("no lesson '{id}' (ignored)"));
         }
-        // After the lesson: a link's turn is the student's, on top of its set-up.
+        // After the lesson: what the link sets is the student's, on top of
+        // the lesson's set-up (without a lesson the scene began with it).
+        if lecture.current().is_some() {
+            use crate::model::Setting;
+            let link = [
+                start.order.map(Setting::Order),
+                start.mesh.map(Setting::Mesh),
+                start.effects.map(Setting::Effects),
+                start.window.map(Setting::Window),
+                start.camera.map(|(yaw, pitch, distance)| Setting::Camera([yaw, pitch, distance])),
+            ];
+            for setting in link.iter().flatten() {
+                model.apply(setting);
+            }
+        }
         if let Some(turn) = start.turn {
             model.apply(&crate::model::Setting::Turn(turn));
         }
