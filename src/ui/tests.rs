@@ -571,3 +571,62 @@ fn coefficient_sliders_edit_nothing_until_moved() {
     assert!(app.model.probe().coefficients_only, "the lesson's preset: {}", app.model.probe().probe.name);
     assert!(app.model.edited_from().is_none(), "edited on sight: {}", app.model.probe().probe.name);
 }
+
+/// The controls panel at 1280×720 in every lesson (all controls shown):
+/// every text starts and ends inside the panel, so no label, button or
+/// menu runs under the viewport (where it was cut off).
+#[test]
+fn the_controls_panel_text_stays_inside_the_panel() {
+    let mut failures = Vec::new();
+    for all in [false, true] {
+        for lesson in ["irradiance-maps", "sh-in-games", "conventions", "hard-cases", "overview"] {
+            let (ctx, mut app) = app(AppStart { lesson: Some(lesson.into()), ..Default::default() });
+            app.prefs.all_controls = all;
+            let input = || egui::RawInput {
+                screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, HD)),
+                ..Default::default()
+            };
+            let mut output = None;
+            for _ in 0..SETTLE_FRAMES {
+                let mut frame = eframe::Frame::_new_kittest();
+                output = Some(ctx.run_ui(input(), |ui| eframe::App::ui(&mut app, ui, &mut frame)));
+            }
+            let panel = app.layout().controls.expect("the desk layout has a controls panel");
+            let mut texts = Vec::new();
+            for clipped in &output.expect("drawn").shapes {
+                collect_unclipped(&clipped.shape, &mut texts);
+            }
+            for (r, text) in texts {
+                if text.starts_with(SQUEEZED) {
+                    failures
+                        .push(format!("{lesson} (all controls {all}): {text:?} is wrapped a letter or two per line"));
+                }
+                if r.min.x < panel.max.x - EDGE_SLACK && r.max.x > panel.max.x + EDGE_SLACK {
+                    failures.push(format!(
+                        "{lesson} (all controls {all}): {text:?} spans {:.0}..{:.0}, the panel ends at {:.0}",
+                        r.min.x, r.max.x, panel.max.x
+                    ));
+                }
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// Marks a text squeezed into a column of a letter or two per line.
+const SQUEEZED: &str = "(squeezed) ";
+
+/// Every text shape: where it is drawn, unclipped, and its text.
+fn collect_unclipped(shape: &egui::Shape, out: &mut Vec<(egui::Rect, String)>) {
+    match shape {
+        egui::Shape::Text(t) if !t.galley.text().trim().is_empty() => {
+            let rows = &t.galley.rows;
+            let squeezed =
+                rows.len() > 2 && rows.iter().all(|r| r.char_count_excluding_newline() <= egui::text::CharIndex(2));
+            let text = t.galley.text().to_string();
+            out.push((t.visual_bounding_rect(), if squeezed { format!("{SQUEEZED}{text}") } else { text }))
+        }
+        egui::Shape::Vec(shapes) => shapes.iter().for_each(|s| collect_unclipped(s, out)),
+        _ => {}
+    }
+}

@@ -28,9 +28,20 @@ pub fn title(control: Control) -> &'static str {
     }
 }
 
+/// Room a slider row keeps for its value box and label ("error scale top").
+const SLIDER_LABEL_ROOM: f32 = 175.0;
+/// Narrowest slider or menu, however narrow the panel is dragged.
+const MIN_WIDGET_WIDTH: f32 = 60.0;
+
 /// The left panel: theme and text size, then every section the lesson
 /// shows except the numbers (they sit in the status line).
 pub fn panel_ui(ui: &mut egui::Ui, model: &mut Model, lecture: &Lecture, prefs: &mut Prefs) {
+    // Nothing may be wider than the panel: a widget that cannot wrap (a
+    // slider row, a menu) widens the layout for everything after it, and
+    // the text then runs under the viewport. Sliders take what is left
+    // beside their label; menus too ([`menu`]).
+    let width = ui.available_width();
+    ui.spacing_mut().slider_width = (width - SLIDER_LABEL_ROOM).max(MIN_WIDGET_WIDTH);
     ui.heading("SH Lab");
     ui.horizontal_wrapped(|ui| {
         if ui.selectable_label(prefs.dark, "dark").clicked() {
@@ -39,12 +50,12 @@ pub fn panel_ui(ui: &mut egui::Ui, model: &mut Model, lecture: &Lecture, prefs: 
         if ui.selectable_label(!prefs.dark, "light").clicked() {
             prefs.dark = false;
         }
-        // Larger type for a projector.
-        let mut zoom = ui.ctx().zoom_factor();
-        if ui.add(egui::Slider::new(&mut zoom, 0.75..=2.5).text("text size")).changed() {
-            ui.ctx().set_zoom_factor(zoom);
-        }
     });
+    // Larger type for a projector.
+    let mut zoom = ui.ctx().zoom_factor();
+    if ui.add(egui::Slider::new(&mut zoom, 0.75..=2.5).text("text size")).changed() {
+        ui.ctx().set_zoom_factor(zoom);
+    }
     ui.separator();
     if !lecture.shows(Control::Probe, prefs.all_controls) {
         super::errors_ui(ui, model);
@@ -70,6 +81,24 @@ pub fn panel_ui(ui: &mut egui::Ui, model: &mut Model, lecture: &Lecture, prefs: 
             ui.separator();
         }
     }
+}
+
+/// A menu with its label first and the menu in the rest of the row, its
+/// choice truncated: a long choice cannot widen the panel's layout.
+fn menu<R>(
+    ui: &mut egui::Ui,
+    label: &str,
+    selected: impl Into<egui::WidgetText>,
+    contents: impl FnOnce(&mut egui::Ui) -> R,
+) {
+    ui.horizontal(|ui| {
+        ui.label(label);
+        egui::ComboBox::from_id_salt(label)
+            .width(ui.available_width())
+            .truncate()
+            .selected_text(selected)
+            .show_ui(ui, contents);
+    });
 }
 
 fn probe_ui(ui: &mut egui::Ui, model: &mut Model, prefs: &mut Prefs) {
@@ -112,36 +141,34 @@ fn probe_ui(ui: &mut egui::Ui, model: &mut Model, prefs: &mut Prefs) {
 /// The coefficient sliders of a coefficient-only probe: L_lm for l ≤ 2 as
 /// a luminance (the channel mean), each keeping its colour; a reset.
 fn coefficients_ui(ui: &mut egui::Ui, model: &mut Model) {
-    egui::CollapsingHeader::new("coefficient sliders (L_lm as luminance, colour kept)").default_open(true).show(
-        ui,
-        |ui| {
-            let radiance = model.probe().radiance.clone();
-            let scale = radiance.first().map_or(1.0, |c| (c[0] + c[1] + c[2]).abs() / 3.0).max(0.1);
-            for l in 0..=crate::model::EDITABLE_ORDER {
-                for m in -(l as i32)..=(l as i32) {
-                    let k = (l * (l + 1)) as i64 + i64::from(m);
-                    let c = radiance.get(k as usize).copied().unwrap_or([0.0; 3]);
-                    let shown = (c[0] + c[1] + c[2]) / 3.0;
-                    let mut value = shown;
-                    let range = -2.0 * scale..=2.0 * scale;
-                    let slider = egui::Slider::new(&mut value, range).text(format!("L_{l},{m}"));
-                    // Only a move by the student edits the table (never a
-                    // redraw that rounds or clamps what is shown).
-                    let response = ui.add(slider);
-                    if response.changed()
-                        && (response.dragged() || response.has_focus() || response.clicked())
-                        && value != shown
-                    {
-                        model.apply(&Setting::Coefficient { l, m, value });
-                    }
+    egui::CollapsingHeader::new("coefficient sliders").default_open(true).show(ui, |ui| {
+        ui.label(egui::RichText::new("L_lm as luminance, colour kept").small());
+        let radiance = model.probe().radiance.clone();
+        let scale = radiance.first().map_or(1.0, |c| (c[0] + c[1] + c[2]).abs() / 3.0).max(0.1);
+        for l in 0..=crate::model::EDITABLE_ORDER {
+            for m in -(l as i32)..=(l as i32) {
+                let k = (l * (l + 1)) as i64 + i64::from(m);
+                let c = radiance.get(k as usize).copied().unwrap_or([0.0; 3]);
+                let shown = (c[0] + c[1] + c[2]) / 3.0;
+                let mut value = shown;
+                let range = -2.0 * scale..=2.0 * scale;
+                let slider = egui::Slider::new(&mut value, range).text(format!("L_{l},{m}"));
+                // Only a move by the student edits the table (never a
+                // redraw that rounds or clamps what is shown).
+                let response = ui.add(slider);
+                if response.changed()
+                    && (response.dragged() || response.has_focus() || response.clicked())
+                    && value != shown
+                {
+                    model.apply(&Setting::Coefficient { l, m, value });
                 }
             }
-            let edited = model.edited_from().is_some();
-            if ui.add_enabled(edited, egui::Button::new("reset coefficients")).clicked() {
-                model.apply(&Setting::ResetCoefficients);
-            }
-        },
-    );
+        }
+        let edited = model.edited_from().is_some();
+        if ui.add_enabled(edited, egui::Button::new("reset coefficients")).clicked() {
+            model.apply(&Setting::ResetCoefficients);
+        }
+    });
 }
 
 /// The games slide's blend: a second probe and t, the lighting being
@@ -150,7 +177,7 @@ fn blend_ui(ui: &mut egui::Ui, model: &mut Model) {
     let current = model.blend_probe().map(|b| b.name.clone());
     let mut chosen = current.clone();
     let label = |n: &Option<String>| n.clone().unwrap_or_else(|| "no blend".to_string());
-    egui::ComboBox::from_label("blend toward").selected_text(label(&chosen)).show_ui(ui, |ui| {
+    menu(ui, "blend toward", label(&chosen), |ui| {
         ui.selectable_value(&mut chosen, None, "no blend");
         #[cfg(not(target_arch = "wasm32"))]
         for (name, _) in crate::assets::BUNDLED_PROBES {
@@ -180,7 +207,9 @@ fn blend_ui(ui: &mut egui::Ui, model: &mut Model) {
 /// Another engine's SH text, pasted and read back as a coefficient-only
 /// probe (the readers of `shlab sh --from`).
 fn paste_coefficients_ui(ui: &mut egui::Ui, model: &mut Model, prefs: &mut Prefs) {
-    egui::CollapsingHeader::new("paste SH from an engine (three, filament, babylon, unity, physics)").show(ui, |ui| {
+    // A header does not wrap: the engines are named inside.
+    egui::CollapsingHeader::new("paste SH from an engine").show(ui, |ui| {
+        ui.label(egui::RichText::new("three.js, Filament, Babylon.js, Unity, or physics (Condon–Shortley)").small());
         if let Some((name, radiance)) = crate::ui::figures::conventions::paste_ui(ui, &mut prefs.paste) {
             model.open_coefficients(&name, &radiance);
         }
@@ -200,7 +229,7 @@ fn layout_ui(ui: &mut egui::Ui, model: &mut Model) {
         LayoutChoice::Forced(Layout::VCross) => "vertical cross (3:4)",
     };
     let mut choice = model.jobs.layout;
-    egui::ComboBox::from_label("layout").selected_text(label(choice)).show_ui(ui, |ui| {
+    menu(ui, "layout", label(choice), |ui| {
         ui.selectable_value(&mut choice, LayoutChoice::Auto, label(LayoutChoice::Auto));
         for l in Layout::ALL {
             ui.selectable_value(&mut choice, LayoutChoice::Forced(l), label(LayoutChoice::Forced(l)));
@@ -247,7 +276,7 @@ fn open_file_ui(ui: &mut egui::Ui, model: &mut Model, prefs: &mut Prefs) {
 
 fn mesh_ui(ui: &mut egui::Ui, model: &mut Model) {
     let mut mesh = model.scene.mesh;
-    egui::ComboBox::from_label("mesh").selected_text(mesh.name()).show_ui(ui, |ui| {
+    menu(ui, "mesh", mesh.name(), |ui| {
         for m in MeshKind::ALL {
             ui.selectable_value(&mut mesh, m, m.name());
         }
@@ -274,7 +303,7 @@ fn sh_ui(ui: &mut egui::Ui, model: &mut Model) {
         model.apply(&Setting::Order(order));
     }
     let mut window = model.window_choice;
-    egui::ComboBox::from_label("window").selected_text(window.label()).show_ui(ui, |ui| {
+    menu(ui, "window", window.label(), |ui| {
         for (w, _, label) in WindowKind::ALL {
             ui.selectable_value(&mut window, w, label);
         }
