@@ -291,3 +291,47 @@ fn the_cost_figures_exponent_is_the_slope_of_a_power_law() {
     assert_eq!(fitted_exponent(&[(512.0, 1.0)]), None, "one point has no slope");
     assert_eq!(fitted_exponent(&[(512.0, 1.0), (1024.0, 0.0)]), None, "a zero time has no logarithm");
 }
+
+/// The whole-grid row arcs (texel rows outside, each ring's arcs shifted by
+/// t = W/width columns per normal column) against the brute force and the
+/// ring-by-ring arcs, on a faint sky with hot texels at 1e5, for t = 1, 4
+/// and 16; a grid whose width does not divide the probe's falls back.
+#[test]
+fn the_whole_grid_row_arcs_match_the_brute_force_and_the_ring_by_ring_arcs() {
+    /// Both regroup the same f64 sum; the whole grid sums a ring's moments
+    /// over the rows before the dot product with n, the ring path after:
+    /// round-off apart, far below the brute-force tolerance.
+    const GRID_VS_RINGS_RELATIVE: f64 = 1e-11;
+    let (w, h) = (256, 128);
+    let mut rand = noise(33);
+    let mut pixels: Vec<[f32; 3]> = (0..w * h).map(|_| [1e-3 * rand(), 1e-3 * rand(), 1e-3 * rand()]).collect();
+    for (row, col) in [(3, 200), (40, 17), (64, 128), (100, 255), (127, 0)] {
+        pixels[row * w + col] = [1e5, 3e4, 1e4];
+    }
+    let probe = Probe::from_pixels("grid arcs", Layout::Equirect, w, h, pixels).expect("valid probe");
+    let IrradianceHierarchy::Rows(arcs) = IrradianceHierarchy::new(&probe) else {
+        panic!("an equirect probe gets the row arcs")
+    };
+    for (gw, gh) in [(256, 16), (64, 32), (16, 9)] {
+        let fractions = std::sync::Mutex::new(Vec::new());
+        let grid = arcs
+            .irradiance_grid(gw, gh, &|f| fractions.lock().expect("lock").push(f))
+            .expect("the grid's width divides the probe's");
+        let fractions = fractions.into_inner().expect("lock");
+        assert_eq!(fractions.iter().copied().fold(0.0f64, f64::max), 1.0, "progress ends at 1");
+        let grid = IrradianceMap { width: gw, height: gh, values: grid };
+        let rings: Vec<[f64; 3]> = (0..gh).flat_map(|r| arcs.irradiance_grid_row(gw, gh, r)).collect();
+        let rings = IrradianceMap { width: gw, height: gh, values: rings };
+        let brute = reference::brute_force_irradiance(&probe, gw, gh, &|_| {});
+        let diff = max_relative_difference(&grid, &brute);
+        assert!(diff < HIERARCHY_VS_BRUTE_RELATIVE, "{gw}×{gh}: {diff:e} from the brute force");
+        let diff = max_relative_difference(&grid, &rings);
+        assert!(diff < GRID_VS_RINGS_RELATIVE, "{gw}×{gh}: {diff:e} from the ring-by-ring arcs");
+    }
+    assert!(arcs.irradiance_grid(17, 9, &|_| {}).is_none(), "17 does not divide 256");
+    assert!(arcs.irradiance_grid(512, 8, &|_| {}).is_none(), "a grid wider than the probe");
+    // exact_irradiance falls back to the rings there and still matches.
+    let fallback = reference::exact_irradiance(&probe, 17, 9, &|_| {});
+    let brute = reference::brute_force_irradiance(&probe, 17, 9, &|_| {});
+    assert!(max_relative_difference(&fallback, &brute) < HIERARCHY_VS_BRUTE_RELATIVE);
+}

@@ -292,6 +292,17 @@ fn exact(plan: &Plan, md: &mut String, json: &mut serde_json::Map<String, serde_
     let map_timer = Timer::start();
     let map = reference::hierarchy_irradiance(&hierarchy, gw, gh, &|_| {});
     let map_seconds = map_timer.seconds();
+    // The same sum ring by ring (what an arbitrary grid, the browser's
+    // stepped job and single normals use): the whole-grid path's baseline.
+    let rings_timer = Timer::start();
+    let rings = parallel_rings(&hierarchy, gw, gh);
+    let rings_seconds = rings_timer.seconds();
+    let mut rings_vs_grid = 0.0f64;
+    for (a, b) in rings.iter().zip(&map.values) {
+        for ch in 0..3 {
+            rings_vs_grid = rings_vs_grid.max((a[ch] - b[ch]).abs() / b[ch].abs().max(1e-300));
+        }
+    }
     // The brute force on normals spread over the grid.
     let step = (gw * gh / plan.brute_normals).max(1);
     let cells: Vec<usize> = (0..gw * gh).step_by(step).collect();
@@ -307,20 +318,29 @@ fn exact(plan: &Plan, md: &mut String, json: &mut serde_json::Map<String, serde_
         }
     }
     let pairs = (hierarchy.texel_count() * gw * gh) as f64;
-    let method = match hierarchy {
-        IrradianceHierarchy::Rows(_) => "row arcs (prefix sums per texel row)",
-        IrradianceHierarchy::Tiles(_) => "tile hierarchy",
+    let (method, rings_method) = match hierarchy {
+        IrradianceHierarchy::Rows(_) => {
+            ("row arcs, whole grid (texel rows outside, a ring's normals vectorised)", "row arcs, ring by ring")
+        }
+        IrradianceHierarchy::Tiles(_) => ("tile hierarchy", "tile hierarchy, ring by ring"),
     };
     let hierarchy_seconds = build_seconds + map_seconds;
+    let rings_total = build_seconds + rings_seconds;
     let _ = writeln!(
         md,
         "## Exact irradiance ({pw}×{ph} probe, {gw}×{gh} normals, all threads)\n\n\
          | method | seconds | texel·normal pairs/s | speed-up | max relative difference |\n|---|---|---|---|---|\n\
          | brute force O(S·T) (timed on {} normals, scaled) | {:.3} | {:.3e} | 1× | — |\n\
+         | {rings_method} (build {:.3} s + map {:.3} s) | {:.3} | {:.3e} (equivalent) | {:.0}× | {rings_vs_grid:.1e} (vs the whole grid) |\n\
          | {method} (build {:.3} s + map {:.3} s) | {:.3} | {:.3e} (equivalent) | {:.0}× | {worst:.1e} |\n",
         cells.len(),
         brute_seconds,
         pairs / brute_seconds,
+        build_seconds,
+        rings_seconds,
+        rings_total,
+        pairs / rings_total,
+        brute_seconds / rings_total,
         build_seconds,
         map_seconds,
         hierarchy_seconds,
@@ -334,9 +354,15 @@ fn exact(plan: &Plan, md: &mut String, json: &mut serde_json::Map<String, serde_
             "brute_force_seconds": brute_seconds, "brute_force_normals_timed": cells.len(),
             "hierarchy_build_seconds": build_seconds, "hierarchy_map_seconds": map_seconds,
             "speedup": brute_seconds / hierarchy_seconds, "max_relative_difference": worst,
+            "ring_by_ring_map_seconds": rings_seconds, "ring_by_ring_vs_grid": rings_vs_grid,
         }),
     );
     Ok(())
+}
+
+/// The exact map ring by ring (rings in parallel), without the whole-grid path.
+fn parallel_rings(hierarchy: &IrradianceHierarchy, width: usize, height: usize) -> Vec<[f64; 3]> {
+    shlab::parallel::map(height, |row| hierarchy.irradiance_grid_row(width, height, row)).concat()
 }
 
 /// Frame time of the minimal (diffuse) and the full effects key, offscreen

@@ -96,13 +96,20 @@ pub fn exact_irradiance(probe: &Probe, width: usize, height: usize, progress: &(
 }
 
 /// Exact irradiance from a hierarchy built once ([`IrradianceHierarchy::new`]),
-/// rows in parallel natively.
+/// in parallel natively: the whole grid at once by the row arcs when the
+/// probe's width is a multiple of the grid's ([`RowArcs::irradiance_grid`]),
+/// otherwise ring by ring.
 pub fn hierarchy_irradiance(
     hierarchy: &IrradianceHierarchy,
     width: usize,
     height: usize,
     progress: &(dyn Fn(f64) + Sync),
 ) -> IrradianceMap {
+    if let IrradianceHierarchy::Rows(arcs) = hierarchy
+        && let Some(values) = arcs.irradiance_grid(width, height, progress)
+    {
+        return IrradianceMap { width, height, values };
+    }
     let done = AtomicUsize::new(0);
     let rows = parallel::map(height, |row| {
         let out = hierarchy.irradiance_grid_row(width, height, row);
