@@ -142,10 +142,12 @@ fn yaw_is_a_turn_about_the_probe_up_axis() {
 #[test]
 fn the_error_at_order_8_stays_as_low_after_a_turn() {
     let mut model = model_of(small_default_probe(), 8);
+    // The error is a background job: measure it here and now.
+    model.refresh_now();
     let unturned = model.error().expect("the exact map is known").nrms[3];
     for turn in [generic_turn(), ProbeRotation::yaw(2.0), ProbeRotation { pitch: 1.3, roll: -2.2, yaw: 0.0 }] {
         model.scene.probe_rotation = turn;
-        model.refresh();
+        model.refresh_now();
         let turned = model.error().expect("the exact map is known").nrms[3];
         eprintln!("{turn:?}: nrms {turned:.5} (unturned {unturned:.5})");
         assert!(

@@ -66,6 +66,71 @@ impl<K: PartialEq, V> Memo<K, V> {
     }
 }
 
+/// A memoised value computed by a background job ([`super::Jobs`]): the
+/// frame that changes the key asks for it ([`JobMemo::want`]) and goes on
+/// drawing; the value arrives later ([`JobMemo::finish`]). Until then
+/// [`JobMemo::current`] is None — never the previous key's value — so the
+/// UI can say "computing…" instead of showing a stale number.
+#[derive(Debug)]
+pub struct JobMemo<K, V> {
+    /// The key the shown state needs now.
+    wanted: Option<K>,
+    /// The last value that arrived, with its key.
+    slot: Option<(K, V)>,
+    computed: usize,
+}
+
+impl<K, V> Default for JobMemo<K, V> {
+    fn default() -> Self {
+        JobMemo { wanted: None, slot: None, computed: 0 }
+    }
+}
+
+impl<K: PartialEq + Copy, V> JobMemo<K, V> {
+    /// The shown state needs the value for `key`: true when it is not held
+    /// (a job must compute it, unless one is running; the newest key is
+    /// asked for again when that one finishes).
+    pub fn want(&mut self, key: K) -> bool {
+        self.wanted = Some(key);
+        !self.holds(&key)
+    }
+
+    /// A value computed for `key` (kept even if the state moved on meanwhile).
+    pub fn finish(&mut self, key: K, value: V) {
+        self.computed += 1;
+        self.slot = Some((key, value));
+    }
+
+    /// The value for the key wanted now; None while it is being computed.
+    pub fn current(&self) -> Option<&V> {
+        match (&self.wanted, &self.slot) {
+            (Some(w), Some((k, v))) if w == k => Some(v),
+            _ => None,
+        }
+    }
+
+    /// Whether the wanted value is still being computed.
+    pub fn pending(&self) -> bool {
+        self.wanted.is_some() && self.current().is_none()
+    }
+
+    /// Whether the value held was made for `key`.
+    pub fn holds(&self, key: &K) -> bool {
+        self.slot.as_ref().is_some_and(|(k, _)| k == key)
+    }
+
+    /// How many values arrived (the hit counter's misses).
+    pub fn computed(&self) -> usize {
+        self.computed
+    }
+}
+
+/// What the SH error depends on: probe, order, window, whether the exact
+/// map is known, the probe rotation.
+pub type ErrorKey = (ProbeId, usize, Window, bool, ProbeRotation);
+/// What the certified minimum of E_L depends on: probe, order, window, blend.
+pub type MinimumKey = (ProbeId, usize, Window, BlendKey);
+
 /// What a blend changes: (the blend probe's id, t's bits), None without one.
 pub type BlendKey = Option<(u64, u32)>;
 
@@ -84,10 +149,11 @@ pub struct Derived {
     /// R⁻¹·n, as the shader does (None while it is not computed).
     pub exact: Memo<(ProbeId, bool, ProbeRotation), Option<IrradianceMap>>,
     /// (probe, order, window, exact known, rotation) → error of the turned
-    /// SH against the turned exact map.
-    pub error: Memo<(ProbeId, usize, Window, bool, ProbeRotation), Option<ErrorMetrics>>,
-    /// (probe, order, window) → the lowest E_L per channel (ringing).
-    pub min_irradiance: Memo<(ProbeId, usize, Window, BlendKey), [f64; 3]>,
+    /// SH against the turned exact map (None without an exact map), by a job.
+    pub error: JobMemo<ErrorKey, Option<ErrorMetrics>>,
+    /// (probe, order, window, blend) → the certified lowest E_L per channel
+    /// (ringing), by a job (1–2 s at order 16).
+    pub min_irradiance: JobMemo<MinimumKey, [f64; 3]>,
 }
 
 impl Derived {

@@ -9,7 +9,9 @@
 //! called when there is something new to show; this module knows no UI.
 
 use super::ProbeId;
+use super::derived::{ErrorKey, MinimumKey};
 use super::state::{ExactResult, LoadError, ProbeState};
+use crate::reference::ErrorMetrics;
 use std::sync::atomic::{AtomicU32, Ordering};
 use std::sync::mpsc::{Receiver, channel};
 use std::sync::{Arc, Mutex};
@@ -29,6 +31,10 @@ pub enum JobKind {
     Choose,
     /// The exact irradiance map (tile hierarchy) for one probe.
     Exact(ProbeId),
+    /// The certified minimum of the SH irradiance (the status line's min E_L).
+    MinIrradiance,
+    /// The SH irradiance's error against the exact map (nrms, max).
+    Error,
 }
 
 impl JobKind {
@@ -38,6 +44,8 @@ impl JobKind {
             JobKind::Load(name) => format!("loading {name}"),
             JobKind::Choose => "choosing a probe".to_string(),
             JobKind::Exact(_) => "exact irradiance (tile hierarchy)".to_string(),
+            JobKind::MinIrradiance => "certified minimum of E_L".to_string(),
+            JobKind::Error => "SH error against the exact map".to_string(),
         }
     }
 }
@@ -50,6 +58,10 @@ pub enum JobResult {
     Cancelled,
     /// The exact irradiance map, and the probe it belongs to.
     Exact(ExactResult, ProbeId),
+    /// The certified minimum of E_L per channel, and what it was computed for.
+    MinIrradiance(MinimumKey, [f64; 3]),
+    /// The SH error against the exact map, and what it was computed for.
+    Error(ErrorKey, Option<ErrorMetrics>),
 }
 
 /// One running job.
@@ -146,6 +158,9 @@ pub struct Jobs {
     superseded: u64,
     /// The layout probe files are read as (the probe panel's menu).
     pub layout: crate::probe::LayoutChoice,
+    /// The browser's jobs queued for the next [`Jobs::poll`] ([`Jobs::spawn_after_frame`]).
+    #[cfg(target_arch = "wasm32")]
+    queued: std::collections::VecDeque<Box<dyn FnOnce()>>,
 }
 
 impl std::fmt::Debug for Jobs {
@@ -163,6 +178,8 @@ impl Jobs {
             started: 0,
             superseded: 0,
             layout: crate::probe::LayoutChoice::Auto,
+            #[cfg(target_arch = "wasm32")]
+            queued: std::collections::VecDeque::new(),
         }
     }
 
@@ -191,6 +208,30 @@ impl Jobs {
         self.running.push(Job { kind, started: self.started, progress, result });
     }
 
+    /// Runs `work` off the UI thread natively, like [`Jobs::spawn`]; the
+    /// browser (no threads here) runs it inline at the next [`Jobs::poll`],
+    /// one per poll, so the frame that asked for it is drawn first and can
+    /// say "computing…" before the page stalls on it.
+    pub fn spawn_after_frame(&mut self, kind: JobKind, work: impl FnOnce(Progress) -> JobResult + Send + 'static) {
+        #[cfg(not(target_arch = "wasm32"))]
+        self.spawn(kind, work);
+        #[cfg(target_arch = "wasm32")]
+        {
+            let (sender, result) = channel();
+            let progress = Arc::new(AtomicU32::new(0));
+            let p = progress.clone();
+            let waker = self.waker.clone();
+            self.queued.push_back(Box::new(move || {
+                let report = |f: f64| p.store((f.clamp(0.0, 1.0) * 1000.0) as u32, Ordering::Relaxed);
+                let _ = sender.send(work(&report));
+                waker();
+            }));
+            (self.waker)();
+            self.started += 1;
+            self.running.push(Job { kind, started: self.started, progress, result });
+        }
+    }
+
     /// A probe was shown that no job made (a preset, the generated sun, a
     /// probe handed over by the browser's worker): probes from the jobs
     /// running now are older than it.
@@ -210,6 +251,10 @@ impl Jobs {
     /// order they were started, without the probes that a newer one has
     /// replaced already.
     pub fn poll(&mut self) -> Vec<JobResult> {
+        #[cfg(target_arch = "wasm32")]
+        if let Some(run) = self.queued.pop_front() {
+            run();
+        }
         let mut finished = Vec::new();
         self.running.retain(|job| match job.result.try_recv() {
             Ok(result) => {

@@ -170,7 +170,7 @@ impl Model {
     /// needs it and it is not there yet (synchronously: for checks, not frames).
     pub fn measure(&mut self, name: &str, pixels: &mut Pixels<'_>) -> Result<Value, String> {
         use Value::Number;
-        self.refresh();
+        self.refresh_now();
         let order = self.scene.order;
         let window = self.window();
         // The coefficients as the probe rotation turned them: what the viewport shows.
@@ -191,13 +191,14 @@ impl Model {
         Ok(match name {
             "nrms" | "max_rel" => {
                 self.exact_now()?;
-                self.refresh();
+                self.refresh_now();
                 let e = self.error().ok_or("no exact irradiance for this probe")?;
                 Number(if name == "nrms" { e.nrms[3] } else { e.max_rel[3] })
             }
             "min_irradiance" => {
                 let (max, _) = brightest(&irradiance());
-                Number(if max > 0.0 { self.min_irradiance() / max } else { self.min_irradiance() })
+                let min = self.min_irradiance().ok_or("the certified minimum is not computed")?;
+                Number(if max > 0.0 { min / max } else { min })
             }
             "order" => Number(order as f64),
             "coefficient_count" => Number(sh::coefficient_count(order) as f64),

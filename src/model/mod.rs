@@ -205,6 +205,16 @@ impl Model {
                 JobResult::Exact(result, id) if id == self.probe_id => self.take_exact(result),
                 // A map for a probe replaced meanwhile is dropped.
                 JobResult::Exact(..) => {}
+                // Kept whatever their key: `refresh` starts the job for the
+                // key wanted now if the state moved on meanwhile.
+                JobResult::MinIrradiance(key, value) => {
+                    self.derived.min_irradiance.finish(key, value);
+                    self.refresh();
+                }
+                JobResult::Error(key, value) => {
+                    self.derived.error.finish(key, value);
+                    self.refresh();
+                }
             }
         }
     }
@@ -266,8 +276,22 @@ impl Model {
     }
 
     /// Resolves the window and the numbers the status line shows, each
-    /// only when what it depends on changed.
+    /// only when what it depends on changed. The SH error and the certified
+    /// minimum (up to seconds at high orders) are left to background jobs:
+    /// this returns at once, and [`Model::error`] and
+    /// [`Model::min_irradiance`] are None until they arrive.
     pub fn refresh(&mut self) {
+        self.refresh_with(false);
+    }
+
+    /// [`Model::refresh`], with the SH error and the certified minimum
+    /// computed here and now if they are not known yet: for measurements
+    /// and checks, which must see the final values, not for frames.
+    pub fn refresh_now(&mut self) {
+        self.refresh_with(true);
+    }
+
+    fn refresh_with(&mut self, now: bool) {
         let (order, choice, id) = (self.scene.order, self.window_choice, self.probe_id);
         let radiance = &self.state.radiance;
         let window = *self.derived.window.get((order, choice, id), || choice.resolve(radiance, order, None));
@@ -285,12 +309,38 @@ impl Model {
         });
         // The turned SH against the turned brute force: the two agree as
         // well as unturned, up to the bilinear lookup of the exact map.
-        self.derived.error.get((id, order, window, known, turn), || {
-            exact.as_ref().map(|exact| crate::reference::sh_error(turned, order, &window, exact).1)
-        });
-        self.derived
-            .min_irradiance
-            .get((id, order, window, blend), || crate::sh::min_irradiance(unturned, order, &window));
+        let error_key = (id, order, window, known, turn);
+        if self.derived.error.want(error_key) {
+            match exact {
+                None => self.derived.error.finish(error_key, None),
+                Some(exact) if now => {
+                    let metrics = crate::reference::sh_error(turned, order, &window, exact).1;
+                    self.derived.error.finish(error_key, Some(metrics));
+                }
+                // One at a time: a slider sweeping 2 → 16 starts the order
+                // wanted when the running one finishes, not fifteen jobs.
+                Some(exact) if !self.jobs.running(&JobKind::Error) => {
+                    let (turned, exact) = (turned.clone(), exact.clone());
+                    self.jobs.spawn_after_frame(JobKind::Error, move |_| {
+                        let metrics = crate::reference::sh_error(&turned, order, &window, &exact).1;
+                        JobResult::Error(error_key, Some(metrics))
+                    });
+                }
+                Some(_) => {}
+            }
+        }
+        let minimum_key = (id, order, window, blend);
+        if self.derived.min_irradiance.want(minimum_key) {
+            if now {
+                let value = crate::sh::min_irradiance(unturned, order, &window);
+                self.derived.min_irradiance.finish(minimum_key, value);
+            } else if !self.jobs.running(&JobKind::MinIrradiance) {
+                let unturned = unturned.clone();
+                self.jobs.spawn_after_frame(JobKind::MinIrradiance, move |_| {
+                    JobResult::MinIrradiance(minimum_key, crate::sh::min_irradiance(&unturned, order, &window))
+                });
+            }
+        }
     }
 
     /// Radiance coefficients L_lm of the probe (blended toward the blend
@@ -312,14 +362,22 @@ impl Model {
         self.scene.window
     }
 
-    /// Error of the shown order against the exact map, once it is known.
+    /// Error of the shown order against the exact map, once it is known
+    /// (None without an exact map and while it is being computed:
+    /// [`Model::error_pending`]).
     pub fn error(&self) -> Option<&ErrorMetrics> {
-        self.derived.error.last().and_then(Option::as_ref)
+        self.derived.error.current().and_then(Option::as_ref)
     }
 
-    /// The lowest SH irradiance over the sphere at the shown order (all channels).
-    pub fn min_irradiance(&self) -> f64 {
-        self.derived.min_irradiance.last().map_or(0.0, |m| m.iter().fold(f64::INFINITY, |a, &b| a.min(b)))
+    /// Whether the error of the shown order is being computed.
+    pub fn error_pending(&self) -> bool {
+        self.derived.error.pending()
+    }
+
+    /// The certified lowest SH irradiance over the sphere at the shown
+    /// order (all channels); None while it is being computed.
+    pub fn min_irradiance(&self) -> Option<f64> {
+        self.derived.min_irradiance.current().map(|m| m.iter().fold(f64::INFINITY, |a, &b| a.min(b)))
     }
 
     /// Whether a job is running: timings taken now would measure it.

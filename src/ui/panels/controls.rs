@@ -405,18 +405,27 @@ pub fn numbers_ui(ui: &mut egui::Ui, model: &Model) {
             None if model.probe().coefficients_only => {
                 ui.label("error: no exact view for a coefficient-only preset");
             }
+            None if model.error_pending() => {
+                ui.label("nrms, max rel: computing…");
+            }
             None => {
                 ui.label("error: turn on 'exact' or 'error' to compute the truth");
             }
         }
         ui.separator();
-        let min = model.min_irradiance();
-        let text = format!("min E_L {min:.3e}");
-        // Ringing matters where SH irradiance is on screen.
-        if min < 0.0 && model.scene.effects.intersects(Effects::SH_IRRADIANCE | Effects::ERROR_VIEW) {
-            ui.colored_label(super::MAGENTA, format!("{text} (ringing)"));
-        } else {
-            ui.label(text);
+        match model.min_irradiance() {
+            Some(min) => {
+                let text = format!("min E_L {min:.3e}");
+                // Ringing matters where SH irradiance is on screen.
+                if min < 0.0 && model.scene.effects.intersects(Effects::SH_IRRADIANCE | Effects::ERROR_VIEW) {
+                    ui.colored_label(super::MAGENTA, format!("{text} (ringing)"));
+                } else {
+                    ui.label(text);
+                }
+            }
+            None => {
+                ui.label("min E_L computing…");
+            }
         }
         ui.separator();
         let state = model.probe();
