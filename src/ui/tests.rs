@@ -162,6 +162,9 @@ fn settle(harness: &mut egui_kittest::Harness<'static, Shown>) {
     let timer = Timer::start();
     loop {
         harness.step();
+        // As the app's frame does: take finished jobs (the model's
+        // certified minimum and error run as jobs).
+        harness.state_mut().model.poll_jobs();
         let measuring = harness.query_by_role(egui::accesskit::Role::ProgressIndicator).is_some()
             || harness.query_by_label_contains("Waiting for the app").is_some();
         if !measuring {
@@ -260,7 +263,9 @@ fn one_exact_job_per_probe_and_a_replaced_probes_result_is_dropped() {
     let needs = Needs { exact: true };
     model.ensure(needs);
     model.ensure(needs);
-    assert_eq!(model.jobs.progress().len(), 1, "one brute force per probe");
+    // (The certified minimum and the error run as jobs of their own.)
+    let exact_jobs = model.jobs.progress().iter().filter(|(label, _)| label.starts_with("exact")).count();
+    assert_eq!(exact_jobs, 1, "one brute force per probe");
     // Replace the probe before the result is taken: it must be dropped.
     model.set_probe(crate::model::ProbeState::new(crate::model::sun_probe()));
     wait_for_jobs(&mut model);
