@@ -9,6 +9,7 @@
 //! for wasm32 too: IO sits at the edges and threads behind `cfg`.
 
 pub mod assets;
+pub mod bench;
 pub mod export;
 pub mod lesson;
 pub mod model;
