@@ -20,6 +20,16 @@ function fail(title, detail) {
   console.error(title + (detail ? ": " + detail : ""));
 }
 
+// The app's first drawn frame, for the browser test: src/web.rs calls this
+// once, when its first pass ends (the frame is painted right after it in
+// the same animation frame); window.shlabFirstFrame is the start of the
+// next animation frame, in ms since navigation start (performance.now()).
+window.shlabFramePainted = () => {
+  if (window.shlabFirstPass !== undefined) return;
+  window.shlabFirstPass = performance.now();
+  requestAnimationFrame(() => { window.shlabFirstFrame ??= performance.now(); });
+};
+
 // WebGPU first; WebGL2 when there is no WebGPU adapter or ?backend=webgl.
 async function chooseBackend() {
   const forced = new URLSearchParams(location.search).get("backend");
@@ -126,23 +136,66 @@ function failOutOfMemory(detail) {
 }
 let nextId = 0;
 const pending = new Map();
+
+// The exact irradiance map runs in the worker too (the same function as
+// the native job): the app asks (take_exact_request, polled below), the
+// worker posts progress (the app's "computing the exact irradiance … N%"
+// overlay) and the map, tagged with the probe's id; the app drops a map
+// for a probe it no longer shows. window.shlabExactLoads records each map.
+// After a failure the app steps the maps on the page for the session.
+window.shlabExactLoads = [];
+window.shlabExactProgress = 0;
+let exactInWorker = true;
+function postExactRequest() {
+  if (!worker || !exactInWorker || restarting || current().has_panicked()) return;
+  const request = current().take_exact_request();
+  if (!request) return;
+  const pixels = request.pixels();
+  worker.postMessage({ exact: request.probe_id(), name: request.name(), layout: request.layout(),
+                       width: request.width(), height: request.height(), pixels }, [pixels.buffer]);
+  request.free();
+}
+function onExactMessage(m) {
+  if (m.fraction !== undefined) {
+    window.shlabExactProgress++;
+    current().exact_progress(m.exact, m.fraction);
+  } else if (m.values) {
+    const kept = current().load_exact(m.exact, m.width, m.height, m.values, m.seconds, m.texels);
+    window.shlabExactLoads.push({ probe: m.exact, via: "worker", kept, seconds: m.seconds, texels: m.texels });
+  } else {
+    exactInWorker = false;
+    if (m.fatal) current().exact_failed("the worker could not start (" + m.fatal + ")");
+    else current().exact_failed(m.error);
+    window.shlabExactLoads.push({ probe: m.exact, via: "worker", kept: false, error: m.error || m.fatal });
+    if (m.restart && worker) {
+      // Its wasm trapped: a fresh worker for the probes to come.
+      worker.terminate();
+      startWorker();
+    }
+  }
+}
+
 function startWorker() {
   try {
     worker = new Worker(new URL("./worker.js", import.meta.url), { type: "module" });
     worker.postMessage({ module: wasmModule });
+    current().set_exact_worker(exactInWorker);
   } catch (e) {
     console.warn("no module worker; probes decode on the page: " + e);
+    worker = null;
     return;
   }
   worker.onerror = (e) => {
     console.warn("the probe worker failed (" + (e.message || "no message") + "); probes decode on the page");
     worker = null;
+    current().set_exact_worker(false);
     for (const [, job] of pending) inPage(job.name, job.bytes);
     pending.clear();
     showProgress(null);
   };
   worker.onmessage = (event) => {
     const m = event.data;
+    if (m.exact !== undefined) return onExactMessage(m);
     const job = pending.get(m.id);
     if (!job) return;
     if (m.stage) { showProgress(job.name + ": " + m.stage, m.fraction); return; }
@@ -228,7 +281,50 @@ function wireProbeInputs(bundled) {
   }, true);
 }
 
+// index.html?bench: the tables of `shlab bench --web` for this browser's
+// wasm (src/bench.rs, one thread, in a Web Worker so the page stays live),
+// printed into the page and to the console; window.shlabBench holds the
+// Markdown when done (or the error), for the browser test. No app starts.
+async function runBench() {
+  statusText.textContent = "SH Lab ?bench: timing the wasm in a Web Worker (one thread)…";
+  status.style.justifyContent = "flex-start";
+  status.style.overflow = "auto";
+  const wasm = await import("./shlab.js");
+  const module = await compileWasm();
+  await wasm.default({ module_or_path: module });
+  const pre = document.createElement("pre");
+  pre.id = "bench";
+  status.appendChild(pre);
+  let markdown = "# SH Lab ?bench (wasm in " + navigator.userAgent + ")\n\n" + wasm.bench_machine() + "\n\n";
+  pre.textContent = markdown;
+  const benchWorker = new Worker(new URL("./worker.js", import.meta.url), { type: "module" });
+  benchWorker.postMessage({ module });
+  for (const topic of wasm.bench_topics().split("\n")) {
+    statusText.textContent = "SH Lab ?bench: " + topic + "…";
+    const answer = await new Promise((ok) => {
+      benchWorker.onmessage = (e) => ok(e.data);
+      benchWorker.onerror = (e) => ok({ error: e.message || "the worker failed" });
+      benchWorker.postMessage({ bench: topic });
+    });
+    if (answer.error || answer.fatal) throw new Error("?bench " + topic + ": " + (answer.error || answer.fatal));
+    markdown += answer.markdown;
+    pre.textContent = markdown;
+  }
+  benchWorker.terminate();
+  statusText.textContent = "SH Lab ?bench: done (the same rows as `RAYON_NUM_THREADS=1 shlab bench --web`)";
+  document.getElementById("status_progress")?.remove();
+  console.log(markdown);
+  window.shlabBench = { done: true, markdown };
+}
+
 try {
+  if (new URLSearchParams(location.search).has("bench")) {
+    await runBench().catch((e) => {
+      window.shlabBench = { done: true, error: String(e && e.message || e) };
+      fail("SH Lab ?bench failed.", String(e && e.stack || e));
+    });
+    throw new Error("handled");
+  }
   const backend = await chooseBackend();
   if (backend === "webgl" && !hasWebGl2()) {
     fail("This browser offers neither WebGPU nor WebGL2, which SH Lab needs.",
@@ -278,6 +374,7 @@ try {
       if (response.ok) loadProbe(wanted, await response.arrayBuffer());
       else console.warn("probes/" + wanted + ": " + response.status);
     }, 200);
+    setInterval(postExactRequest, 100);
     // A panic stops the app: say so instead of leaving a frozen canvas.
     // A lost GPUDevice is seen by the app (wgpu's device-lost callback).
     const watch = setInterval(() => {

@@ -16,7 +16,11 @@ rustup target add wasm32-unknown-unknown >/dev/null 2>&1 || true
 # to this crate only (after --), so dependencies keep their cached builds.
 cargo rustc --profile web --locked --lib --target wasm32-unknown-unknown --crate-type cdylib -- -C target-feature=+simd128
 mkdir -p "$out"
-wasm-bindgen --target web --no-typescript --out-dir "$out" --out-name shlab \
+# The name section (function names for stack traces) is 0.25 MB of the
+# gzipped bundle: dropped unless SHLAB_WASM_NAMES=1 asks for it (debugging).
+names=(--remove-name-section)
+[ "${SHLAB_WASM_NAMES:-0}" = 1 ] && names=()
+wasm-bindgen --target web --no-typescript "${names[@]}" --out-dir "$out" --out-name shlab \
   target/wasm32-unknown-unknown/web/shlab.wasm
 # Binaryen before 116 breaks wasm-bindgen's externref table (the page then
 # fails with "WebAssembly.Table.set(): Argument 1 is invalid"): skip those.

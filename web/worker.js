@@ -3,9 +3,49 @@
 // {id, name, bytes}; the worker answers {id, stage} while it works and then
 // {id, probe...} or {id, error}. The page's first message hands over the
 // wasm module it compiled, so the worker does not fetch and compile again.
-import init, { decode_probe } from "./shlab.js";
+//
+// It also computes exact irradiance maps (the native job's function,
+// compute_exact_map): the page posts {exact, name, layout, width, height,
+// pixels} and gets {exact, fraction} as it goes, then {exact, map...} or
+// {exact, error}. And it runs the ?bench tables: {bench: topic} answers
+// {bench, markdown} or {bench, error}.
+import init, { decode_probe, compute_exact_map, bench_table } from "./shlab.js";
 
 let ready = null;
+
+// The wasm's progress hook while an exact map is computed (a global: the
+// module imports it by name). Posts at most every 2%.
+let exactJob = null;
+let lastFraction = -1;
+self.shlabExactProgress = (fraction) => {
+  if (exactJob === null || (fraction - lastFraction < 0.02 && fraction < 1)) return;
+  lastFraction = fraction;
+  self.postMessage({ exact: exactJob, fraction });
+};
+
+function exactMap(m) {
+  exactJob = m.exact;
+  lastFraction = -1;
+  try {
+    const map = compute_exact_map(m.name, m.layout, m.width, m.height, m.pixels);
+    const values = map.values();
+    self.postMessage({ exact: m.exact, width: map.width(), height: map.height(), values, seconds: map.seconds(), texels: map.texels() }, [values.buffer]);
+    map.free();
+  } catch (e) {
+    const trapped = e instanceof WebAssembly.RuntimeError || e instanceof RangeError;
+    self.postMessage({ exact: m.exact, error: m.name + ": the exact irradiance stopped in the worker (" + String(e && e.message || e) + ")", restart: trapped });
+  } finally {
+    exactJob = null;
+  }
+}
+
+function benchTable(m) {
+  try {
+    self.postMessage({ bench: m.bench, markdown: bench_table(m.bench) });
+  } catch (e) {
+    self.postMessage({ bench: m.bench, error: String(e && e.message || e) });
+  }
+}
 
 self.onmessage = async (event) => {
   if ("module" in event.data) {
@@ -16,10 +56,14 @@ self.onmessage = async (event) => {
   try {
     await (ready ??= init());
   } catch (e) {
-    // The module did not start here: the page decodes this one itself.
-    self.postMessage({ id, fatal: String(e && e.message || e) });
+    // The module did not start here: the page decodes this one itself
+    // (and steps the exact map itself).
+    const { exact, bench } = event.data;
+    self.postMessage({ id, exact, bench, fatal: String(e && e.message || e) });
     return;
   }
+  if ("exact" in event.data) return exactMap(event.data);
+  if ("bench" in event.data) return benchTable(event.data);
   try {
     self.postMessage({ id, stage: "decoding", fraction: 0.1 });
     const unprojected = decode_probe(name, new Uint8Array(bytes));

@@ -5,7 +5,10 @@
 //! an atomic; the UI keeps drawing meanwhile and polls for the result. The
 //! browser has no threads here: a job runs inline, the exact map runs a
 //! few rows per frame ([`SteppedExact`]), and a [`Stepped`] measurement
-//! runs one step per frame. A [`Waker`] (the UI's repaint request) is
+//! runs one step per frame. Where the page has a module Web Worker, the
+//! exact map runs there instead ([`WorkerExact`]: web/worker.js calls the
+//! same [`super::state::compute_exact`] as the native job) and the page
+//! hands the result back; the stepped map is the fallback. A [`Waker`] (the UI's repaint request) is
 //! called when there is something new to show; this module knows no UI.
 
 use super::ProbeId;
@@ -128,6 +131,16 @@ impl SteppedExact {
     }
 }
 
+/// The browser's exact map while the page's Web Worker computes it: the
+/// probe it is for, how far it is (the worker's progress messages), and
+/// whether the page has taken the request yet ([`super::Model::take_exact_request`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct WorkerExact {
+    pub probe: ProbeId,
+    pub fraction: f32,
+    pub sent: bool,
+}
+
 /// The jobs of the app, and how to wake its UI.
 ///
 /// Probes asked for in a row (ten files dropped one after another, a preset
@@ -138,8 +151,13 @@ impl SteppedExact {
 pub struct Jobs {
     running: Vec<Job>,
     waker: Waker,
-    /// The browser's exact map, a few rows per frame.
+    /// The browser's exact map, a few rows per frame (without a worker).
     pub stepping: Option<SteppedExact>,
+    /// The page has a Web Worker that computes exact maps (web/app.js says
+    /// so through `WebHandle::set_exact_worker`); off natively.
+    pub exact_worker: bool,
+    /// The exact map the worker is asked for or computing.
+    pub worker_exact: Option<WorkerExact>,
     /// Jobs started so far (each gets the next number).
     started: u64,
     /// Probes from jobs started at or before this one are stale.
@@ -160,6 +178,8 @@ impl Jobs {
             running: Vec::new(),
             waker,
             stepping: None,
+            exact_worker: false,
+            worker_exact: None,
             started: 0,
             superseded: 0,
             layout: crate::probe::LayoutChoice::Auto,
@@ -240,18 +260,20 @@ impl Jobs {
     }
 
     /// How far the job of this kind is (0 to 1), the browser's stepped
-    /// exact map included; None when none is running.
+    /// and worker exact maps included; None when none is running.
     pub fn fraction(&self, kind: &JobKind) -> Option<f32> {
         let stepped = self.stepping.as_ref().filter(|s| JobKind::Exact(s.probe) == *kind);
+        let worker = self.worker_exact.as_ref().filter(|w| JobKind::Exact(w.probe) == *kind);
         stepped
             .map(|s| s.progress() as f32)
+            .or_else(|| worker.map(|w| w.fraction))
             .or_else(|| self.running.iter().find(|j| j.kind == *kind).map(Job::fraction))
     }
 
     /// Whether any job is running or stepping: timings taken now would
     /// measure the contention, so measurements wait.
     pub fn busy(&self) -> bool {
-        !self.running.is_empty() || self.stepping.is_some()
+        !self.running.is_empty() || self.stepping.is_some() || self.worker_exact.is_some()
     }
 
     /// Every running job's label and progress, for the progress bars.
@@ -259,6 +281,9 @@ impl Jobs {
         let mut bars: Vec<(String, f32)> = self.running.iter().map(|j| (j.kind.label(), j.fraction())).collect();
         if let Some(s) = &self.stepping {
             bars.push((JobKind::Exact(s.probe).label(), s.progress() as f32));
+        }
+        if let Some(w) = &self.worker_exact {
+            bars.push((JobKind::Exact(w.probe).label(), w.fraction));
         }
         bars
     }

@@ -176,6 +176,9 @@ impl Model {
         self.edited = None;
         self.probe_id += 1;
         self.jobs.stepping = None;
+        // A map the worker still computes for the previous probe arrives
+        // with that probe's id and is dropped.
+        self.jobs.worker_exact = None;
         self.refresh();
     }
 
@@ -220,14 +223,20 @@ impl Model {
     }
 
     /// Starts the exact map when `needs` asks for it and it is not there:
-    /// on a worker thread natively (one per probe), a few rows per frame in
-    /// the browser ([`Model::step`]).
+    /// on a worker thread natively (one per probe); in the browser, asked of
+    /// the page's Web Worker ([`Model::take_exact_request`]) or, without
+    /// one, a few rows per frame on the page ([`Model::step`]).
     pub fn ensure(&mut self, needs: Needs) {
         if !needs.exact || self.state.exact.is_some() || self.state.coefficients_only {
             return;
         }
         let id = self.probe_id;
-        if cfg!(target_arch = "wasm32") {
+        if self.jobs.exact_worker {
+            if self.jobs.worker_exact.as_ref().is_none_or(|w| w.probe != id) {
+                self.jobs.worker_exact = Some(jobs::WorkerExact { probe: id, fraction: 0.0, sent: false });
+                (self.jobs.waker())();
+            }
+        } else if cfg!(target_arch = "wasm32") {
             if self.jobs.stepping.as_ref().is_none_or(|s| s.probe != id) {
                 self.jobs.stepping = Some(jobs::SteppedExact::new(&self.state, id));
                 (self.jobs.waker())();
@@ -238,6 +247,48 @@ impl Model {
                 JobResult::Exact(state::compute_exact(&probe, progress), id)
             });
         }
+    }
+
+    /// The exact map the page's Web Worker should compute now, taken once:
+    /// the shown probe's id and its full-resolution probe (the worker runs
+    /// [`state::compute_exact`] on it, the native job's function).
+    pub fn take_exact_request(&mut self) -> Option<(ProbeId, std::sync::Arc<crate::probe::Probe>)> {
+        let id = self.probe_id;
+        let request = self.jobs.worker_exact.as_mut().filter(|w| w.probe == id && !w.sent)?;
+        request.sent = true;
+        Some((id, self.state.probe.clone()))
+    }
+
+    /// The worker's progress on the exact map of `probe` (0 to 1).
+    pub fn worker_exact_progress(&mut self, probe: ProbeId, fraction: f32) {
+        if let Some(w) = self.jobs.worker_exact.as_mut().filter(|w| w.probe == probe) {
+            w.fraction = fraction.clamp(0.0, 1.0);
+            (self.jobs.waker())();
+        }
+    }
+
+    /// An exact map the worker finished for `probe`: taken like the native
+    /// job's result when that probe is still shown, dropped when it was
+    /// replaced meanwhile. Says whether it was taken.
+    pub fn take_worker_exact(&mut self, probe: ProbeId, result: state::ExactResult) -> bool {
+        if self.jobs.worker_exact.as_ref().is_some_and(|w| w.probe == probe) {
+            self.jobs.worker_exact = None;
+        }
+        if probe != self.probe_id || self.state.exact.is_some() || self.state.coefficients_only {
+            return false;
+        }
+        self.take_exact(result);
+        (self.jobs.waker())();
+        true
+    }
+
+    /// The page's worker cannot compute exact maps (it did not start, or
+    /// it failed): from now on they are stepped on the page, starting with
+    /// the one it was asked for.
+    pub fn exact_worker_lost(&mut self) {
+        self.jobs.exact_worker = false;
+        self.jobs.worker_exact = None;
+        (self.jobs.waker())();
     }
 
     /// How far the exact irradiance map of the shown probe is (0 to 1) while

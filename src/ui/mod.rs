@@ -222,6 +222,17 @@ impl ShLabApp {
         (self.model.jobs.waker())();
     }
 
+    /// The model (what the page's hooks read).
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// The model, for the browser's page (web.rs): the worker's exact map
+    /// goes in through it like the native job's result.
+    pub fn model_mut(&mut self) -> &mut Model {
+        &mut self.model
+    }
+
     /// A bundled probe the app wants and the page should fetch, taken once.
     pub fn take_probe_request(&mut self) -> Option<String> {
         self.model.take_probe_request()

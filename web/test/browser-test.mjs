@@ -10,7 +10,11 @@
 // check that failures are messages, not a blank page: a corrupt
 // shlab_bg.wasm, and a browser with neither WebGPU nor WebGL2.
 //
-// Usage: node web/test/browser-test.mjs [DIST_DIR] [OUT_DIR]
+// Also (issue 12): the bundle's gzipped size, the time to the app's first
+// drawn frame on WebGPU and WebGL2, the exact irradiance map computed in
+// the Web Worker, and the ?bench page's table.
+//
+// Usage: node web/test/browser-test.mjs [DIST_DIR] [OUT_DIR] [RUN...]
 import { chromium } from "playwright-core";
 import http from "node:http";
 import fs from "node:fs";
@@ -105,6 +109,37 @@ const CSP_DIRECTIVES = ["default-src 'self'", "script-src 'self' 'wasm-unsafe-ev
   if (/<script(?![^>]*\bsrc=)[^>]*>/.test(html)) failures.push("csp: index.html has an inline script, which the policy blocks");
 }
 
+/// What a visitor downloads before the app can start, gzipped (-9, what a
+/// static host's compression gets at best): issue 12 keeps it at most 4 MB.
+const BUNDLE_FILES = ["shlab_bg.wasm", "shlab.js", "app.js", "worker.js", "index.html"];
+const BUNDLE_LIMIT_BYTES = 4_000_000;
+function checkBundleSize() {
+  let total = 0;
+  const parts = [];
+  for (const name of BUNDLE_FILES) {
+    const file = path.join(dist, name);
+    if (!fs.existsSync(file)) { failures.push(`bundle: ${name} is missing from ${dist}`); continue; }
+    const size = zlib.gzipSync(fs.readFileSync(file), { level: 9 }).length;
+    total += size;
+    parts.push(`${name} ${(size / 1e6).toFixed(3)} MB`);
+  }
+  console.log(`bundle: ${(total / 1e6).toFixed(3)} MB gzipped (${parts.join(", ")}; limit ${BUNDLE_LIMIT_BYTES / 1e6} MB)`);
+  if (total > BUNDLE_LIMIT_BYTES) failures.push(`bundle: ${(total / 1e6).toFixed(3)} MB gzipped, over the ${BUNDLE_LIMIT_BYTES / 1e6} MB limit`);
+}
+checkBundleSize();
+
+/// Issue 12's bar for the first frame in headless Chromium, from navigation
+/// start (a cold load: fetch, compile, start, first pass painted).
+const FIRST_FRAME_LIMIT_MS = 3_000;
+/// Each run's first drawn frame (ms since navigation start), by run name.
+const firstFrames = {};
+/// The app's first drawn frame in this page: web/app.js records it when
+/// src/web.rs says the first pass has ended (window.shlabFirstFrame).
+async function firstFrame(page) {
+  await waitUntil(page, () => window.shlabFirstFrame !== undefined, null, { timeout: 30_000 }).catch(() => {});
+  return page.evaluate(() => window.shlabFirstFrame);
+}
+
 /// Polls `fn` in the page until it returns a truthy value (page.evaluate
 /// goes through the DevTools protocol; playwright's waitForFunction builds
 /// its predicate with eval in the page, which the page's CSP rightly blocks).
@@ -164,6 +199,31 @@ async function runFailure(name, flags, route, expectText) {
   if (violations.length) failures.push(`${name}: CSP violations: ${violations.join(" | ")}`);
 }
 
+/// How long the exact map of the bundled default probe may take in the
+/// worker on SwiftShader's loaded 2-core machine (about a second natively).
+const EXACT_TIMEOUT_MS = 120_000;
+/// The error view needs the exact irradiance map: the worker must compute
+/// it (not the page), post progress as it goes, and the view must end with
+/// a finished map (the app's exact fraction 1, so no "computing the exact
+/// irradiance … N%" overlay is drawn).
+async function checkExactInWorker(page, name, query, errors) {
+  await page.goto("about:blank");
+  await page.goto(`${origin}/${query}#order=2&effects=error`);
+  await waitUntil(page, () => document.getElementById("status").style.display === "none", null, { timeout: START_TIMEOUT_MS }).catch(() => {});
+  const started = Date.now();
+  await waitUntil(page, () => window.shlab.exact_fraction() === 1, null, { timeout: EXACT_TIMEOUT_MS }).catch(() => {});
+  const seconds = (Date.now() - started) / 1000;
+  await page.waitForTimeout(1_000);
+  const file = path.join(out, `${name}-exact-error-view.png`);
+  const img = decodePng(await page.screenshot({ path: file }));
+  const state = await page.evaluate(() => ({ fraction: window.shlab.exact_fraction(), loads: window.shlabExactLoads, progress: window.shlabExactProgress, probe: window.shlab.probe_name() }));
+  console.log(`${name}: exact map of ${state.probe}: fraction ${state.fraction} after ${seconds.toFixed(1)} s, ${state.progress} progress messages, loads ${JSON.stringify(state.loads)}; screenshot ${file}`);
+  if (state.fraction !== 1) errors.push(`the error view's exact map did not finish in ${EXACT_TIMEOUT_MS / 1000} s (fraction ${state.fraction})`);
+  if (!state.loads.some((l) => l.via === "worker" && l.kept)) errors.push(`the exact map did not come through the worker: ${JSON.stringify(state.loads)}`);
+  if (!(state.progress > 0)) errors.push("the worker posted no progress for the exact map");
+  if (stats(img, 0.3, 0.0, 1.0, 0.85).sd < 5) errors.push("the error view is uniform");
+}
+
 /// `lessons`: "presenter" steps through every lesson in presenter mode (F),
 /// "desk" in the normal layout; false skips them.
 async function run(name, flags, query, expectBackend, probes, lessons) {
@@ -180,6 +240,7 @@ async function run(name, flags, query, expectBackend, probes, lessons) {
     await waitUntil(page, () => document.getElementById("status").style.display === "none" || document.getElementById("status").className === "error", null, { timeout: START_TIMEOUT_MS });
     const failed = await page.evaluate(() => document.getElementById("status").className === "error" ? document.getElementById("status").innerText : "");
     if (failed) { errors.push(`page reports: ${failed}`); break; }
+    if (label === "order2") firstFrames[name] = await firstFrame(page);
     await page.waitForTimeout(SETTLE_MS);
     const file = path.join(out, `${name}-${label}.png`);
     const png = await page.screenshot({ path: file });
@@ -212,6 +273,7 @@ async function run(name, flags, query, expectBackend, probes, lessons) {
     const via = (n, ok) => loads.some((l) => l.name === n && l.via === "worker" && l.ok === ok);
     if (!via("night.exr", true) || !via("broken.exr", false)) errors.push(`probes did not load through the worker: ${JSON.stringify(loads)}`);
   }
+  if (probes && shots.order0) await checkExactInWorker(page, name, query, errors);
   if (lessons && shots.order0) {
     // Step through every lesson with the arrow key, as a clicker would.
     await page.goto(`${origin}/${query}#lesson=overview`);
@@ -302,6 +364,38 @@ async function run(name, flags, query, expectBackend, probes, lessons) {
   }
 }
 
+/// The ?bench page on WebGPU's flags (it needs no GPU: the tables are the
+/// CPU's): waits for the Markdown, prints it, fails when it is missing or
+/// a table has no rows.
+const BENCH_TIMEOUT_MS = 300_000;
+async function runBench() {
+  const errors = [];
+  const { browser, page } = await openPage(WEBGPU_FLAGS, errors);
+  page.on("pageerror", (e) => errors.push(String(e)));
+  page.on("console", (m) => { if (m.type() === "error") errors.push(m.text()); });
+  await page.goto(`${origin}/?bench`);
+  await waitUntil(page, () => window.shlabBench && window.shlabBench.done, null, { timeout: BENCH_TIMEOUT_MS }).catch(() => {});
+  const result = await page.evaluate(() => window.shlabBench || {}).catch(() => ({}));
+  await page.screenshot({ path: path.join(out, "bench.png") });
+  await browser.close();
+  const markdown = result.markdown || "";
+  console.log(`bench: ${result.error ? "error " + result.error : "the page's table"}:\n${markdown}`);
+  fs.writeFileSync(path.join(out, "bench.md"), markdown);
+  const tables = markdown.split("\n## ").slice(1);
+  const rows = (t) => t.split("\n").filter((l) => l.startsWith("| ") && !l.startsWith("| size") && !l.startsWith("| method") && !l.startsWith("| input")).length;
+  if (result.error) errors.push(`the page says: ${result.error}`);
+  if (tables.length < 3) errors.push(`expected 3 tables (projection, exact, decode), found ${tables.length}`);
+  for (const t of tables) if (rows(t) === 0) errors.push(`table "${t.split("\n")[0]}" has no rows`);
+  if (errors.length) failures.push(`bench: ${errors.join(" | ")}`);
+}
+
+function checkFirstFrames() {
+  for (const [name, ms] of Object.entries(firstFrames)) {
+    console.log(`${name}: first frame ${ms === undefined ? "never drawn" : ms.toFixed(0) + " ms"} after navigation start (limit ${FIRST_FRAME_LIMIT_MS} ms)`);
+    if (!(ms <= FIRST_FRAME_LIMIT_MS)) failures.push(`first-frame: ${name} drew its first frame ${ms === undefined ? "never" : "after " + ms.toFixed(0) + " ms"}, over the ${FIRST_FRAME_LIMIT_MS} ms limit`);
+  }
+}
+
 // Further arguments name the runs to do (all when none is named).
 const only = process.argv.slice(4);
 const runs = [
@@ -310,14 +404,16 @@ const runs = [
   ["no-webgpu", () => run("no-webgpu", [], "", "Gl", false)],
   ["corrupt-wasm", () => runFailure("corrupt-wasm", [], true, "could not load its WebAssembly module")],
   ["no-webgpu-no-webgl2", () => runFailure("no-webgpu-no-webgl2", ["--disable-webgl", "--disable-webgl2"], false, "neither WebGPU nor WebGL2")],
+  ["bench", runBench],
 ].filter(([name]) => only.length === 0 || only.includes(name));
 try {
   for (const [, go] of runs) await go();
 } finally {
   server.close();
 }
-// The runs and the CSP check of index.html.
-const total = runs.length + 1;
+checkFirstFrames();
+// The runs, the CSP check of index.html, the bundle size and the first frames.
+const total = runs.length + 3;
 console.log(`screenshots in ${out}`);
 console.log(`${total - new Set(failures.map((f) => f.split(":")[0])).size} passed, ${new Set(failures.map((f) => f.split(":")[0])).size} failed`);
 if (failures.length) { console.error(failures.join("\n")); process.exit(1); }
