@@ -162,7 +162,9 @@ pub fn projection(
             let agreement = coefficient_difference(&f32_result, &reference);
             for &threads in &thread_counts {
                 let (generic, separable, fast) = on_threads(threads, || {
-                    let generic = if w * h * (order + 1) * (order + 1) <= plan.generic_work_limit {
+                    // In u64: S·(L+1)² passes 2³² on wasm32's usize.
+                    let work = (w * h) as u64 * ((order + 1) * (order + 1)) as u64;
+                    let generic = if work <= plan.generic_work_limit as u64 {
                         best_seconds(plan.min_seconds, || {
                             std::hint::black_box(project::project_generic(&probe, order));
                         })
@@ -272,7 +274,8 @@ pub fn exact(
             worst = worst.max((map.values[k][ch] - b[ch]).abs() / b[ch].max(1e-300));
         }
     }
-    let pairs = (hierarchy.texel_count() * gw * gh) as f64;
+    // In f64: S·T passes 2³² on wasm32's usize (1024×512 texels × 256×128 normals).
+    let pairs = hierarchy.texel_count() as f64 * (gw * gh) as f64;
     let method = match hierarchy {
         IrradianceHierarchy::Rows(_) => "row arcs (prefix sums per texel row)",
         IrradianceHierarchy::Tiles(_) => "tile hierarchy",

@@ -179,6 +179,8 @@ function startWorker() {
   try {
     worker = new Worker(new URL("./worker.js", import.meta.url), { type: "module" });
     worker.postMessage({ module: wasmModule });
+    // A new worker: an exact map asked of a previous one is asked again.
+    current().set_exact_worker(false);
     current().set_exact_worker(exactInWorker);
   } catch (e) {
     console.warn("no module worker; probes decode on the page: " + e);
@@ -204,6 +206,7 @@ function startWorker() {
     if (m.fatal) {
       console.warn("the probe worker could not start (" + m.fatal + "); probes decode on the page");
       worker = null;
+      current().set_exact_worker(false);
       inPage(job.name, job.bytes);
     } else if (m.error) {
       current().probe_failed(m.error);

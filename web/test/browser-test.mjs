@@ -240,7 +240,10 @@ async function run(name, flags, query, expectBackend, probes, lessons) {
     await waitUntil(page, () => document.getElementById("status").style.display === "none" || document.getElementById("status").className === "error", null, { timeout: START_TIMEOUT_MS });
     const failed = await page.evaluate(() => document.getElementById("status").className === "error" ? document.getElementById("status").innerText : "");
     if (failed) { errors.push(`page reports: ${failed}`); break; }
-    if (label === "order2") firstFrames[name] = await firstFrame(page);
+    if (label === "order2") {
+      firstFrames[name] = await firstFrame(page);
+      console.log(`${name}: first frame ${firstFrames[name] === undefined ? "never drawn" : firstFrames[name].toFixed(0) + " ms"} after navigation start`);
+    }
     await page.waitForTimeout(SETTLE_MS);
     const file = path.join(out, `${name}-${label}.png`);
     const png = await page.screenshot({ path: file });
