@@ -328,7 +328,11 @@ try {
     });
     throw new Error("handled");
   }
+  // Where the start's time goes (ms since navigation start), beside
+  // window.shlabFirstFrame: the browser test prints them.
+  window.shlabStartTimes = { script: performance.now() };
   const backend = await chooseBackend();
+  window.shlabStartTimes.backend = performance.now();
   if (backend === "webgl" && !hasWebGl2()) {
     fail("This browser offers neither WebGPU nor WebGL2, which SH Lab needs.",
          "Try a current Chrome, Edge, Firefox or Safari, or enable hardware acceleration.");
@@ -339,6 +343,7 @@ try {
     // Compiled once: the page and the probe worker share the module.
     try {
       wasmModule = await compileWasm();
+      window.shlabStartTimes.compiled = performance.now();
     } catch (e) {
       if (isOutOfMemory(e)) throw e;
       fail("SH Lab could not load its WebAssembly module (shlab_bg.wasm did not compile).",
@@ -347,12 +352,14 @@ try {
       throw new Error("handled");
     }
     await wasm.default({ module_or_path: wasmModule });
+    window.shlabStartTimes.instantiated = performance.now();
     const handle = new wasm.WebHandle();
     window.shlab = handle;
     window.shlabBackend = backend;
     const canvas = document.getElementById("sh_lab_canvas");
     watchCanvas(canvas);
     await handle.start(canvas, backend);
+    window.shlabStartTimes.started = performance.now();
     status.style.display = "none";
     // The bundled probes' names come from the wasm (assets.rs names each once).
     const bundled = wasm.bundled_probe_names().split("\n").filter((name) => name);

@@ -137,6 +137,8 @@ const firstFrames = {};
 /// src/web.rs says the first pass has ended (window.shlabFirstFrame).
 async function firstFrame(page) {
   await waitUntil(page, () => window.shlabFirstFrame !== undefined, null, { timeout: 30_000 }).catch(() => {});
+  const times = await page.evaluate(() => window.shlabStartTimes || {});
+  console.log(`first frame: the start's steps (ms since navigation start): ${Object.entries(times).map(([k, v]) => `${k} ${v.toFixed(0)}`).join(", ")}`);
   return page.evaluate(() => window.shlabFirstFrame);
 }
 
