@@ -38,7 +38,8 @@
 //! `exposure`, `material`, `bump`, `light = { index = 1, kind, on, color,
 //! intensity, attenuation, position }`, `add_light`, `camera`, `split` (the
 //! split view's divider, 0..1), `coefficient = { l, m, value }` (a
-//! coefficient slider of a coefficient preset), `reset_coefficients`,
+//! coefficient slider of a coefficient preset: the luminance, colour kept;
+//! `channel = "R"`, "G" or "B" moves that channel alone), `reset_coefficients`,
 //! `blend_probe` (a probe name, "" for none) and `blend` (t, 0..1)), and every
 //! `expect` is a check on a live measurement ([`crate::model::measurements`]):
 //! `NAME OP NUMBER` with `<`, `<=`, `>`, `>=`, or `~=` with its tolerance
@@ -244,13 +245,15 @@ struct SetFile {
     blend: Option<f32>,
 }
 
-/// `coefficient = { l, m, value }` in a step: L_lm's luminance.
-#[derive(Clone, Copy, Debug, Deserialize)]
+/// `coefficient = { l, m, value, channel }` in a step: L_lm's luminance,
+/// or with `channel = "R"` (or "G", "B") that channel's L_lm alone.
+#[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct CoefficientFile {
     l: usize,
     m: i32,
     value: f64,
+    channel: Option<String>,
 }
 
 /// `light = { … }` in a step: index counts from 1 as the panel does.

@@ -3,6 +3,7 @@
 //! measurements, parsed from the `[[step]]` and `[[question]]` tables.
 
 use super::{Control, SetFile, Vocabulary};
+use crate::model::edit::Channel;
 use crate::model::{LightChange, Setting, measurements};
 use crate::scene::{Effects, LightKind, MAX_ORDER, MeshKind};
 use crate::sh::WindowKind;
@@ -235,7 +236,7 @@ pub(super) fn settings(s: &SetFile, known: &Vocabulary) -> Result<(Vec<Setting>,
         set.push(Setting::ResetCoefficients);
         need(Control::Probe, &mut needs);
     }
-    if let Some(c) = s.coefficient {
+    if let Some(c) = &s.coefficient {
         let editable = crate::model::EDITABLE_ORDER;
         if c.l > editable || c.m.unsigned_abs() as usize > c.l || !c.value.is_finite() {
             return Err(format!(
@@ -243,7 +244,12 @@ pub(super) fn settings(s: &SetFile, known: &Vocabulary) -> Result<(Vec<Setting>,
                 c.l, c.m, c.value
             ));
         }
-        set.push(Setting::Coefficient { l: c.l, m: c.m, value: c.value });
+        let channel = match &c.channel {
+            None => Channel::All,
+            Some(name) => Channel::from_name(name)
+                .ok_or_else(|| format!("set.coefficient.channel: unknown channel '{name}' ({})", Channel::names()))?,
+        };
+        set.push(Setting::Coefficient { l: c.l, m: c.m, channel, value: c.value });
         need(Control::Probe, &mut needs);
     }
     if let Some(p) = &s.blend_probe {

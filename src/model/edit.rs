@@ -10,6 +10,62 @@ use crate::sh::{self, Coefficients};
 /// Highest band the coefficient sliders edit (the paper's nine numbers).
 pub const EDITABLE_ORDER: usize = 2;
 
+/// Which colour channels a coefficient slider moves: all three together
+/// (the slider is the luminance, the channel mean, and the colour is kept)
+/// or one of R, G, B alone (the slider is that channel's L_lm).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Channel {
+    #[default]
+    All,
+    R,
+    G,
+    B,
+}
+
+impl Channel {
+    /// Every choice, in the order the panel shows them.
+    pub const ALL: [Channel; 4] = [Channel::All, Channel::R, Channel::G, Channel::B];
+
+    /// The name the panel and lesson files use: "all", "R", "G", "B".
+    pub fn name(self) -> &'static str {
+        match self {
+            Channel::All => "all",
+            Channel::R => "R",
+            Channel::G => "G",
+            Channel::B => "B",
+        }
+    }
+
+    /// Reads a name (case-insensitive): all, r, g, b.
+    pub fn from_name(name: &str) -> Option<Channel> {
+        Channel::ALL.into_iter().find(|c| c.name().eq_ignore_ascii_case(name.trim()))
+    }
+
+    /// The names, for messages.
+    pub fn names() -> String {
+        Channel::ALL.map(Channel::name).join(", ")
+    }
+
+    /// The RGB index this channel edits alone (None for all three).
+    pub fn index(self) -> Option<usize> {
+        match self {
+            Channel::All => None,
+            Channel::R => Some(0),
+            Channel::G => Some(1),
+            Channel::B => Some(2),
+        }
+    }
+
+    /// What a slider on this channel shows for the coefficient `c`: the
+    /// channel's value, or the mean of the three.
+    pub fn value_of(self, c: [f64; 3]) -> f64 {
+        match self.index() {
+            Some(i) => c[i],
+            None => (c[0] + c[1] + c[2]) / 3.0,
+        }
+    }
+}
+
 /// The second probe of a blend: its name and radiance coefficients.
 #[derive(Clone, Debug, PartialEq)]
 pub struct BlendProbe {
@@ -20,11 +76,12 @@ pub struct BlendProbe {
 }
 
 impl Model {
-    /// Sets L_lm of the shown coefficient table to luminance `value` (the
-    /// channel mean), keeping its colour (a grey one when the mean is 0).
-    /// Only a coefficient-only probe has sliders: anything else is refused
-    /// with a message.
-    pub(super) fn edit_coefficient(&mut self, l: usize, m: i32, value: f64) {
+    /// Sets L_lm of the shown coefficient table: with [`Channel::All`] to
+    /// luminance `value` (the channel mean), keeping its colour (a grey one
+    /// when the mean is 0); with one channel, that channel's L_lm to `value`
+    /// and the other two untouched. Only a coefficient-only probe has
+    /// sliders: anything else is refused with a message.
+    pub(super) fn edit_coefficient(&mut self, l: usize, m: i32, channel: Channel, value: f64) {
         if !self.state.coefficients_only {
             self.note(format!("{}: coefficient sliders need a coefficient preset", self.state.probe.name));
             return;
@@ -39,10 +96,30 @@ impl Model {
         let mut radiance = self.state.radiance.clone();
         // k = l(l+1) + m, the one index convention.
         let k = (l * (l + 1)) as i64 + i64::from(m);
+        // The colour a luminance edit keeps: the coefficient's own, or where
+        // a drag passed through 0 (which leaves no colour), the table's
+        // before the first edit; grey when both are 0.
+        let unedited = edited_from.1.get(k as usize).copied();
         let Some(c) = radiance.get_mut(k as usize) else { return };
-        let mean = (c[0] + c[1] + c[2]) / 3.0;
-        *c = if mean.abs() > 1e-12 { c.map(|v| v * value / mean) } else { [value; 3] };
+        match channel.index() {
+            Some(i) => c[i] = value,
+            None => {
+                let colour = |c: [f64; 3]| {
+                    let mean = (c[0] + c[1] + c[2]) / 3.0;
+                    (mean.abs() > 1e-12).then(|| c.map(|v| v / mean))
+                };
+                let colour = colour(*c).or_else(|| unedited.and_then(colour)).unwrap_or([1.0; 3]);
+                *c = colour.map(|v| v * value);
+            }
+        }
         self.replace_coefficients(&name, &radiance);
+    }
+
+    /// What the slider of L_lm on `channel` shows now (0 outside the table).
+    pub fn coefficient(&self, l: usize, m: i32, channel: Channel) -> f64 {
+        let k = (l * (l + 1)) as i64 + i64::from(m);
+        let c = usize::try_from(k).ok().and_then(|k| self.state.radiance.get(k)).copied().unwrap_or([0.0; 3]);
+        channel.value_of(c)
     }
 
     /// The table as it was before the first slider moved.

@@ -63,8 +63,9 @@ pub enum Setting {
     /// viewport's width from the left (clamped to 0..1).
     Split(f32),
     /// A coefficient slider of a coefficient-only probe: L_lm (band l, m in
-    /// −l..=l, l ≤ 2) set to this luminance (channel mean), its colour kept.
-    Coefficient { l: usize, m: i32, value: f64 },
+    /// −l..=l, l ≤ 2) set to `value`; on all channels it is the luminance
+    /// (channel mean) and the colour is kept, on R, G or B that channel alone.
+    Coefficient { l: usize, m: i32, channel: super::edit::Channel, value: f64 },
     /// "reset coefficients": the table as it was before any slider moved.
     ResetCoefficients,
     /// The second probe of the blend (bundled, paper preset or generated,
@@ -158,7 +159,7 @@ impl Model {
                 self.reread_probe();
             }
             Setting::Split(x) => scene.split = x.clamp(0.0, 1.0),
-            Setting::Coefficient { l, m, value } => self.edit_coefficient(*l, *m, *value),
+            Setting::Coefficient { l, m, channel, value } => self.edit_coefficient(*l, *m, *channel, *value),
             Setting::ResetCoefficients => self.reset_coefficients(),
             Setting::BlendProbe(name) => self.set_blend_probe(name.as_deref()),
             Setting::Blend(t) => self.blend_t = t.clamp(0.0, 1.0),
@@ -177,6 +178,7 @@ impl Model {
 mod tests {
     use super::*;
     use crate::model::ProbeState;
+    use crate::model::edit::Channel;
     use crate::probe::{Layout, LayoutChoice};
 
     fn model() -> Model {
@@ -247,7 +249,7 @@ mod tests {
         let mut m = model();
         let before = m.probe().radiance.clone();
         let up_before = number(&mut m, "irradiance_up");
-        m.apply(&Setting::Coefficient { l: 1, m: 0, value: 1.5 });
+        m.apply(&Setting::Coefficient { l: 1, m: 0, channel: Channel::All, value: 1.5 });
         let after = m.probe().radiance.clone();
         let c = after[2];
         assert!(((c[0] + c[1] + c[2]) / 3.0 - 1.5).abs() < EDIT_TOLERANCE, "luminance set: {c:?}");
@@ -269,9 +271,94 @@ mod tests {
         // A probe image has no sliders: refused, with a message.
         m.apply(&Setting::Probe(crate::model::SUN_PROBE_NAME.to_string()));
         let sun = m.probe().radiance.clone();
-        m.apply(&Setting::Coefficient { l: 0, m: 0, value: 9.0 });
+        m.apply(&Setting::Coefficient { l: 0, m: 0, channel: Channel::G, value: 9.0 });
         assert_eq!(m.probe().radiance, sun);
         assert!(m.messages.iter().any(|w| w.contains("coefficient preset")), "{:?}", m.messages);
+    }
+
+    /// One channel's slider moves that channel's L_lm alone: editing G
+    /// changes only the G coefficient, only the G channel of the irradiance
+    /// the renderer is handed (E_lm = Â_l w_l L_lm) and of E_L evaluated
+    /// toward up; a second channel's edit keeps the first; the reset brings
+    /// back all three.
+    #[test]
+    fn a_channel_slider_edits_that_channel_alone_and_reset_restores_all() {
+        // f64 arithmetic on the same numbers: an untouched channel is equal
+        // to round-off, an edited one moves by far more.
+        const UNTOUCHED: f64 = 1e-12;
+        let mut m = model();
+        m.apply(&Setting::Order(2));
+        let before = m.probe().radiance.clone();
+        let irradiance_of = |m: &mut Model| match m
+            .measure("irradiance_coefficients", &mut |_, _, _, _| Err("no GPU here".to_string()))
+        {
+            Ok(crate::model::Value::List(v)) => v,
+            other => panic!("irradiance_coefficients: {other:?}"),
+        };
+        let up = |m: &Model| {
+            let e = crate::sh::irradiance_coefficients(m.radiance(), 2, &crate::sh::Window::None);
+            crate::sh::evaluate(&e, [0.0, 0.0, 1.0])
+        };
+        let e_before = irradiance_of(&mut m);
+        let up_before = up(&m);
+        // L_1,0 (the probe frame's z, world up) of G to 1.0.
+        m.apply(&Setting::Coefficient { l: 1, m: 0, channel: Channel::G, value: 1.0 });
+        let after = m.probe().radiance.clone();
+        assert_eq!(after[2][1], 1.0, "G of L_1,0 set: {:?}", after[2]);
+        assert_eq!((after[2][0], after[2][2]), (before[2][0], before[2][2]), "R and B of L_1,0 kept");
+        for k in (0..after.len()).filter(|k| *k != 2) {
+            assert_eq!(after[k], before[k], "coefficient {k} untouched");
+        }
+        assert_eq!(m.coefficient(1, 0, Channel::G), 1.0, "the G slider shows it");
+        let e_after = irradiance_of(&mut m);
+        for (i, (a, b)) in e_after.iter().zip(&e_before).enumerate() {
+            // The list is k-major, three channels per coefficient.
+            let (k, ch) = (i / 3, i % 3);
+            if (k, ch) == (2, 1) {
+                assert!((a - b).abs() > 0.1, "E_1,0 of G moves: {b} → {a}");
+            } else {
+                assert!((a - b).abs() < UNTOUCHED, "E coefficient {k} channel {ch}: {b} → {a}");
+            }
+        }
+        let up_after = up(&m);
+        assert!(up_after[1] > up_before[1] + 0.1, "G toward up brightens: {up_before:?} → {up_after:?}");
+        for ch in [0, 2] {
+            assert!(
+                (up_after[ch] - up_before[ch]).abs() < UNTOUCHED,
+                "channel {ch} toward up: {up_before:?} → {up_after:?}"
+            );
+        }
+        // A second channel's edit keeps the first; the luminance slider
+        // then shows the new mean.
+        m.apply(&Setting::Coefficient { l: 2, m: -2, channel: Channel::R, value: -0.5 });
+        let twice = m.probe().radiance.clone();
+        assert_eq!((twice[2][1], twice[4][0], twice[4][1]), (1.0, -0.5, before[4][1]));
+        let mean = (twice[2][0] + twice[2][1] + twice[2][2]) / 3.0;
+        assert!((m.coefficient(1, 0, Channel::All) - mean).abs() < UNTOUCHED);
+        // A luminance drag that passes through 0 keeps the colour.
+        m.apply(&Setting::Coefficient { l: 1, m: 1, channel: Channel::All, value: 0.0 });
+        assert_eq!(m.probe().radiance[3], [0.0; 3]);
+        m.apply(&Setting::Coefficient { l: 1, m: 1, channel: Channel::All, value: 0.8 });
+        let (c, was) = (m.probe().radiance[3], before[3]);
+        let mean = (was[0] + was[1] + was[2]) / 3.0;
+        for ch in 0..3 {
+            assert!((c[ch] - was[ch] * 0.8 / mean).abs() < UNTOUCHED, "colour kept through 0: {was:?} → {c:?}");
+        }
+        m.apply(&Setting::ResetCoefficients);
+        assert_eq!(m.probe().radiance, before, "reset restores every channel");
+        assert!(m.edited_from().is_none());
+    }
+
+    /// The channel names the panel and lesson files use.
+    #[test]
+    fn channel_names_read_back() {
+        for c in Channel::ALL {
+            assert_eq!(Channel::from_name(c.name()), Some(c));
+            assert_eq!(Channel::from_name(&c.name().to_lowercase()), Some(c));
+        }
+        assert_eq!(Channel::from_name("alpha"), None);
+        assert_eq!(Channel::G.index(), Some(1));
+        assert_eq!(Channel::All.value_of([1.0, 2.0, 6.0]), 3.0);
     }
 
     /// Choosing a blend probe and t lights the scene by (1 − t)·L_A + t·L_B:

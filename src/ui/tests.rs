@@ -202,6 +202,10 @@ fn every_figure_renders_with_the_default_probe_and_with_a_coefficient_only_prese
                     harness.get_by_label_contains("coefficient-only preset has no probe");
                 }
                 "brute-force-cost" => {
+                    // The plot by default; the table and exponents behind their tab.
+                    assert!(harness.query_by_label("S (texels)").is_none(), "the table shows with the plot");
+                    harness.get_by_label("exponents and table").click();
+                    harness.run();
                     harness.get_by_label("S (texels)");
                     harness.get_by_label_contains("faster than the brute force");
                 }
@@ -407,9 +411,36 @@ fn the_viewport_is_the_largest_thing_on_screen() {
     }
 }
 
+/// A press and a release at the centre of the text shape that reads `label`
+/// (none if no shape does).
+fn click_text(shapes: &[egui::epaint::ClippedShape], label: &str) -> Vec<egui::Event> {
+    let mut texts = Vec::new();
+    for clipped in shapes {
+        collect_text_rects(&clipped.shape, &mut texts);
+    }
+    let Some((rect, _)) = texts.into_iter().find(|(_, t)| t == label) else { return Vec::new() };
+    let pos = rect.center();
+    let button = |pressed| egui::Event::PointerButton {
+        pos,
+        button: egui::PointerButton::Primary,
+        pressed,
+        modifiers: Default::default(),
+    };
+    vec![egui::Event::PointerMoved(pos), button(true), button(false)]
+}
+
+fn collect_text_rects(shape: &egui::Shape, out: &mut Vec<(egui::Rect, String)>) {
+    match shape {
+        egui::Shape::Text(t) => out.push((t.visual_bounding_rect(), t.galley.text().to_string())),
+        egui::Shape::Vec(shapes) => shapes.iter().for_each(|s| collect_text_rects(s, out)),
+        _ => {}
+    }
+}
+
 /// Every figure drawn alone in the rect the app gives it at 1280×720 (and
-/// in presenter mode) keeps every shape inside that rect: nothing clipped.
-/// The two timing figures are left out (they would start measuring).
+/// in presenter mode), each of its tabs clicked in turn, keeps every shape
+/// inside that rect: nothing clipped. The two timing figures are left out
+/// (they would start measuring).
 #[test]
 fn no_figure_draws_outside_its_rect() {
     let mut probe = crate::model::ProbeState::new(crate::model::sun_probe());
@@ -423,35 +454,60 @@ fn no_figure_draws_outside_its_rect() {
         let (_, mut app) = super::tests::app(AppStart::default());
         let ctx = egui::Context::default();
         style::apply(&ctx, true, presenter);
+        let registry = figures::registry();
         for id in figures::ids() {
             if id == "brute-force-cost" || id == "order-cost" {
                 continue;
             }
-            let mut shapes = Vec::new();
-            for _ in 0..3 {
-                let input = egui::RawInput { screen_rect: Some(screen), ..Default::default() };
-                let output = ctx.run_ui(input, |ui| {
-                    egui::CentralPanel::no_frame().show(ui, |ui| app.lecture.figure_by_id_ui(id, ui, &model));
-                });
-                shapes = output.shapes;
-            }
-            let mut drawn = 0;
-            for clipped in &shapes {
-                let r = clipped.shape.visual_bounding_rect();
-                if !r.is_positive() {
-                    continue;
+            let tabs = registry.iter().find(|f| f.id().as_str() == id).map_or(&[][..], |f| f.tabs());
+            // The default part first, then each tab clicked as a student would.
+            let mut default_texts = Vec::new();
+            for tab in std::iter::once(None).chain(tabs.iter().skip(1).map(Some)) {
+                let mut shapes = Vec::new();
+                // One event per frame: move, press, release; then frames to settle.
+                let mut pending: Vec<egui::Event> = Vec::new();
+                for i in 0..6 {
+                    let events = if i > 0 && !pending.is_empty() { vec![pending.remove(0)] } else { Vec::new() };
+                    let input = egui::RawInput { screen_rect: Some(screen), events, ..Default::default() };
+                    let output = ctx.run_ui(input, |ui| {
+                        egui::CentralPanel::no_frame().show(ui, |ui| app.lecture.figure_by_id_ui(id, ui, &model));
+                    });
+                    shapes = output.shapes;
+                    if let (0, Some(label)) = (i, tab) {
+                        pending = click_text(&shapes, label);
+                        assert!(!pending.is_empty(), "{id}: no tab labelled {label:?}");
+                    }
                 }
-                drawn += 1;
-                if !screen.expand(EDGE_SLACK).contains_rect(r) {
-                    let what = match &clipped.shape {
-                        egui::Shape::Text(t) => format!("text {:?}", t.galley.text()),
-                        other => format!("{other:?}").chars().take(80).collect(),
-                    };
-                    failures.push(format!("{id} (presenter {presenter}) draws at {r:?} outside {screen:?}: {what}"));
-                    break;
+                let mut texts = Vec::new();
+                for clipped in &shapes {
+                    collect_text_rects(&clipped.shape, &mut texts);
                 }
+                let texts: Vec<String> = texts.into_iter().map(|(_, t)| t).collect();
+                match tab {
+                    None => default_texts = texts,
+                    Some(label) => assert_ne!(texts, default_texts, "{id}: clicking {label:?} changed nothing"),
+                }
+                let part = tab.copied().unwrap_or("default");
+                let mut drawn = 0;
+                for clipped in &shapes {
+                    let r = clipped.shape.visual_bounding_rect();
+                    if !r.is_positive() {
+                        continue;
+                    }
+                    drawn += 1;
+                    if !screen.expand(EDGE_SLACK).contains_rect(r) {
+                        let what = match &clipped.shape {
+                            egui::Shape::Text(t) => format!("text {:?}", t.galley.text()),
+                            other => format!("{other:?}").chars().take(80).collect(),
+                        };
+                        failures.push(format!(
+                            "{id}, part {part} (presenter {presenter}) draws at {r:?} outside {screen:?}: {what}"
+                        ));
+                        break;
+                    }
+                }
+                assert!(drawn > 0, "{id}, part {part} drew nothing");
             }
-            assert!(drawn > 0, "{id} drew nothing");
         }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
@@ -570,4 +626,137 @@ fn coefficient_sliders_edit_nothing_until_moved() {
     let (_ctx, app) = settled("during-rendering", false, egui::vec2(1400.0, 900.0));
     assert!(app.model.probe().coefficients_only, "the lesson's preset: {}", app.model.probe().probe.name);
     assert!(app.model.edited_from().is_none(), "edited on sight: {}", app.model.probe().probe.name);
+}
+
+// ---- The real UI driven by its marks, as the browser test drives it ----
+
+/// A press, a move in `steps` and a release of the primary button, one frame each.
+fn drag(ctx: &egui::Context, app: &mut ShLabApp, from: egui::Pos2, to: egui::Pos2, steps: usize, size: egui::Vec2) {
+    let button = |pos, pressed| egui::Event::PointerButton {
+        pos,
+        button: egui::PointerButton::Primary,
+        pressed,
+        modifiers: Default::default(),
+    };
+    frame_of(ctx, app, vec![egui::Event::PointerMoved(from)], size);
+    frame_of(ctx, app, vec![button(from, true)], size);
+    for i in 1..=steps {
+        let at = from + (to - from) * (i as f32 / steps as f32);
+        frame_of(ctx, app, vec![egui::Event::PointerMoved(at)], size);
+    }
+    frame_of(ctx, app, vec![button(to, false)], size);
+    frame_of(ctx, app, Vec::new(), size);
+}
+
+/// The centre of what `name` shows in the last frame (it must show).
+fn shown_centre(name: &str) -> egui::Pos2 {
+    let place =
+        panels::marks::place_of(name).unwrap_or_else(|| panic!("{name} not drawn: {:?}", panels::marks::names()));
+    place.visible.unwrap_or_else(|| panic!("{name} is scrolled out of sight: {place:?}")).center()
+}
+
+/// On the during-rendering lesson (Grace Cathedral's table): clicking the
+/// channel choice "G" and dragging the L_0,0 slider's rail moves the green
+/// coefficient alone; dragging L_1,0 on "all" scales its colour; the reset
+/// button restores the table. The marks the browser test uses are where
+/// the widgets are.
+#[test]
+fn the_coefficient_sliders_edit_one_channel_or_all_through_the_panel() {
+    // A drag that ends 40 points along a 100-point rail leaves the value a
+    // good fraction of its ±2·L_00 range away; this is far above round-off.
+    const MOVED: f64 = 0.05;
+    let (ctx, mut app) = settled("during-rendering", false, TALL);
+    let before = app.model.probe().radiance.clone();
+    let click = |app: &mut ShLabApp, at: egui::Pos2| drag(&ctx, app, at, at, 0, TALL);
+    click(&mut app, shown_centre("channel G"));
+    let rail = shown_centre("coefficient L_0,0");
+    drag(&ctx, &mut app, rail, rail + egui::vec2(40.0, 0.0), 4, TALL);
+    let after = app.model.probe().radiance.clone();
+    // Pressing on the rail sets the value under the pointer, so the new
+    // value depends on the layout; that it moved, and on G alone, does not.
+    assert!((after[0][1] - before[0][1]).abs() > MOVED, "G of L_0,0 moved: {:?} → {:?}", before[0], after[0]);
+    assert_eq!((after[0][0], after[0][2]), (before[0][0], before[0][2]), "R and B of L_0,0 stay");
+    assert_eq!(&after[1..], &before[1..], "the other coefficients stay");
+    click(&mut app, shown_centre("channel all"));
+    let rail = shown_centre("coefficient L_1,0");
+    drag(&ctx, &mut app, rail, rail + egui::vec2(40.0, 0.0), 4, TALL);
+    let all = app.model.probe().radiance.clone();
+    let ratio = all[2][0] / before[2][0];
+    assert!((ratio - 1.0).abs() > MOVED, "L_1,0 moved: {:?} → {:?}", before[2], all[2]);
+    for ch in 0..3 {
+        assert!((all[2][ch] - ratio * before[2][ch]).abs() < 1e-9, "colour kept: {:?} → {:?}", before[2], all[2]);
+    }
+    click(&mut app, shown_centre("reset coefficients"));
+    assert_eq!(app.model.probe().radiance, before, "reset restores every channel");
+}
+
+/// A question of the lambertian-low-pass lesson (Â_4, which ERRATA gives as
+/// −π/24 ≈ −0.1309): typing into its field and pressing Enter shows the
+/// app's verdict, "right" for −0.13 and "not quite" for 5.
+#[test]
+fn a_question_answered_with_enter_shows_the_verdict() {
+    let (ctx, mut app) = settled("lambertian-low-pass", false, TALL);
+    let answer = |app: &mut ShLabApp, typed: &str| {
+        let at = shown_centre("question 1");
+        drag(&ctx, app, at, at, 0, TALL);
+        let select_all = egui::Event::Key {
+            key: egui::Key::A,
+            physical_key: None,
+            pressed: true,
+            repeat: false,
+            modifiers: egui::Modifiers::COMMAND,
+        };
+        frame_of(&ctx, app, vec![select_all, egui::Event::Text(typed.to_string())], TALL);
+        frame_of(&ctx, app, key(egui::Key::Enter), TALL);
+        frame_of(&ctx, app, Vec::new(), TALL);
+        panels::marks::text_of("question 1 verdict").unwrap_or_default()
+    };
+    let right = answer(&mut app, "-0.13");
+    assert!(right.starts_with("right: a_hat_4 is -0.1309"), "{right}");
+    let wrong = answer(&mut app, "5");
+    assert!(wrong.starts_with("not quite"), "{wrong}");
+    assert_eq!(app.lesson_id(), Some("lambertian-low-pass"), "typing moved no lesson");
+}
+
+/// The layouts figure's direction labels (fwd, back, left, right, up,
+/// down) never touch one another, in the 256×256 slide render and in the
+/// app's figure rect, on the small cross too (whose faces sit closer than
+/// two labels are wide).
+#[test]
+fn the_layout_labels_do_not_touch() {
+    const LABELS: [&str; 6] = ["fwd", "back", "left", "right", "up", "down"];
+    let model = model_of(crate::model::ProbeState::new(crate::assets::default_probe()));
+    let (_, app) = settled("light-probes", false, HD);
+    let in_app = app.layout().figure.expect("light-probes has a figure").size();
+    for size in [egui::vec2(256.0, 256.0), in_app] {
+        let (_, mut app) = super::tests::app(AppStart::default());
+        let ctx = egui::Context::default();
+        style::apply(&ctx, true, false);
+        let mut shapes = Vec::new();
+        for _ in 0..3 {
+            let input = egui::RawInput {
+                screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, size)),
+                ..Default::default()
+            };
+            let output = ctx.run_ui(input, |ui| {
+                egui::CentralPanel::no_frame().show(ui, |ui| app.lecture.figure_by_id_ui("layouts", ui, &model));
+            });
+            shapes = output.shapes;
+        }
+        let mut texts = Vec::new();
+        for clipped in &shapes {
+            collect_text_rects(&clipped.shape, &mut texts);
+        }
+        let labels: Vec<(egui::Rect, String)> =
+            texts.into_iter().filter(|(_, t)| LABELS.contains(&t.as_str())).collect();
+        // Each label is drawn twice (its shadow 1 point off): 6 per layout, 3 layouts.
+        assert_eq!(labels.len(), 2 * 6 * 3, "at {size:?}: {labels:?}");
+        for (i, (a, la)) in labels.iter().enumerate() {
+            for (b, lb) in &labels[i + 1..] {
+                // A label and its own shadow overlap; two labels must not.
+                let same = la == lb && (a.min - b.min).length() < 2.0;
+                assert!(same || !a.intersects(*b), "at {size:?}: '{la}' at {a:?} touches '{lb}' at {b:?}");
+            }
+        }
+    }
 }

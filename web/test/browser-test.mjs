@@ -235,6 +235,7 @@ async function run(name, flags, query, expectBackend, probes, lessons) {
     }
     console.log(`${name}: stepped through ${ids.length} lessons (${lessons}); screenshots ${name}-${lessons}-*.png`);
   }
+  if (lessons && shots.order0) await views(page, name, query, errors);
   if (probes && shots.order0) {
     // Last, as it is the most disruptive: the GPU device goes away (a driver
     // reset, a GPU switch). On WebGL2 the canvas loses its context, on
@@ -300,6 +301,233 @@ async function run(name, flags, query, expectBackend, probes, lessons) {
   } else {
     failures.push(`${name}: no screenshots`);
   }
+}
+
+// ---- The lecture's views and the UI a student drives, in the browser ----
+
+/// Frames after a view opens (its probe loads, the figure draws).
+const VIEW_SETTLE_MS = 2_500;
+/// How long a view may take to get what it waits for (the split view's
+/// exact irradiance of a small probe, a probe fetch).
+const VIEW_TIMEOUT_MS = 120_000;
+/// The kernel plot's colours (src/ui/figures/plot.rs: BLUE, ORANGE) and how
+/// far an antialiased line pixel may be from them.
+const KERNEL_BLUE = [60, 140, 255], KERNEL_ORANGE = [240, 150, 40], COLOUR_NEAR = 60;
+/// Pixels of each kernel curve the plot must show (each line runs ~400 px).
+const KERNEL_PIXELS = 150;
+
+/// Mean luminance, its spread and the mean of R, G and B over a box in
+/// pixels {x, y, w, h} (as shlab.widget_rect gives it, CSS px = screenshot px).
+function boxStats(img, box) {
+  let n = 0, sum = 0, sum2 = 0;
+  const rgb = [0, 0, 0];
+  for (let y = Math.round(box.y); y < Math.round(box.y + box.h); y++) {
+    for (let x = Math.round(box.x); x < Math.round(box.x + box.w); x++) {
+      const i = (y * img.width + x) * img.channels;
+      const l = (img.px[i] + img.px[i + 1] + img.px[i + 2]) / 3;
+      for (let c = 0; c < 3; c++) rgb[c] += img.px[i + c];
+      sum += l; sum2 += l * l; n++;
+    }
+  }
+  const mean = sum / n;
+  return { mean, sd: Math.sqrt(Math.max(sum2 / n - mean * mean, 0)), rgb: rgb.map((v) => v / n) };
+}
+
+/// Pixels within COLOUR_NEAR of `colour` in a box.
+function colourCount(img, box, colour) {
+  let n = 0;
+  for (let y = Math.round(box.y); y < Math.round(box.y + box.h); y++) {
+    for (let x = Math.round(box.x); x < Math.round(box.x + box.w); x++) {
+      const i = (y * img.width + x) * img.channels;
+      if (Math.hypot(img.px[i] - colour[0], img.px[i + 1] - colour[1], img.px[i + 2] - colour[2]) < COLOUR_NEAR) n++;
+    }
+  }
+  return n;
+}
+
+/// A part of the viewport: fractions of its width and height.
+function part(vp, x0, y0, x1, y1) {
+  return { x: vp.x + x0 * vp.w, y: vp.y + y0 * vp.h, w: (x1 - x0) * vp.w, h: (y1 - y0) * vp.h };
+}
+
+/// A small equirect PNG probe (16×8, sRGB): a warm sun over a blue sky
+/// and dark ground, so its exact irradiance map (128 texels) is ready in
+/// seconds on either backend (the brute force runs a few ms per frame, and
+/// a frame on SwiftShader is slow: a bundled 1024×512 probe's takes minutes).
+function smallProbePng() {
+  const w = 16, h = 8, raw = Buffer.alloc((w * 3 + 1) * h);
+  for (let y = 0; y < h; y++) {
+    raw[y * (w * 3 + 1)] = 0;
+    for (let x = 0; x < w; x++) {
+      const sun = Math.hypot(x - 4, y - 2) < 1.5;
+      const c = sun ? [255, 230, 160] : y < h / 2 ? [90, 140, 220] : [40, 30, 20];
+      c.forEach((v, k) => { raw[y * (w * 3 + 1) + 1 + x * 3 + k] = v; });
+    }
+  }
+  const crcTable = Array.from({ length: 256 }, (_, n) => { let c = n; for (let k = 0; k < 8; k++) c = c & 1 ? 0xedb88320 ^ (c >>> 1) : c >>> 1; return c >>> 0; });
+  const crc = (b) => { let c = 0xffffffff; for (const v of b) c = crcTable[(c ^ v) & 255] ^ (c >>> 8); return (c ^ 0xffffffff) >>> 0; };
+  const chunk = (type, data) => {
+    const len = Buffer.alloc(4); len.writeUInt32BE(data.length);
+    const body = Buffer.concat([Buffer.from(type, "ascii"), data]);
+    const sum = Buffer.alloc(4); sum.writeUInt32BE(crc(body));
+    return Buffer.concat([len, body, sum]);
+  };
+  const ihdr = Buffer.alloc(13);
+  ihdr.writeUInt32BE(w, 0); ihdr.writeUInt32BE(h, 4); ihdr[8] = 8; ihdr[9] = 2;
+  return Buffer.concat([Buffer.from([137, 80, 78, 71, 13, 10, 26, 10]), chunk("IHDR", ihdr), chunk("IDAT", zlib.deflateSync(raw)), chunk("IEND", Buffer.alloc(0))]);
+}
+
+/// The radiance, split and kernel views, each opened by a deep link and
+/// checked on its picture; the coefficient sliders and a question driven
+/// with the real mouse and keyboard at the places the app says it drew
+/// them (shlab.widget_rect; src/ui/panels/marks.rs). Each check fails if
+/// its view does not work. Screenshots: NAME-view-*.png.
+async function views(page, name, query, errors) {
+  const fail = (what) => errors.push(`views: ${what}`);
+  const open = async (hash) => {
+    await page.goto("about:blank");
+    await page.goto(`${origin}/${query}#${hash}`);
+    await waitUntil(page, () => window.shlab && document.getElementById("status").style.display === "none", null, { timeout: START_TIMEOUT_MS });
+    await page.waitForTimeout(VIEW_SETTLE_MS);
+  };
+  const place = async (widget) => {
+    const json = await page.evaluate((w) => window.shlab.widget_rect(w), widget);
+    return json ? JSON.parse(json) : null;
+  };
+  const drawn = (widget) => waitUntil(page, (w) => window.shlab.widget_rect(w) !== "", widget, { timeout: VIEW_TIMEOUT_MS }).then(() => true, () => false);
+  const shot = async (label) => {
+    const file = path.join(out, `${name}-view-${label}.png`);
+    const img = decodePng(await page.screenshot({ path: file }));
+    console.log(`${name}: screenshot ${file}`);
+    return img;
+  };
+  /// Scrolls (mouse wheel over `over`) until all of `widget` shows; its rect.
+  const inView = async (widget, over) => {
+    for (let i = 0; i < 30; i++) {
+      const p = await place(widget);
+      if (!p) break;
+      if (p.visible && Math.abs(p.visible.h - p.rect.h) < 1 && Math.abs(p.visible.y - p.rect.y) < 1) return p.rect;
+      await page.mouse.move(over.x, over.y);
+      await page.mouse.wheel(0, (p.visible ? p.visible.y > p.rect.y : p.rect.y < over.y) ? -120 : 120);
+      await page.waitForTimeout(150);
+    }
+    fail(`${widget} is not drawn in full (${JSON.stringify(await place(widget))}; marked: ${(await page.evaluate(() => window.shlab.widget_names())).split("\n").join(", ")})`);
+    return null;
+  };
+  const centre = (r) => ({ x: r.x + r.w / 2, y: r.y + r.h / 2 });
+  const click = async (r) => { const c = centre(r); await page.mouse.click(c.x, c.y); await page.waitForTimeout(300); };
+
+  // Radiance view: at order 0 the background is the probe's mean, one flat
+  // colour; at order 2 a smear that differs from it.
+  await open("order=0&effects=sh,background,radiance");
+  const vp = (await place("viewport"))?.rect;
+  if (!vp) { fail(`no viewport marked (${await page.evaluate(() => window.shlab.widget_names())})`); return; }
+  // The viewport's left edge, beside the sphere and below the page's menu.
+  const sky = part(vp, 0.01, 0.12, 0.1, 0.9);
+  const r0 = boxStats(await shot("radiance-order0"), sky);
+  await open("order=2&effects=sh,background,radiance");
+  const r2 = boxStats(await shot("radiance-order2"), sky);
+  console.log(`${name}: radiance view background: order 0 mean ${r0.mean.toFixed(1)} sd ${r0.sd.toFixed(2)}, order 2 mean ${r2.mean.toFixed(1)} sd ${r2.sd.toFixed(2)}`);
+  if (r0.sd > 1.5) fail(`radiance view at order 0: the background is not one colour (sd ${r0.sd.toFixed(2)})`);
+  if (r2.sd < r0.sd + 3 && Math.abs(r2.mean - r0.mean) < 5) fail(`radiance view: order 2's background is no different from order 0's (sd ${r2.sd.toFixed(2)}, mean ${r2.mean.toFixed(1)} vs ${r0.mean.toFixed(1)})`);
+
+  // Split view at order 0: left of the divider the exact irradiance (it
+  // varies over the sphere), right the order-0 SH irradiance (one value).
+  await open("order=0&effects=split");
+  await page.setInputFiles("#probe_file", { name: "split-probe.png", mimeType: "image/png", buffer: smallProbePng() });
+  const splitStart = Date.now();
+  const loaded = await waitUntil(page, () => window.shlab.probe_name() === "split-probe.png", null, { timeout: VIEW_TIMEOUT_MS }).then(() => true, () => false);
+  if (!loaded || !(await drawn("split divider"))) {
+    fail(`split view: no divider drawn (probe ${await page.evaluate(() => window.shlab.probe_name())}, messages ${await page.evaluate(() => window.shlab.messages())})`);
+  } else {
+    console.log(`${name}: split view ready ${Date.now() - splitStart} ms after the probe was given`);
+    await page.waitForTimeout(500);
+    const vp = (await place("viewport")).rect;
+    const img = await shot("split");
+    const d = await place("split divider");
+    const x = d.rect.x + d.rect.w / 2 - vp.x;
+    // Inside the sphere, clear of the divider's grip and the labels on top.
+    const left = boxStats(img, { x: vp.x + x - 0.16 * vp.w, y: vp.y + 0.2 * vp.h, w: 0.12 * vp.w, h: 0.6 * vp.h });
+    const right = boxStats(img, { x: vp.x + x + 0.04 * vp.w, y: vp.y + 0.2 * vp.h, w: 0.12 * vp.w, h: 0.6 * vp.h });
+    console.log(`${name}: split view: exact side mean ${left.mean.toFixed(1)} sd ${left.sd.toFixed(2)}, SH order 0 side mean ${right.mean.toFixed(1)} sd ${right.sd.toFixed(2)}`);
+    if (right.sd > 1.5) fail(`split view: the SH side at order 0 is not uniform (sd ${right.sd.toFixed(2)})`);
+    if (left.sd < 4) fail(`split view: the exact side is uniform (sd ${left.sd.toFixed(2)})`);
+  }
+
+  // Kernel view and a question: the lambertian-low-pass lesson.
+  await open("lesson=lambertian-low-pass");
+  if (!(await drawn("kernel plot")) || !(await drawn("question 1"))) {
+    fail(`lambertian-low-pass: no kernel plot or question drawn (${await page.evaluate(() => window.shlab.widget_names())})`);
+  } else {
+    const kernel = (await place("kernel plot")).rect;
+    const img = await shot("kernel");
+    const [blue, orange] = [KERNEL_BLUE, KERNEL_ORANGE].map((c) => colourCount(img, kernel, c));
+    console.log(`${name}: kernel plot: ${blue} pixels of max(0, cos θ), ${orange} of its order-2 rebuild`);
+    if (blue < KERNEL_PIXELS || orange < KERNEL_PIXELS) fail(`kernel plot: max(0, cos θ) ${blue} px, rebuilt ${orange} px (each needs ${KERNEL_PIXELS})`);
+    // Â_4 = −π/24 ≈ −0.1309 (ERRATA 1): typed with Enter, the app checks it.
+    const lesson = await place("question 1");
+    const over = { x: lesson.rect.x + lesson.rect.w / 2, y: 120 };
+    const answer = async (typed) => {
+      const field = await inView("question 1", over);
+      if (!field) return "";
+      await click(field);
+      await page.keyboard.press("Control+A");
+      await page.keyboard.type(typed);
+      const shown = await page.evaluate(() => window.shlab.question_verdict(1));
+      await page.keyboard.press("Enter");
+      // A frame on SwiftShader can take a while: wait for the verdict to change.
+      await waitUntil(page, (was) => window.shlab.question_verdict(1) !== was, shown, { timeout: 10_000 }).catch(() => {});
+      return page.evaluate(() => window.shlab.question_verdict(1));
+    };
+    const right = await answer("-0.13");
+    await shot("question");
+    const wrong = await answer("5");
+    console.log(`${name}: question: -0.13 → "${right}"; 5 → "${wrong}"`);
+    if (!right.startsWith("right: a_hat_4 is -0.1309")) fail(`question: -0.13 for Â_4 got "${right}"`);
+    if (!wrong.startsWith("not quite")) fail(`question: 5 for Â_4 got "${wrong}"`);
+    if ((await page.evaluate(() => window.shlab.lesson())) !== "lambertian-low-pass") fail("typing an answer moved to another lesson");
+  }
+
+  // Coefficient sliders on the paper's Grace Cathedral table: "G" and a drag
+  // of L_0,0 move only the green of the picture; "all" and L_1,0 move it;
+  // the reset brings the picture back.
+  await open("lesson=during-rendering");
+  if (!(await drawn("coefficient L_0,0"))) { fail(`during-rendering: no coefficient sliders drawn (${await page.evaluate(() => window.shlab.widget_names())})`); return; }
+  const controls = { x: 120, y: 300 };
+  const sphere = part((await place("viewport")).rect, 0.4, 0.4, 0.6, 0.6);
+  const before = await shot("coefficients-before");
+  const drag = async (widget) => {
+    const rail = await inView(widget, controls);
+    if (!rail) return;
+    const c = centre(rail);
+    await page.mouse.move(c.x, c.y);
+    await page.mouse.down();
+    // To the rail's right end: the top of the slider's range.
+    for (let i = 1; i <= 5; i++) await page.mouse.move(c.x + (rail.w / 2 - 2) * i / 5, c.y);
+    await page.mouse.up();
+    await page.waitForTimeout(VIEW_SETTLE_MS);
+  };
+  const gButton = await inView("channel G", controls);
+  if (gButton) await click(gButton);
+  await drag("coefficient L_0,0");
+  const green = await shot("coefficients-green");
+  const [b, g] = [boxStats(before, sphere).rgb, boxStats(green, sphere).rgb];
+  console.log(`${name}: coefficient G of L_0,0: sphere RGB ${b.map((v) => v.toFixed(1))} → ${g.map((v) => v.toFixed(1))}; probe ${await page.evaluate(() => window.shlab.probe_name())}`);
+  if (Math.abs(g[1] - b[1]) < 3) fail(`coefficient slider (G): the sphere's green did not change (${b[1].toFixed(1)} → ${g[1].toFixed(1)})`);
+  if (Math.abs(g[0] - b[0]) > 1 || Math.abs(g[2] - b[2]) > 1) fail(`coefficient slider (G): red or blue changed (${b.map((v) => v.toFixed(1))} → ${g.map((v) => v.toFixed(1))})`);
+  const allButton = await inView("channel all", controls);
+  if (allButton) await click(allButton);
+  await drag("coefficient L_1,0");
+  const all = await shot("coefficients-all");
+  const moved = meanDifference(green, all);
+  console.log(`${name}: coefficient L_1,0 on all channels changed the picture by ${moved.toFixed(2)}`);
+  if (moved < 1) fail(`coefficient slider (all): dragging L_1,0 did not change the picture (${moved.toFixed(2)})`);
+  const reset = await inView("reset coefficients", controls);
+  if (reset) await click(reset);
+  await page.waitForTimeout(VIEW_SETTLE_MS);
+  const back = boxStats(await shot("coefficients-reset"), sphere).rgb;
+  console.log(`${name}: after the reset the sphere is RGB ${back.map((v) => v.toFixed(1))} (before ${b.map((v) => v.toFixed(1))})`);
+  if (back.some((v, i) => Math.abs(v - b[i]) > 1)) fail(`reset coefficients did not bring the picture back (${b.map((v) => v.toFixed(1))} → ${back.map((v) => v.toFixed(1))})`);
 }
 
 // Further arguments name the runs to do (all when none is named).

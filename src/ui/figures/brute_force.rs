@@ -17,9 +17,23 @@ use egui_plot::{Line, Plot, PlotPoints, Points};
 /// One plotted cost: its legend, its seconds per point, its colour.
 type Series = (&'static str, fn(&BruteForcePoint) -> f64, egui::Color32);
 
+/// The tabs' labels, one per [`Part`], in order.
+const TABS: [&str; 2] = ["the plot", "exponents and table"];
+
+/// What the figure shows below its caption: the plot (the default: it
+/// needs the height) or the fitted exponents and the table, one at a time
+/// so that neither is squeezed (a presenter's 521×403 left the plot 60 px).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+enum Part {
+    #[default]
+    Plot,
+    Table,
+}
+
 #[derive(Default)]
 pub struct BruteForceCost {
     points: Option<(ProbeId, Stepped<BruteForcePoint>)>,
+    part: Part,
 }
 
 impl Figure for BruteForceCost {
@@ -33,6 +47,10 @@ impl Figure for BruteForceCost {
 
     fn measuring(&self) -> bool {
         self.points.as_ref().is_some_and(|(_, job)| !job.done())
+    }
+
+    fn tabs(&self) -> &'static [&'static str] {
+        &TABS
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, model: &Model) -> Option<Action> {
@@ -52,42 +70,15 @@ impl Figure for BruteForceCost {
                 })
                 .collect()
         })?;
-        // Exponents over every point; ratios at the largest S, where fixed
-        // per-call costs matter least.
-        let exponent = |f: fn(&BruteForcePoint) -> f64| {
-            let pts: Vec<(f64, f64)> = points.iter().map(|p| (p.texels as f64, f(p))).collect();
-            measure::fitted_exponent(&pts).map_or("—".to_string(), |a| format!("{a:.2}"))
-        };
-        if let Some(b) = points.last() {
-            ui.label(format!(
-                "Measured time grows as S^a: brute force a = {}, hierarchy map a = {} (its one-off build a = {}), SH a = {}. \
-                 At S = {} the hierarchy is {:.0}× faster than the brute force and gives the same E to round-off; \
-                 SH is {:.0}× faster still, but approximate.",
-                exponent(|p| p.brute_seconds),
-                exponent(|p| p.hierarchy_map_seconds),
-                exponent(|p| p.hierarchy_build_seconds),
-                exponent(|p| p.sh_seconds),
-                b.texels,
-                b.brute_seconds / b.hierarchy_seconds().max(1e-12),
-                b.hierarchy_seconds() / b.sh_seconds.max(1e-12),
-            ));
-        }
-        let header = ["S (texels)", "S·T", "brute force", "hierarchy", "SH (order 2)", "brute ÷ hier."];
-        table(ui, "brute table", &header, |ui| {
-            for p in &points {
-                ui.label(p.texels.to_string());
-                ui.label(format!("{:.2e}", (p.texels * p.normals) as f64));
-                ui.label(ms(p.brute_seconds));
-                ui.label(ms(p.hierarchy_seconds())).on_hover_text(format!(
-                    "build {} + map {}",
-                    ms(p.hierarchy_build_seconds),
-                    ms(p.hierarchy_map_seconds)
-                ));
-                ui.label(ms(p.sh_seconds));
-                ui.label(format!("{:.1}×", p.brute_seconds / p.hierarchy_seconds().max(1e-12)));
-                ui.end_row();
+        ui.horizontal_wrapped(|ui| {
+            for (part, name) in [Part::Plot, Part::Table].into_iter().zip(&TABS) {
+                ui.selectable_value(&mut self.part, part, egui::RichText::new(*name).small());
             }
         });
+        if self.part == Part::Table {
+            table_ui(ui, &points);
+            return None;
+        }
         let line = |f: fn(&BruteForcePoint) -> f64| -> PlotPoints {
             points.iter().map(|p| [(p.texels as f64).log10(), (f(p) * 1e3).max(1e-6).log10()]).collect()
         };
@@ -109,4 +100,44 @@ impl Figure for BruteForceCost {
             });
         None
     }
+}
+
+/// The fitted exponents, the speed-ups at the largest S, and every point.
+fn table_ui(ui: &mut egui::Ui, points: &[BruteForcePoint]) {
+    // Exponents over every point; ratios at the largest S, where fixed
+    // per-call costs matter least.
+    let exponent = |f: fn(&BruteForcePoint) -> f64| {
+        let pts: Vec<(f64, f64)> = points.iter().map(|p| (p.texels as f64, f(p))).collect();
+        measure::fitted_exponent(&pts).map_or("—".to_string(), |a| format!("{a:.2}"))
+    };
+    if let Some(b) = points.last() {
+        ui.label(format!(
+                "Measured time grows as S^a: brute force a = {}, hierarchy map a = {} (its one-off build a = {}), SH a = {}. \
+                 At S = {} the hierarchy is {:.0}× faster than the brute force and gives the same E to round-off; \
+                 SH is {:.0}× faster still, but approximate.",
+                exponent(|p| p.brute_seconds),
+                exponent(|p| p.hierarchy_map_seconds),
+                exponent(|p| p.hierarchy_build_seconds),
+                exponent(|p| p.sh_seconds),
+                b.texels,
+                b.brute_seconds / b.hierarchy_seconds().max(1e-12),
+                b.hierarchy_seconds() / b.sh_seconds.max(1e-12),
+            ));
+    }
+    let header = ["S (texels)", "S·T", "brute force", "hierarchy", "SH (order 2)", "brute ÷ hier."];
+    table(ui, "brute table", &header, |ui| {
+        for p in points {
+            ui.label(p.texels.to_string());
+            ui.label(format!("{:.2e}", (p.texels * p.normals) as f64));
+            ui.label(ms(p.brute_seconds));
+            ui.label(ms(p.hierarchy_seconds())).on_hover_text(format!(
+                "build {} + map {}",
+                ms(p.hierarchy_build_seconds),
+                ms(p.hierarchy_map_seconds)
+            ));
+            ui.label(ms(p.sh_seconds));
+            ui.label(format!("{:.1}×", p.brute_seconds / p.hierarchy_seconds().max(1e-12)));
+            ui.end_row();
+        }
+    });
 }

@@ -48,6 +48,9 @@ impl Default for PasteBox {
     }
 }
 
+/// The tabs' labels, one per [`Part`], in order.
+const TABS: [&str; 3] = ["the spheres", "bands as it turns", "copy and paste"];
+
 /// What the figure shows: there is more than a panel holds at readable
 /// size, so one part at a time, chosen by the tabs at its top.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -84,6 +87,10 @@ impl Figure for Conventions {
         vec![("conventions spheres", self.spheres.computed())]
     }
 
+    fn tabs(&self) -> &'static [&'static str] {
+        &TABS
+    }
+
     fn ui(&mut self, ui: &mut egui::Ui, model: &Model) -> Option<Action> {
         let ctx = ui.ctx().clone();
         let radiance = sh::windowed(model.radiance(), 2, &sh::Window::None);
@@ -92,12 +99,8 @@ impl Figure for Conventions {
         let spheres = self.spheres.get(key, || spheres(&ctx, &radiance, exposure));
         let mut action = None;
         ui.horizontal_wrapped(|ui| {
-            for (part, name) in [
-                (Part::Spheres, "the spheres"),
-                (Part::Bands, "bands as it turns"),
-                (Part::CopyPaste, "copy and paste"),
-            ] {
-                ui.selectable_value(&mut self.part, part, egui::RichText::new(name).small());
+            for (part, name) in [Part::Spheres, Part::Bands, Part::CopyPaste].into_iter().zip(&TABS) {
+                ui.selectable_value(&mut self.part, part, egui::RichText::new(*name).small());
             }
         });
         match self.part {

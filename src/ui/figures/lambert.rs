@@ -42,7 +42,7 @@ impl Figure for Lambert {
             (0..=KERNEL_SAMPLES).map(|i| [angle(i).to_degrees(), angle(i).cos().max(0.0)]).collect();
         let rebuilt: PlotPoints =
             (0..=KERNEL_SAMPLES).map(|i| [angle(i).to_degrees(), cosine_kernel(order, &window, angle(i))]).collect();
-        Plot::new("kernel")
+        let kernel = Plot::new("kernel")
             .height(height)
             .legend(super::plot::legend())
             .x_axis_label("θ from the normal (degrees)")
@@ -50,6 +50,7 @@ impl Figure for Lambert {
                 p.line(Line::new("max(0, cos θ)", exact).color(BLUE));
                 p.line(Line::new(format!("order {order}, window {}", window.name()), rebuilt).color(ORANGE));
             });
+        crate::ui::panels::marks::place(ui, "kernel plot", kernel.response.rect);
         Plot::new("lambert")
             .height(height)
             .legend(super::plot::legend())

@@ -63,6 +63,8 @@ impl Figure for Layouts {
         let spacing = ui.spacing().item_spacing;
         let label = ui.text_style_height(&egui::TextStyle::Body) + spacing.y;
         let (columns, height) = super::plot::fit_rows(&aspects, label, ui.available_size(), spacing);
+        // Labels may leave their image (a small one is crowded), not the figure.
+        let area = ui.available_rect_before_wrap();
         for row in images.layouts.chunks(columns) {
             ui.horizontal_top(|ui| {
                 for (name, tex, geometry) in row {
@@ -78,23 +80,21 @@ impl Figure for Layouts {
                                 )
                         };
                         let painter = ui.painter();
-                        for (d, label) in &marks {
-                            let p = at(*d);
-                            painter.circle(p, 3.0, egui::Color32::WHITE, egui::Stroke::new(1.0, egui::Color32::BLACK));
-                            // A dark shadow keeps the label readable on a bright sky;
-                            // in the image's right half the label sits left of its mark.
-                            let (side, anchor) = if p.x > r.center().x {
-                                (-1.0, egui::Align2::RIGHT_CENTER)
-                            } else {
-                                (1.0, egui::Align2::LEFT_CENTER)
-                            };
-                            for (offset, colour) in [
-                                (egui::vec2(5.0, 1.0), egui::Color32::BLACK),
-                                (egui::vec2(4.0, 0.0), egui::Color32::WHITE),
-                            ] {
-                                let font = crate::ui::style::small_font(ui);
-                                let at = p + egui::vec2(side * offset.x, offset.y);
-                                painter.text(at, anchor, *label, font, colour);
+                        let font = crate::ui::style::small_font(ui);
+                        let points: Vec<egui::Pos2> = marks.iter().map(|(d, _)| at(*d)).collect();
+                        let mut taken: Vec<egui::Rect> = Vec::new();
+                        for (p, (_, label)) in points.iter().zip(&marks) {
+                            painter.circle(*p, 3.0, egui::Color32::WHITE, egui::Stroke::new(1.0, egui::Color32::BLACK));
+                            let size =
+                                painter.layout_no_wrap(label.to_string(), font.clone(), egui::Color32::WHITE).size();
+                            let rect = label_rect(*p, size, r, area, &points, &taken);
+                            taken.push(rect);
+                            // A dark shadow keeps the label readable on a bright sky.
+                            for (offset, colour) in
+                                [(egui::vec2(1.0, 1.0), egui::Color32::BLACK), (egui::Vec2::ZERO, egui::Color32::WHITE)]
+                            {
+                                let at = rect.left_top() + offset;
+                                painter.text(at, egui::Align2::LEFT_TOP, *label, font.clone(), colour);
                             }
                         }
                         painter.circle_stroke(at(images.brightest), 6.0, egui::Stroke::new(2.0, egui::Color32::YELLOW));
@@ -105,4 +105,57 @@ impl Figure for Layouts {
         }
         None
     }
+}
+
+/// Gap (points) between a mark and its label, and between two labels.
+const LABEL_GAP: f32 = 4.0;
+
+/// Where a mark's label goes: beside it on the side facing the image's
+/// centre, else on the other side, above, below, or a line or two higher
+/// or lower: the first place that touches no label placed before and
+/// covers no mark, inside the image if it can be, else inside `area` (the
+/// figure's). On the small cross the faces' marks sit one face (a few dozen
+/// points) apart, closer than two labels are wide, so labels alternate.
+fn label_rect(
+    mark: egui::Pos2,
+    size: egui::Vec2,
+    image: egui::Rect,
+    area: egui::Rect,
+    marks: &[egui::Pos2],
+    taken: &[egui::Rect],
+) -> egui::Rect {
+    let (w, h) = (size.x, size.y);
+    let at = |dx: f32, dy: f32| egui::Rect::from_min_size(mark + egui::vec2(dx, dy), size);
+    let (right, left) = (LABEL_GAP, -LABEL_GAP - w);
+    let (near, far) = if mark.x > image.center().x { (left, right) } else { (right, left) };
+    let line = h + LABEL_GAP;
+    // Beside (near side first), above and below, then one and two lines
+    // higher or lower on either side.
+    let mut candidates =
+        vec![at(near, -h / 2.0), at(far, -h / 2.0), at(-w / 2.0, -LABEL_GAP - h), at(-w / 2.0, LABEL_GAP)];
+    for k in [1.0, 2.0] {
+        for dy in [-k * line, k * line] {
+            candidates.extend([at(near, -h / 2.0 + dy), at(far, -h / 2.0 + dy)]);
+        }
+        candidates.extend([at(-w / 2.0, -LABEL_GAP - h - k * line), at(-w / 2.0, LABEL_GAP + k * line)]);
+    }
+    // How much a place overlaps what is there (0: clear).
+    let overlap = |r: &egui::Rect| {
+        let grown = r.expand(LABEL_GAP / 2.0);
+        let labels: f32 = taken.iter().map(|t| t.intersect(grown)).filter(|i| i.is_positive()).map(|i| i.area()).sum();
+        let covered = marks.iter().filter(|m| **m != mark && grown.expand(3.0).contains(**m)).count();
+        labels + 100.0 * covered as f32
+    };
+    let clear = |r: &&egui::Rect| overlap(r) == 0.0;
+    candidates
+        .iter()
+        .filter(|r| image.contains_rect(**r))
+        .find(clear)
+        .or_else(|| candidates.iter().filter(|r| area.contains_rect(**r)).find(clear))
+        .or_else(|| {
+            let inside = candidates.iter().filter(|r| area.contains_rect(**r));
+            inside.min_by(|a, b| overlap(a).total_cmp(&overlap(b)))
+        })
+        .copied()
+        .unwrap_or(candidates[0])
 }

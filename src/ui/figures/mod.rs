@@ -70,6 +70,12 @@ pub trait Figure {
     fn counters(&self) -> Vec<(&'static str, usize)> {
         Vec::new()
     }
+
+    /// The labels of its tabs, left to right, when it shows one part at a
+    /// time (a test clicks each and draws every part); none by default.
+    fn tabs(&self) -> &'static [&'static str] {
+        &[]
+    }
 }
 
 /// Every figure the app draws, in lecture order.

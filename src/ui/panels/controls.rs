@@ -6,7 +6,9 @@
 //! [`Setting`]: the path a lesson's `[[step]]` takes too, so a checked
 //! step does exactly what the student's click does.
 
+use super::marks;
 use crate::lesson::Control;
+use crate::model::edit::Channel;
 use crate::model::{LightChange, Model, Setting};
 use crate::render::bindings::Bindings;
 use crate::scene::{Effects, LightKind, MAX_LIGHTS, MAX_ORDER, MAX_SHININESS, MeshKind};
@@ -109,39 +111,64 @@ fn probe_ui(ui: &mut egui::Ui, model: &mut Model, prefs: &mut Prefs) {
     blend_ui(ui, model);
 }
 
-/// The coefficient sliders of a coefficient-only probe: L_lm for l ≤ 2 as
-/// a luminance (the channel mean), each keeping its colour; a reset.
+/// The coefficient sliders of a coefficient-only probe: L_lm for l ≤ 2,
+/// on all channels as a luminance (the channel mean) that keeps each
+/// coefficient's colour, or on one channel (R, G, B) alone; a reset.
 fn coefficients_ui(ui: &mut egui::Ui, model: &mut Model) {
-    egui::CollapsingHeader::new("coefficient sliders (L_lm as luminance, colour kept)").default_open(true).show(
-        ui,
-        |ui| {
-            let radiance = model.probe().radiance.clone();
-            let scale = radiance.first().map_or(1.0, |c| (c[0] + c[1] + c[2]).abs() / 3.0).max(0.1);
-            for l in 0..=crate::model::EDITABLE_ORDER {
-                for m in -(l as i32)..=(l as i32) {
-                    let k = (l * (l + 1)) as i64 + i64::from(m);
-                    let c = radiance.get(k as usize).copied().unwrap_or([0.0; 3]);
-                    let shown = (c[0] + c[1] + c[2]) / 3.0;
-                    let mut value = shown;
-                    let range = -2.0 * scale..=2.0 * scale;
-                    let slider = egui::Slider::new(&mut value, range).text(format!("L_{l},{m}"));
-                    // Only a move by the student edits the table (never a
-                    // redraw that rounds or clamps what is shown).
-                    let response = ui.add(slider);
-                    if response.changed()
-                        && (response.dragged() || response.has_focus() || response.clicked())
-                        && value != shown
-                    {
-                        model.apply(&Setting::Coefficient { l, m, value });
-                    }
+    egui::CollapsingHeader::new("coefficient sliders (L_lm)").default_open(true).show(ui, |ui| {
+        // The channel choice is the panel's own state (egui's memory), not the scene's.
+        let id = egui::Id::unique("coefficient channel");
+        let mut channel: Channel = ui.data(|d| d.get_temp(id)).unwrap_or_default();
+        ui.horizontal(|ui| {
+            ui.label("channel");
+            for c in Channel::ALL {
+                let response = ui.selectable_label(channel == c, c.name());
+                marks::place(ui, &format!("channel {}", c.name()), response.rect);
+                if response.clicked() {
+                    channel = c;
                 }
             }
-            let edited = model.edited_from().is_some();
-            if ui.add_enabled(edited, egui::Button::new("reset coefficients")).clicked() {
-                model.apply(&Setting::ResetCoefficients);
+        });
+        ui.data_mut(|d| d.insert_temp(id, channel));
+        ui.label(
+            egui::RichText::new(match channel {
+                Channel::All => "the luminance (mean of R, G, B); the colour is kept",
+                _ => "this channel alone; the other two stay",
+            })
+            .small(),
+        );
+        let radiance = &model.probe().radiance;
+        let dc = radiance.first().copied().unwrap_or([0.0; 3]);
+        let scale = channel.value_of(dc.map(f64::abs)).max(0.1);
+        let rail = ui.spacing().slider_width;
+        for l in 0..=crate::model::EDITABLE_ORDER {
+            for m in -(l as i32)..=(l as i32) {
+                let shown = model.coefficient(l, m, channel);
+                let mut value = shown;
+                let range = -2.0 * scale..=2.0 * scale;
+                let slider = egui::Slider::new(&mut value, range).text(format!("L_{l},{m}"));
+                // Only a move by the student edits the table (never a
+                // redraw that rounds or clamps what is shown).
+                let response = ui.add(slider);
+                // The rail (the slider's left part): where a drag grabs it.
+                let rect = response.rect;
+                let rail = egui::Rect::from_min_size(rect.min, egui::vec2(rail.min(rect.width()), rect.height()));
+                marks::place(ui, &format!("coefficient L_{l},{m}"), rail);
+                if response.changed()
+                    && (response.dragged() || response.has_focus() || response.clicked())
+                    && value != shown
+                {
+                    model.apply(&Setting::Coefficient { l, m, channel, value });
+                }
             }
-        },
-    );
+        }
+        let edited = model.edited_from().is_some();
+        let reset = ui.add_enabled(edited, egui::Button::new("reset coefficients"));
+        marks::place(ui, "reset coefficients", reset.rect);
+        if reset.clicked() {
+            model.apply(&Setting::ResetCoefficients);
+        }
+    });
 }
 
 /// The games slide's blend: a second probe and t, the lighting being

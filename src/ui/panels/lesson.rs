@@ -85,28 +85,37 @@ pub fn panel_ui(ui: &mut egui::Ui, lecture: &mut Lecture, model: &mut Model, pre
     });
 }
 
-/// A number field and a check against the live measurement.
+/// A number field and a check against the live measurement: the "check"
+/// button or Enter in the field gives the verdict.
 fn question_ui(ui: &mut egui::Ui, lecture: &mut Lecture, model: &mut Model, i: usize, q: &crate::lesson::Question) {
     let answer = lecture.answer_mut(i);
     ui.horizontal(|ui| {
-        ui.add(egui::TextEdit::singleline(&mut answer.typed).desired_width(80.0).hint_text("your answer"));
-        if ui.button("check").clicked() {
-            let typed = answer.typed.trim().trim_end_matches('%').parse::<f64>();
-            let percent = answer.typed.trim().ends_with('%');
-            answer.verdict =
-                Some(match (typed, model.measure(&q.answer, &mut |_, _, _, _| Err("no pixels here".into()))) {
-                    (Err(_), _) => "type a number".to_string(),
-                    (_, Err(e)) => e,
-                    (Ok(t), Ok(crate::model::Value::Number(v))) => {
-                        let t = if percent { t / 100.0 } else { t };
-                        let verdict = if q.accepts(t, v) { "right" } else { "not quite" };
-                        format!("{verdict}: {} is {v:.4} (you said {t:.4}, within ±{} counts)", q.answer, q.tolerance)
-                    }
-                    (_, Ok(_)) => format!("{} is not a number", q.answer),
-                });
+        let field = ui.add(egui::TextEdit::singleline(&mut answer.typed).desired_width(80.0).hint_text("your answer"));
+        super::marks::place(ui, &format!("question {}", i + 1), field.rect);
+        let entered = field.lost_focus() && ui.input(|input| input.key_pressed(egui::Key::Enter));
+        if ui.button("check").clicked() || entered {
+            answer.verdict = Some(verdict(&answer.typed, q, model));
         }
     });
     if let Some(v) = &answer.verdict {
         ui.label(v);
+        super::marks::text(ui, &format!("question {} verdict", i + 1), v);
+    }
+}
+
+/// The app's verdict on `typed` (a number, or a percentage with %) as the
+/// answer to `q`, measured now.
+fn verdict(typed: &str, q: &crate::lesson::Question, model: &mut Model) -> String {
+    let number = typed.trim().trim_end_matches('%').parse::<f64>();
+    let percent = typed.trim().ends_with('%');
+    match (number, model.measure(&q.answer, &mut |_, _, _, _| Err("no pixels here".into()))) {
+        (Err(_), _) => "type a number".to_string(),
+        (_, Err(e)) => e,
+        (Ok(t), Ok(crate::model::Value::Number(v))) => {
+            let t = if percent { t / 100.0 } else { t };
+            let verdict = if q.accepts(t, v) { "right" } else { "not quite" };
+            format!("{verdict}: {} is {v:.4} (you said {t:.4}, within ±{} counts)", q.answer, q.tolerance)
+        }
+        (_, Ok(_)) => format!("{} is not a number", q.answer),
     }
 }

@@ -3,6 +3,7 @@
 
 pub mod controls;
 pub mod lesson;
+pub mod marks;
 pub mod status;
 pub mod viewport;
 

@@ -105,6 +105,7 @@ impl Viewport {
         let size = ui.available_size();
         let (rect, response) = ui.allocate_exact_size(size, egui::Sense::click_and_drag());
         self.rect = Some(rect);
+        super::marks::place(ui, "viewport", rect);
         let split = model.scene.effects.contains(Effects::SPLIT);
         if response.drag_started() {
             let near = |p: egui::Pos2| (p.x - divider_x(rect, model.scene.split)).abs() <= DIVIDER_GRAB;
@@ -244,6 +245,7 @@ fn split_divider(ui: &egui::Ui, rect: egui::Rect, model: &Model) {
     painter.vline(x, rect.y_range(), egui::Stroke::new(2.0, egui::Color32::WHITE));
     let grip = egui::Rect::from_center_size(egui::pos2(x, rect.center().y), egui::vec2(10.0, 36.0));
     painter.rect_filled(grip, 3.0, egui::Color32::WHITE);
+    super::marks::place(ui, "split divider", grip);
     let effects = model.scene.effects;
     let right = if effects.contains(Effects::ERROR_VIEW) {
         format!("SH order {}: error |E_L − E|/E", model.scene.order)
