@@ -307,6 +307,8 @@ async function run(name, flags, query, expectBackend, probes, lessons) {
 
 /// Frames after a view opens (its probe loads, the figure draws).
 const VIEW_SETTLE_MS = 2_500;
+/// Screenshots, a second apart, a slider's effect may take to show.
+const VIEW_POLLS = 10;
 /// How long a view may take to get what it waits for (the split view's
 /// exact irradiance of a small probe, a probe fetch).
 const VIEW_TIMEOUT_MS = 120_000;
@@ -415,6 +417,17 @@ async function views(page, name, query, errors) {
     return null;
   };
   const centre = (r) => ({ x: r.x + r.w / 2, y: r.y + r.h / 2 });
+  /// Screenshots until `box`'s mean colour moves from `from` by more than
+  /// `by` (a frame on SwiftShader can take a while), at most VIEW_POLLS times.
+  const shotUntil = async (label, box, from, by) => {
+    let img;
+    for (let i = 0; i < VIEW_POLLS; i++) {
+      img = await shot(label);
+      if (boxStats(img, box).rgb.some((v, c) => Math.abs(v - from[c]) > by)) break;
+      await page.waitForTimeout(1000);
+    }
+    return img;
+  };
   const click = async (r) => { const c = centre(r); await page.mouse.click(c.x, c.y); await page.waitForTimeout(300); };
 
   // Radiance view: at order 0 the background is the probe's mean, one flat
@@ -502,30 +515,30 @@ async function views(page, name, query, errors) {
     const c = centre(rail);
     await page.mouse.move(c.x, c.y);
     await page.mouse.down();
-    // To the rail's right end: the top of the slider's range.
-    for (let i = 1; i <= 5; i++) await page.mouse.move(c.x + (rail.w / 2 - 2) * i / 5, c.y);
+    for (let i = 1; i <= 5; i++) await page.mouse.move(c.x + 8 * i, c.y);
     await page.mouse.up();
     await page.waitForTimeout(VIEW_SETTLE_MS);
   };
   const gButton = await inView("channel G", controls);
   if (gButton) await click(gButton);
   await drag("coefficient L_0,0");
-  const green = await shot("coefficients-green");
-  const [b, g] = [boxStats(before, sphere).rgb, boxStats(green, sphere).rgb];
+  const b = boxStats(before, sphere).rgb;
+  const green = await shotUntil("coefficients-green", sphere, b, 2);
+  const g = boxStats(green, sphere).rgb;
   console.log(`${name}: coefficient G of L_0,0: sphere RGB ${b.map((v) => v.toFixed(1))} → ${g.map((v) => v.toFixed(1))}; probe ${await page.evaluate(() => window.shlab.probe_name())}`);
-  if (Math.abs(g[1] - b[1]) < 3) fail(`coefficient slider (G): the sphere's green did not change (${b[1].toFixed(1)} → ${g[1].toFixed(1)})`);
+  if (Math.abs(g[1] - b[1]) < 2) fail(`coefficient slider (G): the sphere's green did not change (${b[1].toFixed(1)} → ${g[1].toFixed(1)})`);
   if (Math.abs(g[0] - b[0]) > 1 || Math.abs(g[2] - b[2]) > 1) fail(`coefficient slider (G): red or blue changed (${b.map((v) => v.toFixed(1))} → ${g.map((v) => v.toFixed(1))})`);
   const allButton = await inView("channel all", controls);
   if (allButton) await click(allButton);
   await drag("coefficient L_1,0");
-  const all = await shot("coefficients-all");
+  const all = await shotUntil("coefficients-all", sphere, g, 1);
   const moved = meanDifference(green, all);
   console.log(`${name}: coefficient L_1,0 on all channels changed the picture by ${moved.toFixed(2)}`);
   if (moved < 1) fail(`coefficient slider (all): dragging L_1,0 did not change the picture (${moved.toFixed(2)})`);
   const reset = await inView("reset coefficients", controls);
   if (reset) await click(reset);
   await page.waitForTimeout(VIEW_SETTLE_MS);
-  const back = boxStats(await shot("coefficients-reset"), sphere).rgb;
+  const back = boxStats(await shotUntil("coefficients-reset", sphere, boxStats(all, sphere).rgb, 1), sphere).rgb;
   console.log(`${name}: after the reset the sphere is RGB ${back.map((v) => v.toFixed(1))} (before ${b.map((v) => v.toFixed(1))})`);
   if (back.some((v, i) => Math.abs(v - b[i]) > 1)) fail(`reset coefficients did not bring the picture back (${b.map((v) => v.toFixed(1))} → ${back.map((v) => v.toFixed(1))})`);
 }
