@@ -428,7 +428,15 @@ async function views(page, name, query, errors) {
     }
     return img;
   };
-  const click = async (r) => { const c = centre(r); await page.mouse.click(c.x, c.y); await page.waitForTimeout(300); };
+  // Hover first and hold the button a while: egui sees a press and a
+  // release in separate frames (on slow WebGL frames a quick click was lost).
+  const click = async (r) => {
+    const c = centre(r);
+    await page.mouse.move(c.x, c.y);
+    await page.waitForTimeout(300);
+    await page.mouse.click(c.x, c.y, { delay: 300 });
+    await page.waitForTimeout(500);
+  };
 
   // Radiance view: at order 0 the background is the probe's mean, one flat
   // colour; at order 2 a smear that differs from it.
