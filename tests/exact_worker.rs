@@ -50,6 +50,8 @@ fn the_worker_is_asked_once_and_its_map_goes_in_like_the_native_jobs() {
         "the worker's map, as handed over"
     );
     assert_eq!(model.exact_progress(), None, "no overlay once the map is there");
+    // The error numbers against it are a job of their own (natively a thread).
+    model.settle(Needs::default(), JOB_TIMEOUT_SECONDS).unwrap_or_else(|e| panic!("{e}"));
     assert!(!model.busy());
     assert!(model.error().is_some(), "the error view's numbers are measured against it");
     assert_eq!(model.results.len(), 1, "a results row, as for the native job");
