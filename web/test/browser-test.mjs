@@ -514,7 +514,13 @@ async function views(page, name, query, errors) {
     for (let i = 0; i < 30; i++) {
       const p = await place(widget);
       if (!p) break;
-      if (p.visible && Math.abs(p.visible.h - p.rect.h) < 1 && Math.abs(p.visible.y - p.rect.y) < 1) return p.rect;
+      if (p.visible && Math.abs(p.visible.h - p.rect.h) < 1 && Math.abs(p.visible.y - p.rect.y) < 1) {
+        // egui scrolls smoothly: take the place only once it has stopped moving.
+        await page.waitForTimeout(300);
+        const q = await place(widget);
+        if (q && Math.abs(q.rect.y - p.rect.y) < 1 && Math.abs(q.rect.x - p.rect.x) < 1) return q.rect;
+        continue;
+      }
       await page.mouse.move(over.x, over.y);
       await page.mouse.wheel(0, (p.visible ? p.visible.y > p.rect.y : p.rect.y < over.y) ? -120 : 120);
       await page.waitForTimeout(150);
