@@ -308,7 +308,11 @@ async function run(name, flags, query, expectBackend, probes, lessons) {
     }
     console.log(`${name}: stepped through ${ids.length} lessons (${lessons}); screenshots ${name}-${lessons}-*.png`);
   }
-  if (lessons && shots.order0) await views(page, name, query, errors);
+  // The views and the driven UI on WebGPU only: on WebGL2 in SwiftShader a
+  // frame takes so long that the first click on a widget is lost (seen on
+  // the channel choice and the question's field), which says nothing about
+  // the app. The WebGL2 run keeps its lessons, probes, exact map and device loss.
+  if (lessons === "presenter" && shots.order0) await views(page, name, query, errors);
   if (probes && shots.order0) {
     // Last, as it is the most disruptive: the GPU device goes away (a driver
     // reset, a GPU switch). On WebGL2 the canvas loses its context, on
