@@ -308,14 +308,16 @@ impl Model {
         energy
     }
 
-    /// Runs the brute force now if it is not there (none exists for a
-    /// coefficient-only preset).
+    /// Runs the exact map now if it is not there (none exists for a
+    /// coefficient-only preset): the same map over the full-resolution
+    /// probe that the app's job makes, so checks measure against the truth
+    /// the viewport shows.
     pub fn exact_now(&mut self) -> Result<(), String> {
         if self.state.coefficients_only {
             return Err(format!("{} is a coefficient table: it has no exact irradiance", self.state.probe.name));
         }
         if self.state.exact.is_none() {
-            let result = super::state::compute_exact(&self.state.small, &|_| {});
+            let result = super::state::compute_exact(&self.state.probe, &|_| {});
             self.take_exact(result);
         }
         Ok(())
