@@ -3,7 +3,7 @@
 //! computed them (the status line says "computing…"), and once the jobs
 //! are polled the values are exactly the direct computations'.
 
-use shlab::model::{Model, Needs, ProbeState, Setting, Timer};
+use shlab::model::{Model, Needs, ProbeState, Setting};
 use shlab::probe::Probe;
 use shlab::scene::Scene;
 use shlab::sh::{self, WindowKind};
@@ -11,13 +11,9 @@ use shlab::sh::{self, WindowKind};
 /// A generous bound for a small probe's jobs on a loaded shared machine.
 const JOB_TIMEOUT_SECONDS: f64 = 120.0;
 
+/// Waits the way every check does ([`Model::settle`]).
 fn wait_for_jobs(model: &mut Model) {
-    let timer = Timer::start();
-    while model.busy() {
-        assert!(timer.seconds() < JOB_TIMEOUT_SECONDS, "a job did not finish");
-        std::thread::sleep(std::time::Duration::from_millis(2));
-        model.poll_jobs();
-    }
+    model.settle(Needs::default(), JOB_TIMEOUT_SECONDS).unwrap_or_else(|e| panic!("{e}"));
 }
 
 fn sky_with_a_sun() -> Probe {
@@ -73,9 +69,10 @@ fn a_sweep_of_the_order_runs_one_job_at_a_time_and_ends_on_the_last_order() {
     wait_for_jobs(&mut model);
     let direct = sh::min_irradiance(&model.probe().radiance, 12, &model.window());
     assert_eq!(model.min_irradiance(), Some(direct.iter().fold(f64::INFINITY, |a, &b| a.min(b))));
-    // And the measurement a lesson check reads waits for nothing.
+    // And a measurement (a lesson check) reads the final value.
     model.apply(&Setting::Order(8));
-    model.refresh_now();
+    let measured = model.measure("min_irradiance", &mut |_, _, _, _| Err("no pixels here".to_string()));
+    assert!(matches!(measured, Ok(shlab::model::Value::Number(_))), "{measured:?}");
     let direct = sh::min_irradiance(&model.probe().radiance, 8, &model.window());
     assert_eq!(model.min_irradiance(), Some(direct.iter().fold(f64::INFINITY, |a, &b| a.min(b))));
 }

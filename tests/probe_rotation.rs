@@ -7,7 +7,7 @@
 mod picture;
 use picture::{brightest, project};
 
-use shlab::model::{self, Model, ProbeState, probe_frame_rotation};
+use shlab::model::{self, Model, Needs, ProbeState, probe_frame_rotation};
 use shlab::probe::{Geometry, Layout, Probe, world_to_probe};
 use shlab::render::upload::prepare;
 use shlab::render::{Bindings, Renderer, headless_device};
@@ -42,6 +42,8 @@ const ERROR_VIEW_MEAN_STEPS: f64 = 4.0;
 /// a 96-pixel sphere, centroid of a quantised peak (as tests/gpu.rs).
 const SPOT_PIXELS: f64 = 4.0;
 const SIZE: u32 = 96;
+/// A generous bound for a small probe's SH error job on a loaded shared machine.
+const SETTLE_SECONDS: f64 = 120.0;
 
 /// A turn with all three angles, none of them special.
 fn generic_turn() -> ProbeRotation {
@@ -142,12 +144,12 @@ fn yaw_is_a_turn_about_the_probe_up_axis() {
 #[test]
 fn the_error_at_order_8_stays_as_low_after_a_turn() {
     let mut model = model_of(small_default_probe(), 8);
-    // The error is a background job: measure it here and now.
-    model.refresh_now();
+    // The error is a background job: wait for it, as a check does.
+    model.settle(Needs::default(), SETTLE_SECONDS).unwrap_or_else(|e| panic!("{e}"));
     let unturned = model.error().expect("the exact map is known").nrms[3];
     for turn in [generic_turn(), ProbeRotation::yaw(2.0), ProbeRotation { pitch: 1.3, roll: -2.2, yaw: 0.0 }] {
         model.scene.probe_rotation = turn;
-        model.refresh_now();
+        model.settle(Needs::default(), SETTLE_SECONDS).unwrap_or_else(|e| panic!("{e}"));
         let turned = model.error().expect("the exact map is known").nrms[3];
         eprintln!("{turn:?}: nrms {turned:.5} (unturned {unturned:.5})");
         assert!(

@@ -33,24 +33,13 @@ fn new_model() -> Model {
 
 /// One frame's model work, as `ShLabApp::update_model` does it.
 fn frame(model: &mut Model, needs: Needs) {
-    model.poll_jobs();
-    model.ensure(needs);
-    model.step(0.002);
-    model.refresh();
+    model.advance(needs, 0.002);
 }
 
-/// Frames until no job runs and the exact map of the shown probe is there.
+/// Waits, as every check does, until no job runs and the exact map of the
+/// shown probe is there.
 fn settle(model: &mut Model) {
-    let start = Instant::now();
-    let needs = Needs { exact: true };
-    loop {
-        frame(model, needs);
-        if !model.busy() && model.probe().exact.is_some() {
-            return;
-        }
-        assert!(start.elapsed() < SETTLE_TIMEOUT, "jobs still running after {SETTLE_TIMEOUT:?}: {:?}", model.jobs);
-        std::thread::sleep(Duration::from_millis(5));
-    }
+    model.settle(Needs { exact: true }, SETTLE_TIMEOUT.as_secs_f64()).unwrap_or_else(|e| panic!("{e}"));
 }
 
 fn bytes(name: &str) -> Vec<u8> {
@@ -89,9 +78,19 @@ fn storm(model: &mut Model) -> String {
     dropped.last().cloned().unwrap_or_default()
 }
 
-/// Back to the default probe, settled: the memory level to compare.
+/// The memory level to compare: every named probe shown once more, each
+/// settled with its exact map, then the default probe. The model keeps the
+/// last state of each named probe it showed (bounded by name); which of
+/// them a storm left with an exact map depends on the timing of its jobs
+/// (a map is 0.8 MB, a tenth of the level over the six probes), so they
+/// are completed first and the level depends on no timing.
 fn back_to_default(model: &mut Model) -> usize {
-    model.jobs.load(assets::DEFAULT_PROBE_NAME.to_string(), assets::DEFAULT_PROBE.to_vec());
+    for name in assets::BUNDLED_PROBE_NAMES.iter().chain([&assets::PAPER_PRESETS[0].0]) {
+        model.open_named_probe(name);
+        settle(model);
+        assert_eq!(model.probe().probe.name, *name);
+    }
+    model.open_named_probe(assets::DEFAULT_PROBE_NAME);
     settle(model);
     assert_eq!(model.probe().probe.name, assets::DEFAULT_PROBE_NAME);
     ALLOCATOR.allocated()
@@ -124,8 +123,8 @@ fn ten_probes_in_a_row_while_the_order_and_window_change_every_frame() {
     drop(fresh);
 
     // Memory returns to its level: the model remembers a bounded set of
-    // recent probes (filled by the first two storms), so a third storm of
-    // the same kind ends where the second did.
+    // named probes (all of them filled by `back_to_default`), so a storm
+    // of the same kind ends where the one before it did.
     let first = back_to_default(&mut model);
     storm(&mut model);
     let level = back_to_default(&mut model);

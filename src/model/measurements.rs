@@ -5,7 +5,7 @@
 //! viewport's pixels come from a [`Pixels`] callback the caller hands in
 //! (the CLI renders offscreen on lavapipe).
 
-use super::{Model, ProbeId, ProbeState};
+use super::{Model, Needs, ProbeId, ProbeState};
 use crate::scene::{MAX_ORDER, Scene};
 use crate::sh;
 
@@ -166,11 +166,12 @@ fn elevation(d: [f64; 3]) -> f64 {
 }
 
 impl Model {
-    /// Measures `name` now. The brute force runs here when a measurement
-    /// needs it and it is not there yet (synchronously: for checks, not frames).
+    /// Measures `name` now, after [`Model::settle`] (with the exact map
+    /// when the measurement reads it): every number it reads is final.
+    /// For checks and a question's verdict, not for frames.
     pub fn measure(&mut self, name: &str, pixels: &mut Pixels<'_>) -> Result<Value, String> {
         use Value::Number;
-        self.refresh_now();
+        self.settle(Needs::default(), super::MEASURE_LIMIT_SECONDS)?;
         let order = self.scene.order;
         let window = self.window();
         // The coefficients as the probe rotation turned them: what the viewport shows.
@@ -182,7 +183,7 @@ impl Model {
                 Pattern::CosineLobe(l) => cosine_lobe(l),
                 Pattern::NrmsAt(l) => {
                     let w = self.window_choice.resolve(&radiance, l, None);
-                    self.exact_now()?;
+                    self.settle_exact()?;
                     self.state.error(l, &w).map(|e| e.nrms[3]).ok_or("no exact irradiance for this probe")?
                 }
                 Pattern::Constant(c) => sh::polynomial_constants()[c - 1],
@@ -190,8 +191,7 @@ impl Model {
         }
         Ok(match name {
             "nrms" | "max_rel" => {
-                self.exact_now()?;
-                self.refresh_now();
+                self.settle_exact()?;
                 let e = self.error().ok_or("no exact irradiance for this probe")?;
                 Number(if name == "nrms" { e.nrms[3] } else { e.max_rel[3] })
             }
@@ -213,7 +213,7 @@ impl Model {
             "radiance_band_energy_2" => Number(low_band_share(&radiance)),
             "brightest_elevation" => Number(elevation(brightest(&irradiance()).1)),
             "exact_brightest_elevation" | "exact_contrast" => {
-                self.exact_now()?;
+                self.settle_exact()?;
                 let map = self.state.exact.as_ref().ok_or("no exact irradiance for this probe")?;
                 let geometry = map.geometry();
                 let mut best = (f64::NEG_INFINITY, [0.0, 0.0, 1.0]);
@@ -264,9 +264,6 @@ impl Model {
             "probe_texels" => Number((self.state.probe.width() * self.state.probe.height()) as f64),
             "coefficients_only" => Number(if self.state.coefficients_only { 1.0 } else { 0.0 }),
             "image" | "image_mean" => {
-                if self.scene.effects.intersects(self.exact_effects) {
-                    self.exact_now()?;
-                }
                 let rgba = pixels(&self.scene, &self.state, self.probe_id, self.radiance())?;
                 if name == "image" {
                     Value::List(rgba.iter().map(|&b| f64::from(b)).collect())
@@ -308,18 +305,14 @@ impl Model {
         energy
     }
 
-    /// Runs the exact map now if it is not there (none exists for a
-    /// coefficient-only preset): the same map over the full-resolution
-    /// probe that the app's job makes, so checks measure against the truth
-    /// the viewport shows.
-    pub fn exact_now(&mut self) -> Result<(), String> {
+    /// [`Model::settle`] with the exact map asked for (none exists for a
+    /// coefficient-only preset: that is the error): the same map over the
+    /// full-resolution probe that the app's job makes, so checks measure
+    /// against the truth the viewport shows.
+    fn settle_exact(&mut self) -> Result<(), String> {
         if self.state.coefficients_only {
             return Err(format!("{} is a coefficient table: it has no exact irradiance", self.state.probe.name));
         }
-        if self.state.exact.is_none() {
-            let result = super::state::compute_exact(&self.state.probe, &|_| {});
-            self.take_exact(result);
-        }
-        Ok(())
+        self.settle(Needs { exact: true }, super::MEASURE_LIMIT_SECONDS)
     }
 }

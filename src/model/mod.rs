@@ -85,6 +85,15 @@ pub struct Model {
 /// Named probes kept after they are replaced (about 7 MB each).
 pub const REMEMBERED_PROBES: usize = 8;
 
+/// The browser's stepped exact map advances by about this much per
+/// [`Model::settle`] round (nobody is waiting for a frame there).
+const SETTLE_STEP_SECONDS: f64 = 1.0;
+
+/// How long a measurement ([`Model::measure`]) may wait for what it reads:
+/// a big probe's exact map on a slow machine takes seconds; minutes mean
+/// something is stuck.
+pub const MEASURE_LIMIT_SECONDS: f64 = 600.0;
+
 impl std::fmt::Debug for Model {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("Model")
@@ -326,28 +335,54 @@ impl Model {
         }
     }
 
-    /// Runs the model's frames until nothing is being computed: polls the
-    /// jobs, asks for what `needs` and the scene's effects need (the exact
-    /// map for an exact view), steps the browser's stepped work, then
-    /// refreshes. For the headless paths (`lessons --verify`, `shlab render
-    /// --lesson`); the app does the same once per frame. Fails after
-    /// `limit_seconds`, naming what still runs.
+    /// One frame's work on the model, the same for the app's frame, the
+    /// headless figure and [`Model::settle`]: takes the finished jobs,
+    /// starts what `needs` and the scene's effects call for (the exact map
+    /// for an exact view), advances the browser's stepped work by about
+    /// `budget_seconds`, and resolves the numbers the frame shows.
+    pub fn advance(&mut self, needs: Needs, budget_seconds: f64) {
+        self.poll_jobs();
+        let exact = needs.exact || self.scene.effects.intersects(self.exact_effects);
+        self.ensure(Needs { exact });
+        self.step(budget_seconds);
+        self.refresh();
+    }
+
+    /// The one way to wait on the model: runs [`Model::advance`] until
+    /// nothing is being computed, so every number `needs` and the scene
+    /// call for is final (the exact map, the SH error against it, the
+    /// certified minimum, a probe that is loading). Natively the jobs run on
+    /// their threads and this waits for them; work handed to the page's Web
+    /// Worker, whose answer comes through the event loop this blocks, is
+    /// done here instead, with the same function. For checks and headless
+    /// pictures (`lessons --verify`, `shlab render --lesson`, a question's
+    /// verdict), never for frames. Fails after `limit_seconds`, naming what
+    /// still runs.
     pub fn settle(&mut self, needs: Needs, limit_seconds: f64) -> Result<(), String> {
         let timer = Timer::start();
         loop {
-            self.poll_jobs();
-            let exact = needs.exact || self.scene.effects.intersects(self.exact_effects);
-            self.ensure(Needs { exact });
-            self.step(1.0);
+            self.advance(needs, SETTLE_STEP_SECONDS);
             if !self.busy() {
-                self.refresh();
                 return Ok(());
             }
+            self.do_workers_work_here();
             if timer.seconds() > limit_seconds {
                 return Err(format!("still computing after {limit_seconds} s: {:?}", self.jobs));
             }
             #[cfg(not(target_arch = "wasm32"))]
-            std::thread::sleep(std::time::Duration::from_millis(5));
+            std::thread::sleep(std::time::Duration::from_millis(2));
+        }
+    }
+
+    /// The exact map asked of the page's Web Worker, computed on this
+    /// thread with the worker's function ([`state::compute_exact`]): a
+    /// blocking wait cannot receive the worker's answer. A late answer from
+    /// the worker is then dropped ([`Model::take_worker_exact`]).
+    fn do_workers_work_here(&mut self) {
+        let id = self.probe_id;
+        if self.jobs.worker_exact.take().is_some_and(|w| w.probe == id) && self.state.exact.is_none() {
+            let result = state::compute_exact(&self.state.probe, &|_| {});
+            self.take_exact(result);
         }
     }
 
@@ -355,19 +390,9 @@ impl Model {
     /// only when what it depends on changed. The SH error and the certified
     /// minimum (up to seconds at high orders) are left to background jobs:
     /// this returns at once, and [`Model::error`] and
-    /// [`Model::min_irradiance`] are None until they arrive.
+    /// [`Model::min_irradiance`] are None until they arrive
+    /// ([`Model::settle`] waits for them).
     pub fn refresh(&mut self) {
-        self.refresh_with(false);
-    }
-
-    /// [`Model::refresh`], with the SH error and the certified minimum
-    /// computed here and now if they are not known yet: for measurements
-    /// and checks, which must see the final values, not for frames.
-    pub fn refresh_now(&mut self) {
-        self.refresh_with(true);
-    }
-
-    fn refresh_with(&mut self, now: bool) {
         let (order, choice, id) = (self.scene.order, self.window_choice, self.probe_id);
         let radiance = &self.state.radiance;
         let window = *self.derived.window.get((order, choice, id), || choice.resolve(radiance, order, None));
@@ -389,10 +414,6 @@ impl Model {
         if self.derived.error.want(error_key) {
             match exact {
                 None => self.derived.error.finish(error_key, None),
-                Some(exact) if now => {
-                    let metrics = crate::reference::sh_error(turned, order, &window, exact).1;
-                    self.derived.error.finish(error_key, Some(metrics));
-                }
                 // One at a time: a slider sweeping 2 → 16 starts the order
                 // wanted when the running one finishes, not fifteen jobs.
                 Some(exact) if !self.jobs.running(&JobKind::Error) => {
@@ -406,16 +427,11 @@ impl Model {
             }
         }
         let minimum_key = (id, order, window, blend);
-        if self.derived.min_irradiance.want(minimum_key) {
-            if now {
-                let value = crate::sh::min_irradiance(unturned, order, &window);
-                self.derived.min_irradiance.finish(minimum_key, value);
-            } else if !self.jobs.running(&JobKind::MinIrradiance) {
-                let unturned = unturned.clone();
-                self.jobs.spawn_after_frame(JobKind::MinIrradiance, move |_| {
-                    JobResult::MinIrradiance(minimum_key, crate::sh::min_irradiance(&unturned, order, &window))
-                });
-            }
+        if self.derived.min_irradiance.want(minimum_key) && !self.jobs.running(&JobKind::MinIrradiance) {
+            let unturned = unturned.clone();
+            self.jobs.spawn_after_frame(JobKind::MinIrradiance, move |_| {
+                JobResult::MinIrradiance(minimum_key, crate::sh::min_irradiance(&unturned, order, &window))
+            });
         }
     }
 

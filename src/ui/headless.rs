@@ -99,9 +99,7 @@ pub fn render_figure(id: &str, steps: usize, width: u32, height: u32, presenter:
         });
         textures.append(out.textures_delta.clone());
         output = Some(out);
-        model.poll_jobs();
-        model.ensure(lecture.needs());
-        model.step(1.0);
+        model.advance(lecture.needs(), 1.0);
         if timer.seconds() > SETTLE_SECONDS {
             return Err(format!("lesson '{id}': its figure's computations did not finish in {SETTLE_SECONDS} s"));
         }

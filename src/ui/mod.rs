@@ -22,7 +22,7 @@ mod tests;
 
 pub use deep_link::{AppStart, link_hash};
 
-use crate::model::{Model, Needs, ProbeState, Timer};
+use crate::model::{Model, ProbeState, Timer};
 use crate::render::bindings::Bindings;
 use crate::scene::{Camera, Effects, MAX_ORDER, MeshKind, Scene};
 use crate::sh::WindowKind;
@@ -290,7 +290,6 @@ impl ShLabApp {
     /// resolves what depends on the probe, order and window.
     fn update_model(&mut self, ctx: &egui::Context) {
         let model = &mut self.model;
-        model.poll_jobs();
         // Dropped files (the browser build reads them in the page).
         #[cfg(not(target_arch = "wasm32"))]
         for file in ctx.input(|i| i.raw.dropped_files.clone()) {
@@ -300,11 +299,8 @@ impl ShLabApp {
                 Err(e) => model.errors.push(format!("{name}: cannot read the dropped file: {e}")),
             }
         }
-        let needs = Needs { exact: Bindings::of(model.scene.effects).exact || self.lecture.needs().exact };
-        model.ensure(needs);
-        // The browser's brute force: about 8 ms of rows per frame.
-        model.step(0.008);
-        model.refresh();
+        // The browser's stepped exact map: about 8 ms of rows per frame.
+        model.advance(self.lecture.needs(), 0.008);
         self.lecture.keys(ctx, model);
         #[cfg(not(target_arch = "wasm32"))]
         self.lecture.poll_folder(model);

@@ -251,14 +251,9 @@ fn idle_frames_recompute_nothing() {
     }
 }
 
-/// Polls the model until no job runs.
+/// Waits the way every check does ([`Model::settle`]).
 fn wait_for_jobs(model: &mut Model) {
-    let timer = Timer::start();
-    while model.busy() {
-        assert!(timer.seconds() < JOB_TIMEOUT_SECONDS, "a job did not finish");
-        std::thread::sleep(std::time::Duration::from_millis(20));
-        model.poll_jobs();
-    }
+    model.settle(Needs::default(), JOB_TIMEOUT_SECONDS).unwrap_or_else(|e| panic!("{e}"));
 }
 
 #[test]
