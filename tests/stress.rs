@@ -24,6 +24,14 @@ const SETTLE_TIMEOUT: Duration = Duration::from_secs(300);
 /// allocator slack. A leaked probe (megabytes) or map is far more.
 const MEMORY_SLACK: f64 = 0.05;
 
+/// The memory check reads the process-wide allocator: every test of this
+/// file holds this lock, so no other test's probes are counted in it.
+static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+fn one_at_a_time() -> std::sync::MutexGuard<'static, ()> {
+    ONE_AT_A_TIME.lock().unwrap_or_else(std::sync::PoisonError::into_inner)
+}
+
 fn new_model() -> Model {
     let effects = Effects::SH_IRRADIANCE | Effects::ERROR_VIEW;
     let scene = Scene { effects, order: 2, ..Default::default() };
@@ -98,6 +106,7 @@ fn back_to_default(model: &mut Model) -> usize {
 
 #[test]
 fn ten_probes_in_a_row_while_the_order_and_window_change_every_frame() {
+    let _one = one_at_a_time();
     let mut model = new_model();
     settle(&mut model);
     let last = storm(&mut model);
@@ -144,6 +153,7 @@ fn ten_probes_in_a_row_while_the_order_and_window_change_every_frame() {
 
 #[test]
 fn a_preset_chosen_while_a_file_decodes_stays() {
+    let _one = one_at_a_time();
     let mut model = new_model();
     settle(&mut model);
     let name = assets::BUNDLED_PROBE_NAMES[0];
@@ -166,6 +176,7 @@ fn a_preset_chosen_while_a_file_decodes_stays() {
 /// fixed folder is picked up on the next check, jobs or not.
 #[test]
 fn a_lesson_folder_with_a_broken_file_is_reloaded_while_jobs_run() {
+    let _one = one_at_a_time();
     let dir = std::env::temp_dir().join(format!("shlab-stress-lessons-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).expect("temp dir");
