@@ -37,9 +37,13 @@ struct Cli {
     /// …lessons from this folder, reloaded when a file changes (default: the built-in ones)…
     #[arg(long)]
     lessons: Option<String>,
-    /// …opening this lesson (an id from `shlab lessons`).
+    /// …opening this lesson (an id from `shlab lessons`)…
     #[arg(long)]
     lesson: Option<String>,
+    /// …projecting probes on: auto (the GPU when the adapter has compute
+    /// and is not a software rasteriser such as lavapipe), cpu or gpu.
+    #[arg(long, default_value = "auto", value_parser = shlab::model::Projection::parse)]
+    projection: shlab::model::Projection,
     #[command(subcommand)]
     command: Option<Command>,
 }
@@ -106,7 +110,12 @@ pub fn run() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Some(command) => execute(command),
-        None => open_app(cli.probe, cli.effects, cli.mesh, cli.order, cli.lessons, cli.lesson),
+        None => open_app(
+            AppArgs { probe: cli.probe, effects: cli.effects, mesh: cli.mesh, order: cli.order },
+            cli.lessons,
+            cli.lesson,
+            cli.projection,
+        ),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -117,26 +126,34 @@ pub fn run() -> ExitCode {
     }
 }
 
-fn open_app(
+/// The scene the window opens on.
+struct AppArgs {
     probe: Option<String>,
     effects: Option<Effects>,
     mesh: Option<MeshKind>,
     order: Option<usize>,
+}
+
+fn open_app(
+    args: AppArgs,
     lessons: Option<String>,
     lesson: Option<String>,
+    projection: shlab::model::Projection,
 ) -> Result<(), CliError> {
+    let AppArgs { probe, effects, mesh, order } = args;
     if let Some(dir) = &lessons {
         // Say what is wrong before opening a window on broken lessons.
         shlab::lesson::load_dir(std::path::Path::new(dir), &shlab::ui::figures::vocabulary())?;
     }
-    let probe = match probe {
-        Some(path) => {
-            Some(shlab::model::ProbeState::new(load(&ProbeArgs { probe: path, layout: LayoutChoice::Auto })?))
-        }
+    // Decoded now (a bad file is an error before the window opens), projected
+    // by the app on the path `projection` chooses.
+    let unprojected = match probe {
+        Some(path) => Some(load(&ProbeArgs { probe: path, layout: LayoutChoice::Auto })?),
         None => None,
     };
     shlab::ui::run_native(shlab::ui::AppStart {
-        probe,
+        unprojected,
+        projection,
         effects,
         mesh,
         order,

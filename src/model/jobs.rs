@@ -13,6 +13,7 @@
 
 use super::ProbeId;
 use super::derived::{ErrorKey, MinimumKey};
+use super::projection::ProjectionPath;
 use super::state::{ExactResult, LoadError, ProbeState};
 use crate::reference::ErrorMetrics;
 use std::sync::atomic::{AtomicU32, Ordering};
@@ -96,9 +97,21 @@ pub fn load_as(
     choice: crate::probe::LayoutChoice,
     progress: Progress,
 ) -> Result<ProbeState, LoadError> {
+    load_projected(name, bytes, choice, &ProjectionPath::default(), progress)
+}
+
+/// [`load_as`] projected on `path` (the app's GPU when it has one: what
+/// the Load job runs), recording what ran with the probe.
+pub fn load_projected(
+    name: &str,
+    bytes: &[u8],
+    choice: crate::probe::LayoutChoice,
+    path: &ProjectionPath,
+    progress: Progress,
+) -> Result<ProbeState, LoadError> {
     let probe = super::state::decode_as(name, bytes, choice)?;
     progress(0.5);
-    Ok(ProbeState::new(probe))
+    Ok(ProbeState::projected(probe, path))
 }
 
 /// The exact map one frame at a time (the browser's way), for one probe:
@@ -176,6 +189,9 @@ pub struct Jobs {
     superseded: u64,
     /// The layout probe files are read as (the probe panel's menu).
     pub layout: crate::probe::LayoutChoice,
+    /// What projects loaded probes (the host sets the app's GPU here; the
+    /// CPU by default).
+    pub projection: ProjectionPath,
     /// The browser's jobs queued for the next [`Jobs::poll`] ([`Jobs::spawn_after_frame`]).
     #[cfg(target_arch = "wasm32")]
     queued: std::collections::VecDeque<Box<dyn FnOnce()>>,
@@ -198,6 +214,7 @@ impl Jobs {
             started: 0,
             superseded: 0,
             layout: crate::probe::LayoutChoice::Auto,
+            projection: ProjectionPath::default(),
             #[cfg(target_arch = "wasm32")]
             queued: std::collections::VecDeque::new(),
         }
@@ -261,9 +278,9 @@ impl Jobs {
 
     /// Loads a probe from file bytes in the background.
     pub fn load(&mut self, name: String, bytes: Vec<u8>) {
-        let choice = self.layout;
+        let (choice, path) = (self.layout, self.projection.clone());
         self.spawn(JobKind::Load(name.clone()), move |progress| {
-            JobResult::Probe(load_as(&name, &bytes, choice, progress))
+            JobResult::Probe(load_projected(&name, &bytes, choice, &path, progress))
         });
     }
 

@@ -14,6 +14,7 @@ pub mod edit;
 pub mod jobs;
 pub mod measure;
 pub mod measurements;
+pub mod projection;
 pub mod settings;
 pub mod state;
 
@@ -22,6 +23,7 @@ pub use edit::{BlendProbe, EDITABLE_ORDER};
 pub use jobs::{JobKind, JobResult, Jobs, Waker};
 pub use measure::{ResultRow, Timer};
 pub use measurements::{Pixels, Value};
+pub use projection::{Projection, ProjectionPath, ProjectionRun, Projector};
 pub use settings::{LightChange, Setting};
 pub use state::{LoadError, ProbeState, SUN_PROBE_NAME, auto_exposure, picture_exposure, sun_probe};
 
@@ -162,6 +164,9 @@ impl Model {
     fn show(&mut self, state: ProbeState) {
         for warning in state.probe.report.warnings(&state.probe.name) {
             self.note(warning);
+        }
+        if let Some(warning) = &state.projection.warning {
+            self.note(warning.clone());
         }
         if state.coefficients_only && self.scene.effects.intersects(self.exact_effects) {
             // What the student looked at becomes the SH irradiance, not an
@@ -481,9 +486,9 @@ impl Model {
             return;
         }
         if name == SUN_PROBE_NAME {
-            self.set_probe(ProbeState::new(sun_probe()));
+            self.set_probe(ProbeState::projected(sun_probe(), &self.jobs.projection));
         } else if name == crate::assets::DEFAULT_PROBE_NAME {
-            self.set_probe(ProbeState::new(crate::assets::default_probe()));
+            self.set_probe(ProbeState::projected(crate::assets::default_probe(), &self.jobs.projection));
         } else if cfg!(target_arch = "wasm32") && crate::assets::BUNDLED_PROBE_NAMES.contains(&name) {
             // The page fetches it from probes/ (see `take_probe_request`).
             self.probe_request = Some(name.to_string());

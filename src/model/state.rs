@@ -8,6 +8,7 @@
 //! instead of O(S·T).
 
 use super::measure::Timer;
+use super::projection::{ProjectionPath, ProjectionRun};
 use crate::probe::{Geometry, Layout, LayoutChoice, Probe};
 use crate::reference::{self, IrradianceMap};
 use crate::scene::MAX_ORDER;
@@ -137,6 +138,8 @@ pub struct ProbeState {
     /// L_lm up to [`MAX_ORDER`].
     pub radiance: Coefficients,
     pub project_seconds: f64,
+    /// What projected it (GPU or CPU, and why), as it ran: the status line's text.
+    pub projection: ProjectionRun,
     /// The exact irradiance on [`EXACT_GRID`], once computed.
     pub exact: Option<IrradianceMap>,
     pub exact_seconds: f64,
@@ -148,12 +151,21 @@ pub struct ProbeState {
 }
 
 impl ProbeState {
-    /// Projects once at the maximum order.
+    /// Projects once at the maximum order, on the CPU.
     pub fn new(probe: Probe) -> ProbeState {
         let timer = Timer::start();
         let radiance = project::project(&probe, MAX_ORDER);
         let project_seconds = timer.seconds();
         ProbeState::from_projection(probe, radiance, project_seconds)
+    }
+
+    /// Projects once at the maximum order on `path` (the GPU the app
+    /// chose, the CPU when there is none or it failed), recording what ran.
+    pub fn projected(probe: Probe, path: &ProjectionPath) -> ProbeState {
+        let (radiance, run) = path.project(&probe, MAX_ORDER);
+        let mut state = ProbeState::from_projection(probe, radiance, run.seconds);
+        state.projection = run;
+        state
     }
 
     /// A probe whose projection was done elsewhere.
@@ -170,6 +182,7 @@ impl ProbeState {
             probe: Arc::new(probe),
             radiance,
             project_seconds,
+            projection: ProjectionRun::cpu(super::projection::cpu_label(), project_seconds),
             exact: None,
             exact_seconds: 0.0,
             exact_texels: 0,
@@ -200,6 +213,7 @@ impl ProbeState {
             probe,
             radiance: sh::windowed(radiance, MAX_ORDER, &Window::None),
             project_seconds: 0.0,
+            projection: ProjectionRun::cpu("the coefficient table (nothing projected)".to_string(), 0.0),
             exact: None,
             exact_seconds: 0.0,
             exact_texels: 0,

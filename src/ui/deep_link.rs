@@ -24,6 +24,11 @@ pub struct AppStart {
     pub lesson: Option<String>,
     /// Natively: read lessons from this folder and reload on change.
     pub lessons_dir: Option<std::path::PathBuf>,
+    /// A probe decoded but not projected yet (`shlab --probe FILE`): the
+    /// app projects it where [`AppStart::projection`] says.
+    pub unprojected: Option<crate::probe::Probe>,
+    /// Where the app projects its probes (`shlab --projection auto|cpu|gpu`).
+    pub projection: crate::model::Projection,
 }
 
 /// The deep link of a scene, the inverse of [`AppStart::from_hash`]: order,

@@ -88,6 +88,8 @@ const LESSON_TEXT_SHARE: f32 = 0.42;
 pub struct ShLabApp {
     model: Model,
     lecture: Lecture,
+    /// Where probes are projected, as chosen (made again on a new device).
+    projection: crate::model::Projection,
     prefs: Prefs,
     viewport: Viewport,
     address_bar: deep_link::AddressBar,
@@ -114,6 +116,24 @@ fn app_fonts() -> egui::FontDefinitions {
     fonts
 }
 
+/// What projects the app's probes on `cc`'s device as `choice` says
+/// ([`crate::render::compute::app_projection`]): natively the GPU when
+/// there is a real one; the CPU without a device and in the browser.
+fn projection_of(cc: &eframe::CreationContext<'_>, choice: crate::model::Projection) -> crate::model::ProjectionPath {
+    #[cfg(not(target_arch = "wasm32"))]
+    if let Some(rs) = cc.wgpu_render_state.as_ref() {
+        return crate::render::compute::app_projection(choice, &rs.adapter, &rs.device, &rs.queue);
+    }
+    #[cfg(target_arch = "wasm32")]
+    let _ = (cc, choice);
+    let why = if cfg!(target_arch = "wasm32") {
+        "GPU not used: in the browser the Web Worker projects"
+    } else {
+        "GPU not used: no wgpu device"
+    };
+    crate::model::ProjectionPath::cpu(Some(why.to_string()))
+}
+
 /// The deep link of what is shown now (see [`link_hash`]).
 fn link_of(model: &Model, lecture: &Lecture) -> String {
     let state = model.probe();
@@ -133,7 +153,12 @@ impl ShLabApp {
             return ShLabApp::resume(cc, parked);
         }
         cc.egui_ctx.set_fonts(app_fonts());
-        let state = start.probe.unwrap_or_else(|| ProbeState::new(crate::assets::default_probe()));
+        let projection = projection_of(cc, start.projection);
+        let state = match (start.probe, start.unprojected) {
+            (Some(state), _) => state,
+            (None, Some(probe)) => ProbeState::projected(probe, &projection),
+            (None, None) => ProbeState::projected(crate::assets::default_probe(), &projection),
+        };
         let default_effects = Effects::DIFFUSE | Effects::SPECULAR | Effects::SH_IRRADIANCE | Effects::BACKGROUND;
         let mut camera = Camera::default();
         if let Some((yaw, pitch, distance)) = start.camera {
@@ -156,6 +181,10 @@ impl ShLabApp {
         };
         let window = start.window.unwrap_or(WindowKind::None);
         let mut model = Model::new(state, scene, window, waker, Bindings::exact_effects());
+        model.jobs.projection = projection;
+        if let Some(warning) = model.probe().projection.warning.clone() {
+            model.note(warning);
+        }
         let mut lecture = Lecture::new(start.lessons_dir, &mut model);
         if let Some(id) = start.lesson.as_deref()
             && !lecture.open(id, &mut model)
@@ -183,6 +212,7 @@ impl ShLabApp {
         ShLabApp {
             model,
             lecture,
+            projection: start.projection,
             prefs: Prefs::default(),
             viewport: Viewport::new(cc),
             address_bar: Default::default(),
@@ -202,6 +232,7 @@ impl ShLabApp {
         // A new context: its fonts sizes and colours are set again.
         app.prefs.styled = None;
         app.viewport = Viewport::new(cc);
+        app.model.jobs.projection = projection_of(cc, app.projection);
         app.model.note(format!(
             "The GPU device was lost ({reason}). SH Lab made a new one on {} and kept your probe, lesson and \
              settings.",

@@ -13,10 +13,14 @@
 //! Their shaders are `shaders/project.wgsl` and `shaders/exact.wgsl`,
 //! embedded like the scene's, and prefixed with constants from Rust.
 
+#[cfg(not(target_arch = "wasm32"))]
+mod app;
 mod exact;
 mod pixels;
 mod project;
 
+#[cfg(not(target_arch = "wasm32"))]
+pub use app::app_projection;
 pub use exact::GpuExactIrradiance;
 #[cfg(not(target_arch = "wasm32"))]
 pub use pixels::PixelReadback;
@@ -86,20 +90,6 @@ pub fn backend_label(info: &wgpu::AdapterInfo) -> String {
     format!("GPU ({:?}, {})", info.backend, info.name)
 }
 
-/// What projects the app's probes, for the status line: the CPU (the
-/// loader's worker thread natively with its thread pool, the Web Worker
-/// in the browser). `shlab sh --gpu` and `shlab bench` use the GPU.
-pub fn projection_path() -> String {
-    #[cfg(not(target_arch = "wasm32"))]
-    {
-        format!("projection: CPU ({} threads)", rayon::current_num_threads())
-    }
-    #[cfg(target_arch = "wasm32")]
-    {
-        "projection: CPU (Web Worker)".to_string()
-    }
-}
-
 /// A device for compute alone (the CLI, the benchmark and the tests): the
 /// adapter's own limits, so big probes fit one storage buffer.
 #[cfg(not(target_arch = "wasm32"))]
@@ -166,6 +156,27 @@ fn storage_buffer(device: &wgpu::Device, label: &str, bytes: &[u8], extra: wgpu:
         contents: bytes,
         usage: wgpu::BufferUsages::STORAGE | extra,
     })
+}
+
+/// A buffer of `usage` holding `bytes` (a multiple of 4), written through
+/// the queue: unlike a buffer mapped at creation, this does not panic on a
+/// lost device (the loss then shows as an error at the readback), so the
+/// app's projection can fall back to the CPU.
+fn queued_buffer(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    label: &str,
+    bytes: &[u8],
+    usage: wgpu::BufferUsages,
+) -> wgpu::Buffer {
+    let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some(label),
+        size: bytes.len() as u64,
+        usage: usage | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    queue.write_buffer(&buffer, 0, bytes);
+    buffer
 }
 
 /// Copies `source` (COPY_SRC) back to the CPU, blocking until it is there.

@@ -14,7 +14,7 @@
 // per-pixel pass needs none, so some of this is unused there.
 #![cfg_attr(target_arch = "wasm32", allow(dead_code, unused_imports))]
 
-use super::{ComputeError, WORKGROUP, check_limits, compile, compute_pipeline, storage_buffer};
+use super::{ComputeError, WORKGROUP, check_limits, compile, compute_pipeline, queued_buffer};
 use crate::probe::Probe;
 use crate::sh::{Coefficients, ShBasis, coefficient_count};
 use std::collections::HashMap;
@@ -128,7 +128,8 @@ impl GpuProjector {
         super::scoped(&device, || {
             let pipelines = self.pipelines(order)?;
             let basis: Vec<[f32; 4]> = ShBasis::<f32>::new(order).packed();
-            let basis = storage_buffer(&device, "sh basis", bytemuck::cast_slice(&basis), wgpu::BufferUsages::empty());
+            let storage = wgpu::BufferUsages::STORAGE;
+            let basis = queued_buffer(&device, &queue, "sh basis", bytemuck::cast_slice(&basis), storage);
             let partials = device.create_buffer(&wgpu::BufferDescriptor {
                 label: Some("projection partials"),
                 size: partial_bytes,
@@ -142,12 +143,7 @@ impl GpuProjector {
                 mapped_at_creation: false,
             });
             let uniform = |p: Params| {
-                use wgpu::util::DeviceExt;
-                device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                    label: Some("projection params"),
-                    contents: bytemuck::bytes_of(&p),
-                    usage: wgpu::BufferUsages::UNIFORM,
-                })
+                queued_buffer(&device, &queue, "projection params", bytemuck::bytes_of(&p), wgpu::BufferUsages::UNIFORM)
             };
             let mut first_group = 0;
             while first_group < groups {
@@ -155,8 +151,7 @@ impl GpuProjector {
                 let start = first_group * group_texels;
                 let end = ((first_group + batch_groups) * group_texels).min(texels.len());
                 let records: &[Texel] = if start < end { &texels[start..end] } else { &[Texel::zeroed()] };
-                let texel_buffer =
-                    storage_buffer(&device, "texels", bytemuck::cast_slice(records), wgpu::BufferUsages::empty());
+                let texel_buffer = queued_buffer(&device, &queue, "texels", bytemuck::cast_slice(records), storage);
                 let params = uniform(Params {
                     texel_count: (end.saturating_sub(start)) as u32,
                     first_group: first_group as u32,

@@ -274,7 +274,7 @@ fn layout_ui(ui: &mut egui::Ui, model: &mut Model) {
 fn open_file_ui(ui: &mut egui::Ui, model: &mut Model, prefs: &mut Prefs) {
     use crate::model::{JobKind, JobResult, LoadError, jobs};
     if ui.button("Open probe…").clicked() {
-        let choice = model.jobs.layout;
+        let (choice, projection) = (model.jobs.layout, model.jobs.projection.clone());
         // The dialog blocks, so it runs on the worker with the decoding.
         model.jobs.spawn(JobKind::Choose, move |progress| {
             let picked =
@@ -284,7 +284,7 @@ fn open_file_ui(ui: &mut egui::Ui, model: &mut Model, prefs: &mut Prefs) {
                 Some(path) => {
                     let name = path.display().to_string();
                     JobResult::Probe(match std::fs::read(&path) {
-                        Ok(bytes) => jobs::load_as(&name, &bytes, choice, progress),
+                        Ok(bytes) => jobs::load_projected(&name, &bytes, choice, &projection, progress),
                         Err(e) => Err(LoadError::Read { path: name, reason: e.to_string() }),
                     })
                 }
@@ -487,7 +487,8 @@ pub fn numbers_ui(ui: &mut egui::Ui, model: &Model) {
         }
         ui.separator();
         let state = model.probe();
-        ui.label(format!("projection (L = {MAX_ORDER}) {:.1} ms", state.project_seconds * 1e3));
+        // What really projected this probe, recorded when it ran.
+        ui.label(state.projection.status().replacen("projection:", &format!("projection (L = {MAX_ORDER}):"), 1));
         if state.exact.is_some() {
             ui.label(format!("· exact map {:.2} s over {} texels", state.exact_seconds, state.exact_texels));
         }

@@ -34,7 +34,7 @@ pub fn panel_ui(ui: &mut egui::Ui, model: &mut Model, lecture: &Lecture, prefs: 
                 ui.ctx().copy_text(format!("#{link}"));
             }
         });
-        viewport.shader_ui(ui, model.scene.effects);
+        viewport.shader_ui(ui, model.scene.effects, &model.probe().projection.status());
         ui.label(
             egui::RichText::new(format!("frame {:.1} ms · render {:.1} ms", model.frame_ms, model.render_ms)).small(),
         );

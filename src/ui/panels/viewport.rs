@@ -69,7 +69,7 @@ impl Viewport {
     }
 
     /// The key's shader size and bindings, and how many pipelines exist.
-    pub fn shader_ui(&mut self, ui: &mut egui::Ui, key: Effects) {
+    pub fn shader_ui(&mut self, ui: &mut egui::Ui, key: Effects, projection: &str) {
         let Some(renderer) = self.renderer.as_mut() else { return };
         match renderer.variant(key) {
             Ok(v) => {
@@ -94,7 +94,7 @@ impl Viewport {
             egui::RichText::new(format!(
                 "{compiled} pipeline(s) compiled so far; backend {}; {}; {}",
                 self.adapter,
-                crate::render::compute::projection_path(),
+                projection,
                 renderer.exact_path()
             ))
             .small(),
