@@ -520,3 +520,14 @@ fn no_figure_draws_outside_its_rect() {
 
 mod driven;
 mod pictures;
+
+#[test]
+fn the_status_line_names_what_projected_the_probe_shown() {
+    // The overview lists the numbers; without a wgpu device the CPU projects and says why.
+    let (ctx, mut app) = app(AppStart { lesson: Some("overview".into()), ..Default::default() });
+    let texts = frame(&ctx, &mut app, Vec::new()).join("\n");
+    let expected = format!("projection (L = {MAX_ORDER}): CPU (");
+    assert!(texts.contains(&expected), "{texts}");
+    assert!(texts.contains("GPU not used: no wgpu device"), "{texts}");
+    assert!(!app.model.probe().projection.on_gpu());
+}
