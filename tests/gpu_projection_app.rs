@@ -6,7 +6,7 @@
 //! why; a GPU projection that fails falls back to the CPU with a warning.
 //! Skipped, with the reason printed, where no adapter exists.
 
-use shlab::model::{JobKind, Model, ProbeState, Projection, ProjectionPath, SUN_PROBE_NAME, Setting, Timer};
+use shlab::model::{Model, Needs, ProbeState, Projection, ProjectionPath, SUN_PROBE_NAME, Setting};
 use shlab::render::Bindings;
 use shlab::render::compute::app_projection;
 use shlab::scene::Scene;
@@ -70,12 +70,8 @@ fn forced_gpu_projects_the_default_probe_and_the_sun_like_the_cpu() {
     // The default probe through the Load job, on the loader thread.
     let name = shlab::assets::DEFAULT_PROBE_NAME;
     model.jobs.load(name.to_string(), shlab::assets::DEFAULT_PROBE.to_vec());
-    let timer = Timer::start();
-    while model.jobs.running(&JobKind::Load(name.to_string())) || model.probe().probe.name != name {
-        assert!(timer.seconds() < JOB_TIMEOUT_SECONDS, "the Load job did not finish");
-        std::thread::sleep(std::time::Duration::from_millis(10));
-        model.poll_jobs();
-    }
+    model.settle(Needs::default(), JOB_TIMEOUT_SECONDS).unwrap_or_else(|e| panic!("the Load job: {e}"));
+    assert_eq!(model.probe().probe.name, name, "the loaded probe is shown");
     let cpu = ProbeState::new(shlab::assets::default_probe());
     let state = model.probe();
     let status = state.projection.status();
