@@ -95,6 +95,11 @@ impl<K: PartialEq + Copy, V> JobMemo<K, V> {
         !self.holds(&key)
     }
 
+    /// Whether `key` is what the shown state needs now.
+    pub fn wants(&self, key: &K) -> bool {
+        self.wanted.as_ref() == Some(key)
+    }
+
     /// A value computed for `key` (kept even if the state moved on meanwhile).
     pub fn finish(&mut self, key: K, value: V) {
         self.computed += 1;

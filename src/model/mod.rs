@@ -396,10 +396,13 @@ impl Model {
                 // One at a time: a slider sweeping 2 → 16 starts the order
                 // wanted when the running one finishes, not fifteen jobs.
                 Some(exact) if !self.jobs.running(&JobKind::Error) => {
-                    let (turned, exact) = (turned.clone(), exact.clone());
-                    self.jobs.spawn_after_frame(JobKind::Error, move |_| {
-                        let metrics = crate::reference::sh_error(&turned, order, &window, &exact).1;
-                        JobResult::Error(error_key, Some(metrics))
+                    let (radiance, exact) = (turned.clone(), exact.clone());
+                    self.jobs.spawn_derived(jobs::DerivedWork::Error {
+                        key: error_key,
+                        radiance,
+                        order,
+                        window,
+                        exact,
                     });
                 }
                 Some(_) => {}
@@ -411,10 +414,8 @@ impl Model {
                 let value = crate::sh::min_irradiance(unturned, order, &window);
                 self.derived.min_irradiance.finish(minimum_key, value);
             } else if !self.jobs.running(&JobKind::MinIrradiance) {
-                let unturned = unturned.clone();
-                self.jobs.spawn_after_frame(JobKind::MinIrradiance, move |_| {
-                    JobResult::MinIrradiance(minimum_key, crate::sh::min_irradiance(&unturned, order, &window))
-                });
+                let radiance = unturned.clone();
+                self.jobs.spawn_derived(jobs::DerivedWork::MinIrradiance { key: minimum_key, radiance, order, window });
             }
         }
     }
