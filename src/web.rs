@@ -42,6 +42,18 @@ extern "C" {
     /// progress, 0 to 1, which it posts to the page.
     #[wasm_bindgen(js_name = shlabExactProgress)]
     fn exact_progress_hook(fraction: f64);
+    /// web/app.js's hook: a step of the start (window.shlabStartTimes\[step\]
+    /// = performance.now(), the first time only), for web/test/first-frame.mjs.
+    #[wasm_bindgen(js_name = shlabMark)]
+    fn mark_hook(step: &str);
+}
+
+/// Records a step of the page's start (adapter and device ready, default
+/// probe decoded and projected, each pipeline built, first pass begun) in
+/// `window.shlabStartTimes`: where the time to the first frame goes. Called
+/// on the page's thread only (the worker defines no hook).
+pub(crate) fn mark(step: &str) {
+    mark_hook(step);
 }
 
 #[wasm_bindgen]
@@ -78,6 +90,7 @@ impl WebHandle {
                 canvas,
                 options,
                 Box::new(|cc| {
+                    mark("device");
                     // The page times its first drawn frame (the browser test
                     // reads window.shlabFirstFrame): told once, at the end of
                     // the first pass, which paints right after it.
@@ -90,7 +103,18 @@ impl WebHandle {
                             }
                         }),
                     );
-                    Ok(Box::new(Host::new(cc, ShLabApp::new(cc, start))))
+                    let began = std::sync::atomic::AtomicBool::new(false);
+                    cc.egui_ctx.on_begin_pass(
+                        "first pass",
+                        Arc::new(move |_| {
+                            if !began.swap(true, std::sync::atomic::Ordering::Relaxed) {
+                                mark("pass");
+                            }
+                        }),
+                    );
+                    let app = ShLabApp::new(cc, start);
+                    mark("app");
+                    Ok(Box::new(Host::new(cc, app)))
                 }),
             )
             .await
@@ -322,25 +346,8 @@ impl WebHandle {
         report: String,
     ) {
         let Some(mut app) = self.app() else { return };
-        let state = (|| {
-            let layout = Layout::from_name(&layout).ok_or_else(|| format!("{name}: unknown layout '{layout}'"))?;
-            if pixels.len() != 3 * width * height
-                || small_pixels.len() != 3 * small_width * small_height
-                || radiance.len() != 3 * crate::sh::coefficient_count(crate::scene::MAX_ORDER)
-            {
-                return Err(format!("{name}: the decoded arrays do not match {width}×{height}"));
-            }
-            let rgb = |v: &[f32]| v.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect::<Vec<_>>();
-            let report = serde_json::from_str::<LoadReport>(&report).unwrap_or_default();
-            let mut probe =
-                Probe::from_pixels(&name, layout, width, height, rgb(&pixels)).map_err(|e| e.to_string())?;
-            let mut small = Probe::from_pixels(&name, layout, small_width, small_height, rgb(&small_pixels))
-                .map_err(|e| e.to_string())?;
-            small.report = report.clone();
-            probe.report = report;
-            let radiance = radiance.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect();
-            Ok(ProbeState::from_parts(probe, small, radiance, project_seconds))
-        })();
+        let arrays = DecodedArrays { width, height, pixels, small_width, small_height, small_pixels, radiance };
+        let state = arrays.state(&name, &layout, project_seconds, &report);
         app.open_state(state.map_err(LoadError::Handover));
     }
 
@@ -349,6 +356,41 @@ impl WebHandle {
         if let Some(mut app) = self.app() {
             app.open_state(Err(LoadError::Handover(message)));
         }
+    }
+}
+
+/// A [`DecodedProbe`]'s arrays as the page received them.
+struct DecodedArrays {
+    width: usize,
+    height: usize,
+    pixels: Vec<f32>,
+    small_width: usize,
+    small_height: usize,
+    small_pixels: Vec<f32>,
+    radiance: Vec<f64>,
+}
+
+impl DecodedArrays {
+    /// The probe state they describe; checks the sizes again (a mismatch
+    /// is a message naming the probe, not a panic).
+    fn state(self, name: &str, layout: &str, project_seconds: f64, report: &str) -> Result<ProbeState, String> {
+        let DecodedArrays { width, height, pixels, small_width, small_height, small_pixels, radiance } = self;
+        let layout = Layout::from_name(layout).ok_or_else(|| format!("{name}: unknown layout '{layout}'"))?;
+        if pixels.len() != 3 * width * height
+            || small_pixels.len() != 3 * small_width * small_height
+            || radiance.len() != 3 * crate::sh::coefficient_count(crate::scene::MAX_ORDER)
+        {
+            return Err(format!("{name}: the decoded arrays do not match {width}×{height}"));
+        }
+        let rgb = |v: &[f32]| v.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect::<Vec<_>>();
+        let report = serde_json::from_str::<LoadReport>(report).unwrap_or_default();
+        let mut probe = Probe::from_pixels(name, layout, width, height, rgb(&pixels)).map_err(|e| e.to_string())?;
+        let mut small = Probe::from_pixels(name, layout, small_width, small_height, rgb(&small_pixels))
+            .map_err(|e| e.to_string())?;
+        small.report = report.clone();
+        probe.report = report;
+        let radiance = radiance.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect();
+        Ok(ProbeState::from_parts(probe, small, radiance, project_seconds))
     }
 }
 
@@ -584,5 +626,132 @@ impl WebHandle {
     /// The verdict shown under question `number` (from 1) of the lesson, or "".
     pub fn question_verdict(&self, number: usize) -> String {
         crate::ui::panels::marks::text_of(&format!("question {number} verdict")).unwrap_or_default()
+    }
+}
+
+/// A certified minimum or SH error the model asks the worker for
+/// ([`crate::model::jobs::DerivedRequest`]): its number, to pass back with
+/// the answer, and the plain arrays the worker's [`compute_derived`] takes.
+#[wasm_bindgen]
+pub struct DerivedJob {
+    id: u64,
+    request: crate::model::jobs::DerivedRequest,
+}
+
+impl std::fmt::Debug for DerivedJob {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("DerivedJob").field("id", &self.id).field("kind", &self.request.kind).finish_non_exhaustive()
+    }
+}
+
+#[wasm_bindgen]
+impl DerivedJob {
+    pub fn id(&self) -> f64 {
+        self.id as f64
+    }
+
+    /// "min" or "error".
+    pub fn kind(&self) -> String {
+        self.request.kind.name().to_string()
+    }
+
+    /// RGB radiance coefficients, row by row.
+    pub fn radiance(&self) -> Vec<f64> {
+        self.request.radiance.clone()
+    }
+
+    pub fn order(&self) -> usize {
+        self.request.order
+    }
+
+    /// The window as numbers (`jobs::encode_window`).
+    pub fn window(&self) -> Vec<f64> {
+        self.request.window.clone()
+    }
+
+    /// The exact map for the error (0×0 and empty for the minimum).
+    pub fn exact_width(&self) -> usize {
+        self.request.exact_width
+    }
+
+    pub fn exact_height(&self) -> usize {
+        self.request.exact_height
+    }
+
+    /// RGB per normal, row by row (a copy, transferred to the worker).
+    pub fn exact(&self) -> Vec<f64> {
+        self.request.exact.clone()
+    }
+}
+
+/// The worker's half of a [`DerivedJob`]: `jobs::answer_derived`, the
+/// native job's functions, on the arrays the page handed over. The error
+/// says what does not fit.
+#[wasm_bindgen]
+#[allow(clippy::too_many_arguments)]
+pub fn compute_derived(
+    kind: String,
+    radiance: Vec<f64>,
+    order: usize,
+    window: Vec<f64>,
+    exact_width: usize,
+    exact_height: usize,
+    exact: Vec<f64>,
+) -> Result<Vec<f64>, String> {
+    use crate::model::jobs::{DerivedKind, DerivedRequest, answer_derived};
+    let kind = DerivedKind::from_name(&kind).ok_or_else(|| format!("no derived job {kind:?}"))?;
+    answer_derived(&DerivedRequest { kind, radiance, order, window, exact_width, exact_height, exact })
+}
+
+#[wasm_bindgen]
+impl WebHandle {
+    /// The page has a module worker for the certified minimum and the SH
+    /// error (on), or has lost it (off: the page computes them, the ones
+    /// asked and not answered too).
+    pub fn set_derived_worker(&self, on: bool) {
+        if let Some(mut app) = self.app() {
+            let model = app.model_mut();
+            if on {
+                model.jobs.derived_worker = true;
+            } else {
+                model.derived_worker_lost();
+            }
+        }
+    }
+
+    /// The next certified minimum or SH error for the worker, taken once
+    /// (the page polls this), or undefined.
+    pub fn take_derived_request(&self) -> Option<DerivedJob> {
+        let (id, request) = self.app()?.model_mut().take_derived_request()?;
+        Some(DerivedJob { id, request })
+    }
+
+    /// The worker's answer to job `id`; false when it was dropped (the
+    /// order, window or probe changed meanwhile) or does not fit.
+    pub fn load_derived(&self, id: f64, values: Vec<f64>) -> bool {
+        self.app().is_some_and(|mut app| app.model_mut().take_worker_derived(id as u64, &values))
+    }
+
+    /// The worker failed job `id`: say why; the page computes them from now on.
+    pub fn derived_failed(&self, message: String) {
+        if let Some(mut app) = self.app() {
+            let model = app.model_mut();
+            model.note(format!("{message} (computed on the page instead)"));
+            model.derived_worker_lost();
+        }
+    }
+
+    /// The status line's numbers as JSON, null while computing: `{"min_irradiance",
+    /// "nrms", "max_rel"}` (luminance), for the browser test.
+    pub fn status_numbers(&self) -> String {
+        let Some(app) = self.app() else { return String::new() };
+        let model = app.model();
+        let error = model.error();
+        serde_json::json!({
+            "min_irradiance": model.min_irradiance(),
+            "nrms": error.map(|e| e.nrms[3]),
+            "max_rel": error.map(|e| e.max_rel[3]),
+        })
+        .to_string()
     }
 }

@@ -30,6 +30,13 @@ window.shlabFramePainted = () => {
   requestAnimationFrame(() => { window.shlabFirstFrame ??= performance.now(); });
 };
 
+// A step of the start (src/web.rs's mark: device ready, default probe
+// decoded and projected, each pipeline built, first pass begun), kept the
+// first time it happens, in ms since navigation start, beside the page's
+// own steps: web/test/first-frame.mjs prints them.
+window.shlabStartTimes = { script: performance.now() };
+window.shlabMark = (step) => { window.shlabStartTimes[step] ??= performance.now(); };
+
 // WebGPU first; WebGL2 when there is no WebGPU adapter or ?backend=webgl.
 async function chooseBackend() {
   const forced = new URLSearchParams(location.search).get("backend");
@@ -175,6 +182,44 @@ function onExactMessage(m) {
   }
 }
 
+// The status line's certified minimum of E_L and SH error run in the
+// worker too (JobKind::MinIrradiance and ::Error, the native model jobs):
+// the app asks (take_derived_request, polled below) with the coefficients,
+// order, window and, for the error, the exact map; the worker answers with
+// the numbers, tagged with the job's number; the app drops an answer for
+// an order, window or probe it no longer shows, and says "computing…"
+// meanwhile. window.shlabDerivedLoads records each answer. After a failure
+// the app computes them on the page for the session.
+window.shlabDerivedLoads = [];
+let derivedInWorker = true;
+function postDerivedRequests() {
+  if (!worker || !derivedInWorker || restarting || current().has_panicked()) return;
+  for (let job; (job = current().take_derived_request());) {
+    const radiance = job.radiance(), window_ = job.window(), exact = job.exact();
+    worker.postMessage({ derived: job.id(), kind: job.kind(), radiance, order: job.order(), window: window_,
+                         width: job.exact_width(), height: job.exact_height(), exact }, [radiance.buffer, exact.buffer]);
+    pendingDerived.set(job.id(), job.kind());
+    job.free();
+  }
+}
+const pendingDerived = new Map();
+function onDerivedMessage(m) {
+  const kind = pendingDerived.get(m.derived);
+  pendingDerived.delete(m.derived);
+  if (m.values) {
+    const kept = current().load_derived(m.derived, m.values);
+    window.shlabDerivedLoads.push({ kind, via: "worker", kept });
+  } else {
+    derivedInWorker = false;
+    current().derived_failed(m.error || "the worker could not start (" + m.fatal + ")");
+    window.shlabDerivedLoads.push({ kind, via: "worker", kept: false, error: m.error || m.fatal });
+    if (m.restart && worker) {
+      worker.terminate();
+      startWorker();
+    }
+  }
+}
+
 function startWorker() {
   try {
     worker = new Worker(new URL("./worker.js", import.meta.url), { type: "module" });
@@ -182,6 +227,10 @@ function startWorker() {
     // A new worker: an exact map asked of a previous one is asked again.
     current().set_exact_worker(false);
     current().set_exact_worker(exactInWorker);
+    // The same for the minima and errors asked of a previous one.
+    pendingDerived.clear();
+    current().set_derived_worker(false);
+    current().set_derived_worker(derivedInWorker);
   } catch (e) {
     console.warn("no module worker; probes decode on the page: " + e);
     worker = null;
@@ -191,6 +240,7 @@ function startWorker() {
     console.warn("the probe worker failed (" + (e.message || "no message") + "); probes decode on the page");
     worker = null;
     current().set_exact_worker(false);
+    current().set_derived_worker(false);
     for (const [, job] of pending) inPage(job.name, job.bytes);
     pending.clear();
     showProgress(null);
@@ -198,6 +248,7 @@ function startWorker() {
   worker.onmessage = (event) => {
     const m = event.data;
     if (m.exact !== undefined) return onExactMessage(m);
+    if (m.derived !== undefined) return onDerivedMessage(m);
     const job = pending.get(m.id);
     if (!job) return;
     if (m.stage) { showProgress(job.name + ": " + m.stage, m.fraction); return; }
@@ -207,6 +258,7 @@ function startWorker() {
       console.warn("the probe worker could not start (" + m.fatal + "); probes decode on the page");
       worker = null;
       current().set_exact_worker(false);
+      current().set_derived_worker(false);
       inPage(job.name, job.bytes);
     } else if (m.error) {
       current().probe_failed(m.error);
@@ -328,9 +380,14 @@ try {
     });
     throw new Error("handled");
   }
-  // Where the start's time goes (ms since navigation start), beside
-  // window.shlabFirstFrame: the browser test prints them.
-  window.shlabStartTimes = { script: performance.now() };
+  // Where the start's time goes: window.shlabStartTimes (above).
+  // The wasm is fetched and compiled while the browser looks for a GPU
+  // adapter (both take the best part of a second on SwiftShader): started
+  // here, awaited below.
+  const compiling = compileWasm();
+  compiling.catch(() => {});
+  const glue = import("./shlab.js");
+  glue.catch(() => {});
   const backend = await chooseBackend();
   window.shlabStartTimes.backend = performance.now();
   if (backend === "webgl" && !hasWebGl2()) {
@@ -338,11 +395,11 @@ try {
          "Try a current Chrome, Edge, Firefox or Safari, or enable hardware acceleration.");
   } else {
     statusText.textContent = "Loading SH Lab (" + backend + ")…";
-    const wasm = await import("./shlab.js");
+    const wasm = await glue;
     wasmExports = wasm;
     // Compiled once: the page and the probe worker share the module.
     try {
-      wasmModule = await compileWasm();
+      wasmModule = await compiling;
       window.shlabStartTimes.compiled = performance.now();
     } catch (e) {
       if (isOutOfMemory(e)) throw e;
@@ -385,6 +442,7 @@ try {
       else console.warn("probes/" + wanted + ": " + response.status);
     }, 200);
     setInterval(postExactRequest, 100);
+    setInterval(postDerivedRequests, 50);
     // A panic stops the app: say so instead of leaving a frozen canvas.
     // A lost GPUDevice is seen by the app (wgpu's device-lost callback).
     const watch = setInterval(() => {

@@ -7,11 +7,17 @@
 // It also computes exact irradiance maps (the native job's function,
 // compute_exact_map): the page posts {exact, name, layout, width, height,
 // pixels} and gets {exact, fraction} as it goes, then {exact, map...} or
-// {exact, error}. And it runs the ?bench tables: {bench: topic} answers
+// {exact, error}. It computes the status line's certified minimum of E_L
+// and the SH error against the exact map (compute_derived, the native
+// jobs' functions): {derived, kind, radiance, order, window, width, height,
+// exact} answers {derived, values} or {derived, error}. And it runs the ?bench tables: {bench: topic} answers
 // {bench, markdown} or {bench, error}.
-import init, { decode_probe, compute_exact_map, bench_table } from "./shlab.js";
+import init, { decode_probe, compute_exact_map, compute_derived, bench_table } from "./shlab.js";
 
 let ready = null;
+
+// The page's start marks (src/web.rs's mark) have nothing to time here.
+self.shlabMark = () => {};
 
 // The wasm's progress hook while an exact map is computed (a global: the
 // module imports it by name). Posts at most every 2%.
@@ -39,6 +45,16 @@ function exactMap(m) {
   }
 }
 
+function derived(m) {
+  try {
+    const values = compute_derived(m.kind, m.radiance, m.order, m.window, m.width, m.height, m.exact);
+    self.postMessage({ derived: m.derived, values }, [values.buffer]);
+  } catch (e) {
+    const trapped = e instanceof WebAssembly.RuntimeError || e instanceof RangeError;
+    self.postMessage({ derived: m.derived, error: "the worker's " + m.kind + " stopped (" + String(e && e.message || e) + ")", restart: trapped });
+  }
+}
+
 function benchTable(m) {
   try {
     self.postMessage({ bench: m.bench, markdown: bench_table(m.bench) });
@@ -58,11 +74,12 @@ self.onmessage = async (event) => {
   } catch (e) {
     // The module did not start here: the page decodes this one itself
     // (and steps the exact map itself).
-    const { exact, bench } = event.data;
-    self.postMessage({ id, exact, bench, fatal: String(e && e.message || e) });
+    const { exact, derived, bench } = event.data;
+    self.postMessage({ id, exact, derived, bench, fatal: String(e && e.message || e) });
     return;
   }
   if ("exact" in event.data) return exactMap(event.data);
+  if ("derived" in event.data) return derived(event.data);
   if ("bench" in event.data) return benchTable(event.data);
   try {
     self.postMessage({ id, stage: "decoding", fraction: 0.1 });

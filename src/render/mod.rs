@@ -292,7 +292,14 @@ impl Renderer {
         use std::collections::hash_map::Entry;
         match self.variants.entry(effects) {
             Entry::Occupied(built) => Ok(built.into_mut()),
-            Entry::Vacant(slot) => Ok(slot.insert(pipelines::build_variant(&self.device, &self.sources, effects)?)),
+            Entry::Vacant(slot) => {
+                #[cfg(target_arch = "wasm32")]
+                crate::web::mark(&format!("pipeline {effects} begins"));
+                let variant = pipelines::build_variant(&self.device, &self.sources, effects)?;
+                #[cfg(target_arch = "wasm32")]
+                crate::web::mark(&format!("pipeline {effects} built"));
+                Ok(slot.insert(variant))
+            }
         }
     }
 

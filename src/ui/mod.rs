@@ -133,7 +133,16 @@ impl ShLabApp {
             return ShLabApp::resume(cc, parked);
         }
         cc.egui_ctx.set_fonts(app_fonts());
-        let state = start.probe.unwrap_or_else(|| ProbeState::new(crate::assets::default_probe()));
+        #[cfg(target_arch = "wasm32")]
+        crate::web::mark("fonts");
+        let state = start.probe.unwrap_or_else(|| {
+            let probe = crate::assets::default_probe();
+            #[cfg(target_arch = "wasm32")]
+            crate::web::mark("probe decoded");
+            ProbeState::new(probe)
+        });
+        #[cfg(target_arch = "wasm32")]
+        crate::web::mark("probe projected");
         let default_effects = Effects::DIFFUSE | Effects::SPECULAR | Effects::SH_IRRADIANCE | Effects::BACKGROUND;
         let mut camera = Camera::default();
         if let Some((yaw, pitch, distance)) = start.camera {
@@ -340,7 +349,17 @@ impl eframe::App for ShLabApp {
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         let frame_timer = Timer::start();
         let ctx = ui.ctx().clone();
+        // The first pass's steps, for web/test/first-frame.mjs.
+        #[cfg(target_arch = "wasm32")]
+        let first = ctx.cumulative_pass_nr() == 0;
+        let mark = |_step: &str| {
+            #[cfg(target_arch = "wasm32")]
+            if first {
+                crate::web::mark(_step);
+            }
+        };
         self.update_model(&ctx);
+        mark("model updated");
         let ShLabApp { model, lecture, prefs, viewport, address_bar, layout, .. } = self;
         if prefs.styled != Some((prefs.dark, lecture.presenter)) {
             style::apply(&ctx, prefs.dark, lecture.presenter);
@@ -358,6 +377,7 @@ impl eframe::App for ShLabApp {
                     egui::ScrollArea::vertical().show(ui, |ui| panels::controls::panel_ui(ui, model, lecture, prefs));
                 });
             layout.controls = Some(controls.response.rect);
+            mark("controls drawn");
         }
         let figure = lecture.has_figure();
         let share = lesson_share(figure, presenter);
@@ -386,14 +406,17 @@ impl eframe::App for ShLabApp {
                 ui.advance_cursor_after_rect(rect);
             });
         layout.lesson = Some(lesson.response.rect);
+        mark("lesson drawn");
         address_bar.follow(&link_of(model, lecture));
         if !presenter {
             let status = egui::Panel::bottom("status")
                 .show(ui, |ui| panels::status::panel_ui(ui, model, lecture, prefs, viewport));
             layout.status = Some(status.response.rect);
+            mark("status drawn");
         }
         // A control moved this frame: the window and numbers follow now.
         model.refresh();
+        mark("model refreshed");
         let central = egui::CentralPanel::default().show(ui, |ui| viewport.ui(ui, frame, model));
         layout.viewport = viewport.rect.or(Some(central.response.rect));
         if let Some(action) = action {

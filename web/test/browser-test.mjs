@@ -230,7 +230,22 @@ async function checkExactInWorker(page, name, query, errors) {
   if (!state.loads.some((l) => l.via === "worker" && l.kept)) errors.push(`the exact map did not come through the worker: ${JSON.stringify(state.loads)}`);
   if (!(state.progress > 0)) errors.push("the worker posted no progress for the exact map");
   if (stats(img, 0.3, 0.0, 1.0, 0.85).sd < 5) errors.push("the error view is uniform");
+  // The status line's min E_L and SH error came from the worker too
+  // (JobKind::MinIrradiance and ::Error, not inline on the page).
+  await waitUntil(page, () => {
+    const n = JSON.parse(window.shlab.status_numbers() || "{}");
+    return n.min_irradiance !== null && n.nrms !== null && n.min_irradiance !== undefined;
+  }, null, { timeout: DERIVED_TIMEOUT_MS }).catch(() => {});
+  const numbers = await page.evaluate(() => ({ shown: window.shlab.status_numbers(), loads: window.shlabDerivedLoads }));
+  console.log(`${name}: status line ${numbers.shown}; worker answers ${JSON.stringify(numbers.loads)}`);
+  const shown = JSON.parse(numbers.shown || "{}");
+  if (!Number.isFinite(shown.min_irradiance) || !Number.isFinite(shown.nrms)) errors.push(`the status line's min E_L and error did not arrive: ${numbers.shown}`);
+  for (const kind of ["min", "error"]) {
+    if (!numbers.loads.some((l) => l.kind === kind && l.via === "worker" && l.kept)) errors.push(`no ${kind} answer from the worker was kept: ${JSON.stringify(numbers.loads)}`);
+  }
 }
+/// How long the status line's min E_L and error may take after the exact map.
+const DERIVED_TIMEOUT_MS = 60_000;
 
 /// `lessons`: "presenter" steps through every lesson in presenter mode (F),
 /// "desk" in the normal layout; false skips them.

@@ -55,6 +55,8 @@ impl Viewport {
             }
             None => (None, "no wgpu device".to_string()),
         };
+        #[cfg(target_arch = "wasm32")]
+        crate::web::mark("renderer");
         Viewport {
             renderer,
             target: None,
@@ -168,7 +170,15 @@ impl Viewport {
         let turned = (model.scene.probe_rotation, model.radiance().as_slice());
         // Until the exact map is done, draw what is already true: the SH result.
         let effects = while_computing(model.scene.effects, model.probe().exact.is_some());
+        #[cfg(target_arch = "wasm32")]
+        if self.frames_drawn == 0 {
+            crate::web::mark("upload begins");
+        }
         self.uploaded.sync(renderer, effects, model.probe(), model.probe_id(), turned);
+        #[cfg(target_arch = "wasm32")]
+        if self.frames_drawn == 0 {
+            crate::web::mark("upload done");
+        }
         if self.target.as_ref().is_none_or(|v| v.size != px) {
             let usage = wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING;
             let texture = crate::render::texture_2d(renderer.device(), "viewport", px.0, px.1, TARGET_FORMAT, usage);
@@ -194,6 +204,10 @@ impl Viewport {
             &shown
         };
         let drawn = renderer.render(scene, &target.view, px.0, px.1);
+        #[cfg(target_arch = "wasm32")]
+        if self.frames_drawn == 0 {
+            crate::web::mark("scene encoded");
+        }
         match drawn {
             Ok(()) => self.frames_drawn += 1,
             Err(e) => model.note(format!("render: {e}")),
