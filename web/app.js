@@ -197,7 +197,7 @@ function postDerivedRequests() {
   for (let job; (job = current().take_derived_request());) {
     const radiance = job.radiance(), window_ = job.window(), exact = job.exact();
     worker.postMessage({ derived: job.id(), kind: job.kind(), radiance, order: job.order(), window: window_,
-                         width: job.exact_width(), height: job.exact_height(), exact }, [radiance.buffer, exact.buffer]);
+                         width: job.exact_width(), height: job.exact_height(), map: exact }, [radiance.buffer, exact.buffer]);
     pendingDerived.set(job.id(), job.kind());
     job.free();
   }

@@ -10,7 +10,7 @@
 // {exact, error}. It computes the status line's certified minimum of E_L
 // and the SH error against the exact map (compute_derived, the native
 // jobs' functions): {derived, kind, radiance, order, window, width, height,
-// exact} answers {derived, values} or {derived, error}. And it runs the ?bench tables: {bench: topic} answers
+// map} answers {derived, values} or {derived, error}. And it runs the ?bench tables: {bench: topic} answers
 // {bench, markdown} or {bench, error}.
 import init, { decode_probe, compute_exact_map, compute_derived, bench_table } from "./shlab.js";
 
@@ -47,7 +47,7 @@ function exactMap(m) {
 
 function derived(m) {
   try {
-    const values = compute_derived(m.kind, m.radiance, m.order, m.window, m.width, m.height, m.exact);
+    const values = compute_derived(m.kind, m.radiance, m.order, m.window, m.width, m.height, m.map);
     self.postMessage({ derived: m.derived, values }, [values.buffer]);
   } catch (e) {
     const trapped = e instanceof WebAssembly.RuntimeError || e instanceof RangeError;
@@ -78,8 +78,8 @@ self.onmessage = async (event) => {
     self.postMessage({ id, exact, derived, bench, fatal: String(e && e.message || e) });
     return;
   }
-  if ("exact" in event.data) return exactMap(event.data);
   if ("derived" in event.data) return derived(event.data);
+  if ("exact" in event.data) return exactMap(event.data);
   if ("bench" in event.data) return benchTable(event.data);
   try {
     self.postMessage({ id, stage: "decoding", fraction: 0.1 });
