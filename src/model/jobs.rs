@@ -301,7 +301,8 @@ impl Jobs {
             Err(std::sync::mpsc::TryRecvError::Disconnected) => false,
         });
         finished.sort_by_key(|(started, _)| *started);
-        let mut fresh = Vec::with_capacity(finished.len());
+        let mut fresh = Vec::with_capacity(finished.len() + 1);
+        fresh.extend(self.run_derived_inline());
         for (started, result) in finished {
             match result {
                 JobResult::Probe(Ok(_)) if started <= self.superseded => {}
@@ -602,18 +603,38 @@ impl Jobs {
     /// when there is one (the page takes it with [`Jobs::take_derived_request`]),
     /// else as [`Jobs::spawn_after_frame`] (a thread natively, inline after
     /// the frame in the browser).
+    ///
+    /// In the browser a job waits for the next [`Jobs::poll`] either way:
+    /// the page says it has a worker right after the app starts, so even
+    /// the first frame's minimum goes there; [`Jobs::poll`] runs a job
+    /// inline only while there is no worker.
     pub fn spawn_derived(&mut self, work: DerivedWork) {
-        if self.derived_worker {
-            self.derived_sent += 1;
-            self.worker_derived.push(WorkerDerived { id: self.derived_sent, work, sent: false });
-            (self.waker)();
-        } else {
-            self.spawn_after_frame(work.kind(), move |_| work.run());
+        if !self.derived_worker && cfg!(not(target_arch = "wasm32")) {
+            self.spawn(work.kind(), move |_| work.run());
+            return;
         }
+        self.derived_sent += 1;
+        self.worker_derived.push(WorkerDerived { id: self.derived_sent, work, sent: false });
+        (self.waker)();
+    }
+
+    /// Without a worker (the browser's fallback): the first waiting
+    /// minimum or error, computed here.
+    fn run_derived_inline(&mut self) -> Option<JobResult> {
+        if self.derived_worker {
+            return None;
+        }
+        let at = self.worker_derived.iter().position(|j| !j.sent)?;
+        let result = self.worker_derived.remove(at).work.run();
+        (self.waker)();
+        Some(result)
     }
 
     /// The next job for the worker, taken once: its number and its numbers.
     pub fn take_derived_request(&mut self) -> Option<(u64, DerivedRequest)> {
+        if !self.derived_worker {
+            return None;
+        }
         let job = self.worker_derived.iter_mut().find(|j| !j.sent)?;
         job.sent = true;
         Some((job.id, job.work.request()))
@@ -629,9 +650,14 @@ impl Jobs {
     /// The worker is gone (or failed a job): what it was asked runs here.
     pub fn derived_worker_lost(&mut self) {
         self.derived_worker = false;
-        for job in std::mem::take(&mut self.worker_derived) {
-            let work = job.work;
-            self.spawn_after_frame(work.kind(), move |_| work.run());
+        if cfg!(target_arch = "wasm32") {
+            // Run inline by [`Jobs::poll`], one per frame.
+            self.worker_derived.iter_mut().for_each(|j| j.sent = false);
+        } else {
+            for job in std::mem::take(&mut self.worker_derived) {
+                let work = job.work;
+                self.spawn(work.kind(), move |_| work.run());
+            }
         }
     }
 }
