@@ -379,11 +379,13 @@ impl Model {
         }
     }
 
-    /// The exact map asked of the page's Web Worker, computed on this
-    /// thread with the worker's function ([`state::compute_exact`]): a
-    /// blocking wait cannot receive the worker's answer. A late answer from
-    /// the worker is then dropped ([`Model::take_worker_exact`]).
+    /// What the page's Web Worker was asked, done here with the worker's
+    /// functions, since a blocking wait cannot receive its answers: the
+    /// exact map ([`state::compute_exact`]) and the certified minimum and
+    /// SH error ([`Jobs::take_back_derived`]). A late answer from the
+    /// worker is then dropped.
     fn do_workers_work_here(&mut self) {
+        self.jobs.take_back_derived();
         let id = self.probe_id;
         if self.jobs.worker_exact.take().is_some_and(|w| w.probe == id) && self.state.exact.is_none() {
             let result = state::compute_exact(&self.state.probe, &|_| {});
@@ -422,10 +424,13 @@ impl Model {
                 // One at a time: a slider sweeping 2 → 16 starts the order
                 // wanted when the running one finishes, not fifteen jobs.
                 Some(exact) if !self.jobs.running(&JobKind::Error) => {
-                    let (turned, exact) = (turned.clone(), exact.clone());
-                    self.jobs.spawn_after_frame(JobKind::Error, move |_| {
-                        let metrics = crate::reference::sh_error(&turned, order, &window, &exact).1;
-                        JobResult::Error(error_key, Some(metrics))
+                    let (radiance, exact) = (turned.clone(), exact.clone());
+                    self.jobs.spawn_derived(jobs::DerivedWork::Error {
+                        key: error_key,
+                        radiance,
+                        order,
+                        window,
+                        exact,
                     });
                 }
                 Some(_) => {}
@@ -433,10 +438,8 @@ impl Model {
         }
         let minimum_key = (id, order, window, blend);
         if self.derived.min_irradiance.want(minimum_key) && !self.jobs.running(&JobKind::MinIrradiance) {
-            let unturned = unturned.clone();
-            self.jobs.spawn_after_frame(JobKind::MinIrradiance, move |_| {
-                JobResult::MinIrradiance(minimum_key, crate::sh::min_irradiance(&unturned, order, &window))
-            });
+            let radiance = unturned.clone();
+            self.jobs.spawn_derived(jobs::DerivedWork::MinIrradiance { key: minimum_key, radiance, order, window });
         }
     }
 
