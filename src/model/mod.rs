@@ -353,16 +353,12 @@ impl Model {
         self.refresh();
     }
 
-    /// The one way to wait on the model: runs [`Model::advance`] until
-    /// nothing is being computed, so every number `needs` and the scene
-    /// call for is final (the exact map, the SH error against it, the
-    /// certified minimum, a probe that is loading). Natively the jobs run on
-    /// their threads and this waits for them; work handed to the page's Web
-    /// Worker, whose answer comes through the event loop this blocks, is
-    /// done here instead, with the same function. For checks and headless
-    /// pictures (`lessons --verify`, `shlab render --lesson`, a question's
-    /// verdict), never for frames. Fails after `limit_seconds`, naming what
-    /// still runs.
+    /// The one way to wait on the model: [`Model::advance`] until nothing
+    /// is being computed, so every number `needs` and the scene call for is
+    /// final (exact map, SH error, certified minimum, a loading probe). Work
+    /// handed to the page's Web Worker, whose answer this blocking wait
+    /// cannot receive, is done here with the same functions. For checks and
+    /// headless pictures, never frames. Fails after `limit_seconds`.
     pub fn settle(&mut self, needs: Needs, limit_seconds: f64) -> Result<(), String> {
         let timer = Timer::start();
         loop {
