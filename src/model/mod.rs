@@ -87,13 +87,10 @@ pub struct Model {
 /// Named probes kept after they are replaced (about 7 MB each).
 pub const REMEMBERED_PROBES: usize = 8;
 
-/// The browser's stepped exact map advances by about this much per
-/// [`Model::settle`] round (nobody is waiting for a frame there).
+/// Seconds of the browser's stepped exact map per [`Model::settle`] round.
 const SETTLE_STEP_SECONDS: f64 = 1.0;
 
-/// How long a measurement ([`Model::measure`]) may wait for what it reads:
-/// a big probe's exact map on a slow machine takes seconds; minutes mean
-/// something is stuck.
+/// How long [`Model::measure`] may wait: a big exact map takes seconds, minutes mean it is stuck.
 pub const MEASURE_LIMIT_SECONDS: f64 = 600.0;
 
 impl std::fmt::Debug for Model {
@@ -575,15 +572,20 @@ mod tests {
     fn the_model_imports_no_ui_and_no_gpu() {
         const FORBIDDEN_CRATES: [&str; 6] = ["egui", "eframe", "wgpu", "naga", "egui_plot", "egui_commonmark"];
         let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src/model");
-        let mut files = 0;
-        for entry in std::fs::read_dir(&dir).expect("src/model").flatten() {
-            let text = std::fs::read_to_string(entry.path()).expect("readable source");
+        let (mut files, mut dirs, mut sources) = (0, vec![dir.clone()], Vec::new());
+        while let Some(d) = dirs.pop() {
+            for path in std::fs::read_dir(&d).expect("src/model").flatten().map(|e| e.path()) {
+                if path.is_dir() { dirs.push(path) } else { sources.push(path) }
+            }
+        }
+        for path in sources {
+            let text = std::fs::read_to_string(&path).expect("readable source");
             files += 1;
             // Code up to the tests (which name what they look for).
             for (n, line) in text.lines().take_while(|l| !l.starts_with("#[cfg(test)]")).enumerate() {
                 let code = line.split("//").next().unwrap_or("");
                 let words: Vec<&str> = code.split(|c: char| !(c.is_alphanumeric() || c == '_')).collect();
-                let at = format!("{}:{}", entry.path().display(), n + 1);
+                let at = format!("{}:{}", path.display(), n + 1);
                 for name in FORBIDDEN_CRATES {
                     assert!(!words.contains(&name), "{at}: names {name}: {line}");
                 }
