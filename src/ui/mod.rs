@@ -127,7 +127,7 @@ fn projection_of(cc: &eframe::CreationContext<'_>, choice: crate::model::Project
     #[cfg(target_arch = "wasm32")]
     let _ = (cc, choice);
     let why = if cfg!(target_arch = "wasm32") {
-        "GPU not used: in the browser the Web Worker projects"
+        "GPU not used: the browser projects on the CPU (no GPU readback there yet)"
     } else {
         "GPU not used: no wgpu device"
     };
