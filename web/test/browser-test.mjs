@@ -16,19 +16,15 @@
 //
 // Usage: node web/test/browser-test.mjs [DIST_DIR] [OUT_DIR] [RUN...]
 import { chromium } from "playwright-core";
-import http from "node:http";
 import fs from "node:fs";
 import path from "node:path";
 import zlib from "node:zlib";
+import { BASE_FLAGS, WEBGPU_FLAGS, serve } from "./serve.mjs";
 
 const dist = path.resolve(process.argv[2] || "web/dist");
 const out = path.resolve(process.argv[3] || "target/browser-test");
 fs.mkdirSync(out, { recursive: true });
 
-const BASE_FLAGS = ["--headless", "--no-sandbox", "--disable-quic", "--no-first-run",
-  "--disable-background-networking", "--disable-component-update", "--disable-sync"];
-const WEBGPU_FLAGS = ["--enable-unsafe-webgpu", "--enable-features=Vulkan", "--use-vulkan=swiftshader",
-  "--use-angle=swiftshader", "--enable-unsafe-swiftshader"];
 /// Loading the wasm and the first frames on SwiftShader take a while.
 const START_TIMEOUT_MS = 180_000;
 /// Frames to settle after start (probe projection, first renders).
@@ -36,16 +32,7 @@ const SETTLE_MS = 4_000;
 /// Frames after each lesson step (its probe loads, its figure draws).
 const LESSON_SETTLE_MS = 2_500;
 
-const MIME = { ".html": "text/html", ".js": "text/javascript", ".wasm": "application/wasm", ".exr": "application/octet-stream" };
-const server = http.createServer((req, res) => {
-  const url = new URL(req.url, "http://127.0.0.1");
-  const file = path.join(dist, url.pathname === "/" ? "index.html" : decodeURIComponent(url.pathname));
-  if (!file.startsWith(dist) || !fs.existsSync(file)) { res.writeHead(404); res.end(); return; }
-  res.writeHead(200, { "Content-Type": MIME[path.extname(file)] || "application/octet-stream" });
-  fs.createReadStream(file).pipe(res);
-});
-await new Promise((ok) => server.listen(0, "127.0.0.1", ok));
-const origin = `http://127.0.0.1:${server.address().port}`;
+const { server, origin } = await serve(dist);
 
 /// Minimal PNG decoder (8-bit RGB/RGBA, all five filters): node has zlib.
 function decodePng(buf) {

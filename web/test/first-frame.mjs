@@ -21,10 +21,10 @@
 //          [--shots DIR] DIST [DIST...]
 // --shots saves a screenshot taken as soon as the first frame is seen.
 import { chromium } from "playwright-core";
-import http from "node:http";
 import fs from "node:fs";
 import os from "node:os";
 import path from "node:path";
+import { BASE_FLAGS, WEBGPU_FLAGS, serve } from "./serve.mjs";
 
 const args = process.argv.slice(2);
 let runs = 3;
@@ -41,28 +41,11 @@ if (!dists.length) dists.push(path.resolve("web/dist"));
 if (shots) fs.mkdirSync(shots, { recursive: true });
 
 // The browser test's flags (web/test/browser-test.mjs; shared/ENVIRONMENT.md).
-const BASE_FLAGS = ["--headless", "--no-sandbox", "--disable-quic", "--no-first-run",
-  "--disable-background-networking", "--disable-component-update", "--disable-sync"];
-const WEBGPU_FLAGS = ["--enable-unsafe-webgpu", "--enable-features=Vulkan", "--use-vulkan=swiftshader",
-  "--use-angle=swiftshader", "--enable-unsafe-swiftshader"];
 const BACKENDS = { webgpu: { flags: WEBGPU_FLAGS, query: "" }, webgl: { flags: [], query: "?backend=webgl" } };
 /// The deep link the browser test's first frame is timed on.
 const HASH = "#order=2&effects=diffuse,specular,sh,background";
 /// A page with no frame after this long is reported as never drawn.
 const FRAME_TIMEOUT_MS = 60_000;
-
-const MIME = { ".html": "text/html", ".js": "text/javascript", ".wasm": "application/wasm", ".exr": "application/octet-stream" };
-async function serve(dist) {
-  const server = http.createServer((req, res) => {
-    const url = new URL(req.url, "http://127.0.0.1");
-    const file = path.join(dist, url.pathname === "/" ? "index.html" : decodeURIComponent(url.pathname));
-    if (!file.startsWith(dist) || !fs.existsSync(file)) { res.writeHead(404); res.end(); return; }
-    res.writeHead(200, { "Content-Type": MIME[path.extname(file)] || "application/octet-stream" });
-    fs.createReadStream(file).pipe(res);
-  });
-  await new Promise((ok) => server.listen(0, "127.0.0.1", ok));
-  return { server, origin: `http://127.0.0.1:${server.address().port}` };
-}
 
 /// One cold start: a new browser (playwright gives each launch a fresh
 /// profile), the page, its steps once the first frame is there.

@@ -1,0 +1,28 @@
+// What the browser test (browser-test.mjs) and the first-frame timer
+// (first-frame.mjs) share: headless Chromium's flags for SwiftShader, and
+// a static server for a built web folder on a free local port.
+import http from "node:http";
+import fs from "node:fs";
+import path from "node:path";
+
+/// Every run: headless, no network chatter of Chromium's own.
+export const BASE_FLAGS = ["--headless", "--no-sandbox", "--disable-quic", "--no-first-run",
+  "--disable-background-networking", "--disable-component-update", "--disable-sync"];
+/// WebGPU on SwiftShader (../shared/ENVIRONMENT.md's flags).
+export const WEBGPU_FLAGS = ["--enable-unsafe-webgpu", "--enable-features=Vulkan", "--use-vulkan=swiftshader",
+  "--use-angle=swiftshader", "--enable-unsafe-swiftshader"];
+
+const MIME = { ".html": "text/html", ".js": "text/javascript", ".wasm": "application/wasm", ".exr": "application/octet-stream" };
+
+/// Serves `dist` (an absolute path) on 127.0.0.1: its files only, 404 otherwise.
+export async function serve(dist) {
+  const server = http.createServer((req, res) => {
+    const url = new URL(req.url, "http://127.0.0.1");
+    const file = path.join(dist, url.pathname === "/" ? "index.html" : decodeURIComponent(url.pathname));
+    if (!file.startsWith(dist) || !fs.existsSync(file)) { res.writeHead(404); res.end(); return; }
+    res.writeHead(200, { "Content-Type": MIME[path.extname(file)] || "application/octet-stream" });
+    fs.createReadStream(file).pipe(res);
+  });
+  await new Promise((ok) => server.listen(0, "127.0.0.1", ok));
+  return { server, origin: `http://127.0.0.1:${server.address().port}` };
+}
