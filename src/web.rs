@@ -318,7 +318,7 @@ impl DecodedProbe {
     }
 
     pub fn project_seconds(&self) -> f64 {
-        self.state().map_or(0.0, |s| s.project_seconds)
+        self.state().map_or(0.0, |s| s.projection.seconds)
     }
 
     /// What decoding changed (bad pixels, downsampling), as JSON.
@@ -391,7 +391,8 @@ impl DecodedArrays {
         small.report = report.clone();
         probe.report = report;
         let radiance = radiance.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect();
-        Ok(ProbeState::from_parts(probe, small, radiance, project_seconds))
+        let run = crate::model::ProjectionRun::cpu(crate::model::projection::cpu_label(), project_seconds);
+        Ok(ProbeState::from_parts(probe, small, radiance, run))
     }
 }
 

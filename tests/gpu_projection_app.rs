@@ -75,7 +75,7 @@ fn forced_gpu_projects_the_default_probe_and_the_sun_like_the_cpu() {
     let cpu = ProbeState::new(shlab::assets::default_probe());
     let state = model.probe();
     let status = state.projection.status();
-    eprintln!("{name}: {status} (CPU path {:.1} ms)", cpu.project_seconds * 1e3);
+    eprintln!("{name}: {status} (CPU path {:.1} ms)", cpu.projection.seconds * 1e3);
     assert!(status.starts_with("projection: GPU ("), "{status}");
     assert!(state.projection.warning.is_none(), "{:?}", state.projection.warning);
     let difference = relative_to_largest(&state.radiance, &cpu.radiance);

@@ -184,7 +184,13 @@ impl ProjectionRun {
     /// The status line: "projection: GPU (Vulkan, …) 3.1 ms" or
     /// "projection: CPU (2 threads) 13.6 ms; GPU not used: …".
     pub fn status(&self) -> String {
-        let mut text = format!("projection: {} {:.1} ms", self.path, self.seconds * 1e3);
+        format!("projection: {}", self.describe())
+    }
+
+    /// What ran, its time and why the GPU was not used: "CPU (2 threads)
+    /// 13.6 ms; GPU not used: …" ([`ProjectionRun::status`] without its label).
+    pub fn describe(&self) -> String {
+        let mut text = format!("{} {:.1} ms", self.path, self.seconds * 1e3);
         if let Some(note) = &self.note {
             text.push_str("; ");
             text.push_str(note);

@@ -12,8 +12,8 @@ use super::projection::{ProjectionPath, ProjectionRun};
 use crate::probe::{Geometry, Layout, LayoutChoice, Probe};
 use crate::reference::{self, IrradianceMap};
 use crate::scene::MAX_ORDER;
+use crate::sh::Window;
 use crate::sh::{self, Coefficients};
-use crate::{project, sh::Window};
 use std::sync::Arc;
 
 /// Grid of normals of the exact irradiance map the renderer looks up and
@@ -137,8 +137,8 @@ pub struct ProbeState {
     pub small: Arc<Probe>,
     /// L_lm up to [`MAX_ORDER`].
     pub radiance: Coefficients,
-    pub project_seconds: f64,
-    /// What projected it (GPU or CPU, and why), as it ran: the status line's text.
+    /// What projected it (GPU or CPU, and why) and how long it took, as it
+    /// ran: the status line's text.
     pub projection: ProjectionRun,
     /// The exact irradiance on [`EXACT_GRID`], once computed.
     pub exact: Option<IrradianceMap>,
@@ -153,36 +153,30 @@ pub struct ProbeState {
 impl ProbeState {
     /// Projects once at the maximum order, on the CPU.
     pub fn new(probe: Probe) -> ProbeState {
-        let timer = Timer::start();
-        let radiance = project::project(&probe, MAX_ORDER);
-        let project_seconds = timer.seconds();
-        ProbeState::from_projection(probe, radiance, project_seconds)
+        ProbeState::projected(probe, &ProjectionPath::default())
     }
 
     /// Projects once at the maximum order on `path` (the GPU the app
     /// chose, the CPU when there is none or it failed), recording what ran.
     pub fn projected(probe: Probe, path: &ProjectionPath) -> ProbeState {
         let (radiance, run) = path.project(&probe, MAX_ORDER);
-        let mut state = ProbeState::from_projection(probe, radiance, run.seconds);
-        state.projection = run;
-        state
+        ProbeState::from_projection(probe, radiance, run)
     }
 
-    /// A probe whose projection was done elsewhere.
-    pub fn from_projection(probe: Probe, radiance: Coefficients, project_seconds: f64) -> ProbeState {
+    /// A probe whose projection was done elsewhere, by what `projection` names.
+    pub fn from_projection(probe: Probe, radiance: Coefficients, projection: ProjectionRun) -> ProbeState {
         let small = probe.downsampled_to(SMALL_MAX_TEXELS);
-        ProbeState::from_parts(probe, small, radiance, project_seconds)
+        ProbeState::from_parts(probe, small, radiance, projection)
     }
 
     /// A probe, its area-averaged [`ProbeState::small`] copy and its
     /// projection, all made elsewhere (the browser's worker).
-    pub fn from_parts(probe: Probe, small: Probe, radiance: Coefficients, project_seconds: f64) -> ProbeState {
+    pub fn from_parts(probe: Probe, small: Probe, radiance: Coefficients, projection: ProjectionRun) -> ProbeState {
         ProbeState {
             small: Arc::new(small),
             probe: Arc::new(probe),
             radiance,
-            project_seconds,
-            projection: ProjectionRun::cpu(super::projection::cpu_label(), project_seconds),
+            projection,
             exact: None,
             exact_seconds: 0.0,
             exact_texels: 0,
@@ -212,7 +206,6 @@ impl ProbeState {
             small: probe.clone(),
             probe,
             radiance: sh::windowed(radiance, MAX_ORDER, &Window::None),
-            project_seconds: 0.0,
             projection: ProjectionRun::cpu("the coefficient table (nothing projected)".to_string(), 0.0),
             exact: None,
             exact_seconds: 0.0,

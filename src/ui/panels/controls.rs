@@ -488,7 +488,7 @@ pub fn numbers_ui(ui: &mut egui::Ui, model: &Model) {
         ui.separator();
         let state = model.probe();
         // What really projected this probe, recorded when it ran.
-        ui.label(state.projection.status().replacen("projection:", &format!("projection (L = {MAX_ORDER}):"), 1));
+        ui.label(format!("projection (L = {MAX_ORDER}): {}", state.projection.describe()));
         if state.exact.is_some() {
             ui.label(format!("· exact map {:.2} s over {} texels", state.exact_seconds, state.exact_texels));
         }
