@@ -7,7 +7,7 @@
 mod common;
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
-use shlab::{project, reference, sh};
+use shlab_core::{project, reference, sh};
 use std::hint::black_box;
 
 const GRIDS: [(usize, usize); 3] = [(16, 8), (32, 16), (64, 32)];

@@ -8,7 +8,7 @@
 mod common;
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
-use shlab::project;
+use shlab_core::project;
 use std::hint::black_box;
 
 const ORDERS: [usize; 7] = [0, 1, 2, 4, 8, 16, 32];

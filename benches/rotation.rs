@@ -8,9 +8,9 @@
 mod common;
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
-use shlab::project;
-use shlab::sh::coefficient_count;
-use shlab::sh::rotation::{self, ShRotation};
+use shlab_core::project;
+use shlab_core::sh::coefficient_count;
+use shlab_core::sh::rotation::{self, ShRotation};
 use std::hint::black_box;
 
 const ORDERS: [usize; 6] = [1, 2, 4, 8, 16, 32];

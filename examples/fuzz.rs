@@ -1,4 +1,4 @@
-//! The long fuzz run: `cargo run --release --example fuzz -- N [DECODER] [FIRST]`
+//! The long fuzz run: `cargo run --release -p shlab --example fuzz -- N [DECODER] [FIRST]`
 //! runs N mutated cases per decoder (exr, hdr, png, jpeg, lesson, link; all
 //! when none is named), from case number FIRST (default 0), through the same
 //! entries and rules as tests/fuzz.rs, under the same 1 GiB allocation cap.
@@ -6,7 +6,14 @@
 //! into a file in tests/data/bad/ with a regression test); a case that
 //! aborts the process is kept with SHLAB_FUZZ_TRACE=1 (see below).
 
-#[path = "../tests/fuzz_cases/mod.rs"]
+/// The repository's root (this example belongs to src/app).
+macro_rules! repo {
+    () => {
+        concat!(env!("CARGO_MANIFEST_DIR"), "/../..")
+    };
+}
+
+#[path = "../tests/support/fuzz_cases/mod.rs"]
 mod fuzz_cases;
 
 use fuzz_cases::{DECODERS, Outcome};
@@ -25,7 +32,7 @@ fn main() {
     let only = args.get(1).map(|a| fuzz_cases::Decoder::from_name(a).unwrap_or_else(|| panic!("unknown decoder {a}")));
     let first: u64 = args.get(2).and_then(|a| a.parse().ok()).unwrap_or(0);
     let seeds = fuzz_cases::seeds();
-    let out = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/fuzz-failures");
+    let out = std::path::Path::new(repo!()).join("target/fuzz-failures");
     // SHLAB_FUZZ_TRACE=1 writes each case to target/fuzz-failures/current.bin
     // before running it: what was running when the process aborted.
     let trace = std::env::var_os("SHLAB_FUZZ_TRACE").is_some();

@@ -11,10 +11,10 @@ if ! command -v wasm-bindgen >/dev/null || [ "$(wasm-bindgen --version | awk '{p
   cargo install wasm-bindgen-cli --version "$version"
 fi
 rustup target add wasm32-unknown-unknown >/dev/null 2>&1 || true
-# simd128 for SH Lab's own code (projection and exact-irradiance loops):
-# every browser with WebGPU or WebGL2 has had wasm SIMD since 2021. Passed
-# to this crate only (after --), so dependencies keep their cached builds.
-cargo rustc --profile web --locked --lib --target wasm32-unknown-unknown --crate-type cdylib -- -C target-feature=+simd128
+# simd128 (the projection and exact-irradiance loops of shlab-core) is set
+# for every wasm32 build in .cargo/config.toml. The app crate is built as a
+# cdylib here only, so native builds link no shared library.
+cargo rustc -p shlab --profile web --locked --lib --target wasm32-unknown-unknown --crate-type cdylib
 mkdir -p "$out"
 # The name section (function names for stack traces) is 0.25 MB of the
 # gzipped bundle: dropped unless SHLAB_WASM_NAMES=1 asks for it (debugging).

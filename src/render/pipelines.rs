@@ -2,11 +2,11 @@
 //! key, built from its composed shader and its [`Bindings`] layout, and
 //! the SH irradiance-map pass the GPU-vs-CPU test reads back.
 
-use super::bindings::Bindings;
+use super::bindings::{self, Bindings};
 use super::error::ShaderError;
 use super::shader::{self, ShaderSources, ShaderStats};
 use super::{DEPTH_FORMAT, FLOAT_FORMAT, SAMPLE_COUNT, TARGET_FORMAT};
-use crate::scene::{Effects, Vertex};
+use shlab_core::scene::{Effects, Vertex};
 
 /// One Effects key's compiled state.
 #[derive(Debug)]
@@ -26,7 +26,7 @@ impl Variant {
 }
 
 fn layout(device: &wgpu::Device, label: &str, bindings: Bindings) -> (wgpu::BindGroupLayout, wgpu::PipelineLayout) {
-    let entries = bindings.layout_entries();
+    let entries = bindings::layout_entries(bindings);
     let group =
         device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor { label: Some(label), entries: &entries });
     let pipeline = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {

@@ -3,8 +3,8 @@
 //! normals (held against `sh` on the CPU in the tests).
 
 use super::{FLOAT_FORMAT, RenderError, Renderer, TARGET_FORMAT, bindings, pipelines, texture_2d};
-use crate::scene::Scene;
-use crate::sh::Window;
+use shlab_core::scene::Scene;
+use shlab_core::sh::Window;
 
 impl Renderer {
     /// Renders offscreen and reads back RGBA8 (sRGB-encoded) rows.

@@ -12,7 +12,7 @@
 use super::error::ShaderError;
 use super::shader::{self, IRRADIANCE_MAP_FILES, ShaderFile, ShaderSources};
 use super::{Renderer, pipelines};
-use crate::scene::Effects;
+use shlab_core::scene::Effects;
 
 /// The pipelines a change rebuilds.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -131,8 +131,8 @@ impl ShaderWatch {
     /// The repository's `shaders/` folder, if it is there (debug builds
     /// run from a checkout).
     pub fn repository() -> Option<ShaderWatch> {
-        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders");
-        dir.is_dir().then(|| ShaderWatch::new(dir))
+        let dir = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../shaders"));
+        dir.is_dir().then(|| ShaderWatch::new(dir.to_path_buf()))
     }
 
     /// New texts when a file changed since the last read (checked at most

@@ -15,7 +15,7 @@
 
 use super::bindings::Bindings;
 use super::error::ShaderError;
-use crate::scene::{Effects, MAX_LIGHTS, MAX_ORDER};
+use shlab_core::scene::{Effects, MAX_LIGHTS, MAX_ORDER};
 
 /// The error view's colour ramp, from no error to the scale's top: viridis
 /// (van der Walt and Smith, matplotlib's `_viridis_data`, CC0), perceptually
@@ -46,7 +46,7 @@ pub const ERROR_RAMP: [[f32; 3]; 17] = [
 /// The ramp's stops as the shader holds them: linear RGB (the render
 /// target is sRGB, so the shader writes linear values).
 pub fn error_ramp_linear() -> Vec<[f32; 3]> {
-    ERROR_RAMP.iter().map(|c| c.map(crate::probe::srgb_to_linear)).collect()
+    ERROR_RAMP.iter().map(|c| c.map(shlab_core::probe::srgb_to_linear)).collect()
 }
 
 /// The error colour for `t` = error / scale top in 0..1, linear RGB, the
@@ -70,7 +70,7 @@ pub fn prelude() -> String {
         "const MAX_LIGHTS: u32 = {MAX_LIGHTS}u;\nconst SH_MAX_ORDER: u32 = {MAX_ORDER}u;\n\
          const SH_MAX_COEFFICIENTS: u32 = {}u;\nconst ERROR_RAMP_STOPS: u32 = {}u;\n\
          const ERROR_RAMP = array<vec3<f32>, {}>({});\n",
-        crate::sh::coefficient_count(MAX_ORDER),
+        shlab_core::sh::coefficient_count(MAX_ORDER),
         ERROR_RAMP.len(),
         ERROR_RAMP.len(),
         ramp.join(", ")

@@ -4,8 +4,8 @@
 
 use super::Renderer;
 use super::bindings::Bindings;
-use crate::model::{ProbeId, ProbeState};
-use crate::scene::{Effects, ProbeRotation, Scene};
+use shlab_core::model::{ProbeId, ProbeState};
+use shlab_core::scene::{Effects, ProbeRotation, Scene};
 
 /// Which probe each renderer resource was uploaded from (and, for the
 /// coefficients, at which probe rotation: they are the turned ones).
@@ -62,7 +62,7 @@ pub fn prepare(renderer: &mut Renderer, scene: &Scene, state: &mut ProbeState, p
     if Bindings::of(scene.effects).exact && !state.coefficients_only {
         state.ensure_exact(progress);
     }
-    let turned = crate::model::rotate_radiance(&state.radiance, &scene.probe_rotation);
+    let turned = shlab_core::model::rotate_radiance(&state.radiance, &scene.probe_rotation);
     Uploaded::default().sync(renderer, scene.effects, state, 0, (scene.probe_rotation, &turned));
 }
 

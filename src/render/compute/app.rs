@@ -8,9 +8,9 @@
 //! (a GPU readback there would have to wait for the next frames).
 
 use super::{GpuProjector, backend_label, compute_supported};
-use crate::model::{Projection, ProjectionPath, Projector};
-use crate::probe::Probe;
-use crate::sh::Coefficients;
+use shlab_core::model::{Projection, ProjectionPath, Projector};
+use shlab_core::probe::Probe;
+use shlab_core::sh::Coefficients;
 use std::sync::{Arc, Mutex, PoisonError};
 
 /// A [`GpuProjector`] as the model's [`Projector`]: one projection at a
@@ -44,7 +44,7 @@ impl Projector for AppProjector {
 }
 
 /// What projects the app's probes on `adapter`'s `device`, as `choice`
-/// says: the GPU (pipelines of [`crate::scene::MAX_ORDER`] built now, so
+/// says: the GPU (pipelines of [`shlab_core::scene::MAX_ORDER`] built now, so
 /// the first probe's time is the projection's) or the CPU with the reason.
 pub fn app_projection(
     choice: Projection,
@@ -59,7 +59,7 @@ pub fn app_projection(
     }
     let built = GpuProjector::new(device.clone(), queue.clone()).and_then(|mut projector| {
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let prepared = projector.prepare(crate::scene::MAX_ORDER);
+        let prepared = projector.prepare(shlab_core::scene::MAX_ORDER);
         match pollster::block_on(scope.pop()) {
             Some(e) => Err(super::ComputeError::Device { reason: e.to_string() }),
             None => prepared.map(|()| projector),

@@ -20,7 +20,7 @@
 #![cfg_attr(target_arch = "wasm32", allow(dead_code, unused_imports))]
 
 use super::{ComputeError, WORKGROUP, check_limits, compile, compute_pipeline, storage_buffer};
-use crate::probe::{Layout, Probe};
+use shlab_core::probe::{Layout, Probe};
 
 /// Floats per prefix entry: Σ L, Σ L cosφ, Σ L sinφ, RGB each.
 const ENTRY: usize = 9;
@@ -47,8 +47,8 @@ impl std::fmt::Debug for GpuExactIrradiance {
 /// and low halves: entry (row, k) sums columns j < k.
 fn prefix_sums(probe: &Probe) -> (Vec<f32>, Vec<f32>) {
     let (w, h) = (probe.width(), probe.height());
-    let trig: Vec<(f64, f64)> = (0..w).map(|j| crate::sh::grid_phi(j, w).sin_cos()).map(|(s, c)| (c, s)).collect();
-    let rows = crate::parallel::map(h, |i| {
+    let trig: Vec<(f64, f64)> = (0..w).map(|j| shlab_core::sh::grid_phi(j, w).sin_cos()).map(|(s, c)| (c, s)).collect();
+    let rows = shlab_core::parallel::map(h, |i| {
         let mut high = Vec::with_capacity((w + 1) * ENTRY);
         let mut low = Vec::with_capacity((w + 1) * ENTRY);
         let mut sum = [0.0f64; ENTRY];
@@ -110,7 +110,7 @@ impl GpuExactIrradiance {
         let g = probe.geometry;
         let rows: Vec<[f32; 4]> = (0..h)
             .map(|i| {
-                let (s, c) = crate::sh::grid_theta(i, h).sin_cos();
+                let (s, c) = shlab_core::sh::grid_theta(i, h).sin_cos();
                 [c as f32, s as f32, g.texel_solid_angle(i, 0) as f32, 0.0]
             })
             .collect();

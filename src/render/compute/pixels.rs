@@ -19,9 +19,9 @@
 #![cfg_attr(target_arch = "wasm32", allow(dead_code, unused_imports))]
 
 use super::GpuExactIrradiance;
-use crate::probe::Probe;
-use crate::render::{DEPTH_FORMAT, FLOAT_FORMAT, Renderer, shader, texture_2d};
-use crate::scene::{Effects, MeshKind, Scene};
+use crate::{DEPTH_FORMAT, FLOAT_FORMAT, Renderer, shader, texture_2d};
+use shlab_core::probe::Probe;
+use shlab_core::scene::{Effects, MeshKind, Scene};
 
 /// The per-pixel state of one renderer.
 pub struct ExactPixels {
@@ -62,7 +62,7 @@ pub enum PixelSource {
 }
 
 fn normal_pipeline(device: &wgpu::Device) -> Result<wgpu::RenderPipeline, super::ComputeError> {
-    let common = shader::preprocess(crate::render::ShaderFile::Common.embedded(), &["EFFECT_EXACT".to_string()])
+    let common = shader::preprocess(crate::ShaderFile::Common.embedded(), &["EFFECT_EXACT".to_string()])
         .map_err(|e| super::ComputeError::Device { reason: e.to_string() })?;
     let text = format!("{common}\n{}", include_str!("../../../shaders/exact_normals.wgsl"));
     let module = super::compile(device, "shaders/exact_normals.wgsl", &shader::prelude(), &text)?;
@@ -75,7 +75,7 @@ fn normal_pipeline(device: &wgpu::Device) -> Result<wgpu::RenderPipeline, super:
             entry_point: Some("vs_normals"),
             compilation_options: Default::default(),
             buffers: &[Some(wgpu::VertexBufferLayout {
-                array_stride: std::mem::size_of::<crate::scene::Vertex>() as u64,
+                array_stride: std::mem::size_of::<shlab_core::scene::Vertex>() as u64,
                 step_mode: wgpu::VertexStepMode::Vertex,
                 attributes: &attributes,
             })],
@@ -157,7 +157,7 @@ impl Renderer {
             };
         }
         let vp = scene.camera.view_projection(width as f32 / height.max(1) as f32).to_cols_array();
-        let turn = crate::render::probe_inverse_columns(&scene.probe_rotation);
+        let turn = crate::probe_inverse_columns(&scene.probe_rotation);
         let key_bits: Vec<u32> = vp.iter().chain(turn.iter().flatten()).map(|v| v.to_bits()).collect();
         let key = (width, height, scene.mesh, key_bits);
         self.mesh(scene.mesh);
@@ -255,7 +255,7 @@ impl Renderer {
         let Some(t) = p.targets.as_ref() else { return Ok(None) };
         let (width, height) = t.size;
         let read = |texture: &wgpu::Texture| -> Result<Vec<[f32; 4]>, super::ComputeError> {
-            let bytes = crate::render::readback::read_texture(&self.device, &self.queue, texture, width, height, 16)
+            let bytes = crate::readback::read_texture(&self.device, &self.queue, texture, width, height, 16)
                 .map_err(|e| super::ComputeError::Device { reason: e.to_string() })?;
             Ok(bytemuck::pod_collect_to_vec::<u8, [f32; 4]>(&bytes))
         };

@@ -1,7 +1,7 @@
 //! The projection L_lm = Σ L Δω Y_lm(ω) on the GPU (`shaders/project.wgsl`):
-//! the same texel centres ([`crate::probe::Geometry::texel_direction`], which
+//! the same texel centres ([`shlab_core::probe::Geometry::texel_direction`], which
 //! is `sh::grid_direction` for equirect maps), the same solid angles and
-//! the same recurrence as [`crate::project::project_generic`], in f32, as a
+//! the same recurrence as [`shlab_core::project::project_generic`], in f32, as a
 //! deterministic two-stage reduction.
 //!
 //! The CPU prepares one record per texel that carries light (direction
@@ -15,8 +15,8 @@
 #![cfg_attr(target_arch = "wasm32", allow(dead_code, unused_imports))]
 
 use super::{ComputeError, WORKGROUP, check_limits, compile, compute_pipeline, queued_buffer};
-use crate::probe::Probe;
-use crate::sh::{Coefficients, ShBasis, coefficient_count};
+use shlab_core::probe::Probe;
+use shlab_core::sh::{Coefficients, ShBasis, coefficient_count};
 use std::collections::HashMap;
 
 /// The highest order the GPU projects (each invocation keeps (L+1)² RGB
@@ -278,14 +278,14 @@ pub fn bench_rows(
                 continue;
             }
             gpu.prepare(order)?;
-            let reference = crate::project::project_separable(&probe, order);
+            let reference = shlab_core::project::project_separable(&probe, order);
             let mut result = Vec::new();
             let gpu_seconds = best(&mut || {
                 result = gpu.project(&probe, order)?;
                 Ok(())
             })?;
             let cpu_seconds = best(&mut || {
-                std::hint::black_box(crate::project::project_separable(&probe, order));
+                std::hint::black_box(shlab_core::project::project_separable(&probe, order));
                 Ok(())
             })?;
             let scale = reference.iter().flat_map(|v| v.iter()).fold(0.0f64, |m, x| m.max(x.abs())).max(1e-300);

@@ -1,0 +1,102 @@
+//! `shlab lessons`: list the lessons, validate a folder of lesson files, or
+//! perform and check every step of every lesson (`--verify`).
+
+use shlab_core::lesson::verify;
+use shlab_core::model::{Model, ProbeId, ProbeState};
+use shlab_core::scene::Scene;
+use shlab_render::{Renderer, upload::Uploaded};
+
+/// Side of the square viewport `--verify` renders for `image` checks:
+/// small, so every step of every lesson renders in seconds on lavapipe.
+pub const VERIFY_IMAGE_SIZE: u32 = 48;
+
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    /// Validate the lesson files in this folder instead of listing the built-in ones.
+    #[arg(long)]
+    check: Option<String>,
+    /// Perform every step of every lesson (the built-in ones, or those in
+    /// this folder) headlessly and evaluate its checks: one line per step.
+    #[arg(long, num_args = 0..=1, default_missing_value = "", value_name = "DIR")]
+    verify: Option<String>,
+}
+
+pub fn run(args: Args) -> Result<(), super::CliError> {
+    let Args { check, verify } = args;
+    let known = shlab::ui::figures::vocabulary();
+    let dir = verify.as_deref().filter(|d| !d.is_empty()).or(check.as_deref());
+    let lessons = match dir {
+        Some(dir) => shlab_core::lesson::load_dir(std::path::Path::new(dir), &known),
+        None => shlab_core::lesson::embedded(&known),
+    };
+    let lessons = lessons?;
+    if verify.is_some() {
+        return verify_all(&lessons).map_err(super::CliError::Verify);
+    }
+    for (i, l) in lessons.iter().enumerate() {
+        println!("{:>2}  {:<24} {}", i + 1, l.id, l.title);
+    }
+    if let Some(dir) = check {
+        eprintln!("{dir}: {} lesson(s), all valid", lessons.len());
+    }
+    Ok(())
+}
+
+/// The viewport offscreen: one device for the whole run, each probe uploaded once.
+struct Offscreen {
+    renderer: Option<Renderer>,
+    uploaded: Uploaded,
+}
+
+impl Offscreen {
+    fn pixels(
+        &mut self,
+        scene: &Scene,
+        state: &ProbeState,
+        id: ProbeId,
+        turned: &[[f64; 3]],
+    ) -> Result<Vec<u8>, String> {
+        if self.renderer.is_none() {
+            let (device, queue, _) = shlab_render::headless_device().map_err(|e| e.to_string())?;
+            self.renderer = Some(Renderer::new(device, queue));
+        }
+        let renderer = self.renderer.as_mut().ok_or("no renderer")?;
+        self.uploaded.sync(renderer, scene.effects, state, id, (scene.probe_rotation, turned));
+        renderer.render_to_rgba8(scene, VERIFY_IMAGE_SIZE, VERIFY_IMAGE_SIZE).map_err(|e| e.to_string())
+    }
+}
+
+fn verify_all(lessons: &[shlab_core::lesson::Lesson]) -> Result<(), String> {
+    let start = std::time::Instant::now();
+    let state = ProbeState::new(shlab_core::assets::default_probe());
+    let waker = std::sync::Arc::new(|| {});
+    let mut model = Model::new(
+        state,
+        Scene::default(),
+        shlab_core::sh::WindowKind::None,
+        waker,
+        shlab_render::Bindings::exact_effects(),
+    );
+    let mut offscreen = Offscreen { renderer: None, uploaded: Uploaded::default() };
+    let mut pixels = |scene: &Scene, state: &ProbeState, id: ProbeId, turned: &[[f64; 3]]| {
+        offscreen.pixels(scene, state, id, turned)
+    };
+    let (mut steps, mut checks, mut failed) = (0, 0, 0);
+    for lesson in lessons {
+        for r in verify::run_lesson(lesson, &mut model, &mut pixels) {
+            println!("{r}");
+            steps += 1;
+            checks += r.checked();
+            failed += usize::from(!r.passed());
+        }
+    }
+    let seconds = start.elapsed().as_secs_f64();
+    let summary =
+        format!("{} lessons, {steps} steps, {checks} checks, {failed} failed ({seconds:.1} s)", lessons.len());
+    if failed > 0 {
+        Err(summary)
+    } else {
+        eprintln!("{summary}");
+        Ok(())
+    }
+}

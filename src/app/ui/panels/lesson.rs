@@ -1,0 +1,127 @@
+//! The lesson panel: step through the lecture (buttons, the list, or the
+//! clicker keys), presenter mode, and the shown lesson's text and steps.
+
+use crate::ui::lecture::Lecture;
+use eframe::egui;
+use shlab_core::model::Model;
+
+/// The lesson column; in presenter mode (no controls panel) it also shows
+/// the errors that would sit beside the probe controls.
+pub fn panel_ui(ui: &mut egui::Ui, lecture: &mut Lecture, model: &mut Model, presenter: bool) {
+    let n = lecture.lessons().len();
+    let at = lecture.index();
+    ui.horizontal(|ui| {
+        if ui.add_enabled(at.is_some_and(|i| i > 0), egui::Button::new("< prev")).clicked() {
+            lecture.go_to(at.map_or(0, |i| i - 1), model);
+        }
+        ui.label(match at {
+            Some(i) => format!("lesson {} of {n}", i + 1),
+            None => format!("{n} lessons"),
+        });
+        if ui.add_enabled(at.is_none_or(|i| i + 1 < n), egui::Button::new("next >")).clicked() {
+            lecture.go_to(at.map_or(0, |i| i + 1), model);
+        }
+        if ui.selectable_label(lecture.presenter, "presenter (F)").clicked() {
+            lecture.set_presenter(!lecture.presenter);
+        }
+    });
+    if presenter {
+        super::errors_ui(ui, model);
+    }
+    let mut pick = None;
+    egui::ComboBox::from_id_salt("lesson list")
+        .selected_text(lecture.current().map_or("choose a lesson", |l| l.title.as_str()))
+        .show_ui(ui, |ui| {
+            for (i, l) in lecture.lessons().iter().enumerate() {
+                if ui.selectable_label(at == Some(i), format!("{}. {}", i + 1, l.title)).clicked() {
+                    pick = Some(i);
+                }
+            }
+        });
+    if let Some(i) = pick {
+        lecture.go_to(i, model);
+    }
+    ui.separator();
+    let Some(lesson) = lecture.current().cloned() else {
+        ui.label("Step through the lecture with the Left and Right arrow keys (or PgUp/PgDn); F for presenter mode.");
+        return;
+    };
+    ui.heading(&lesson.title);
+    ui.label(egui::RichText::new(format!("slide: {}", lesson.slide)).italics());
+    let caption = lecture.caption().map(str::to_string);
+    let (steps, questions) = (&lesson.steps, &lesson.questions);
+    egui::ScrollArea::vertical().auto_shrink([false, true]).show(ui, |ui| {
+        let (_, markdown) = lecture.current_with_markdown();
+        egui_commonmark::CommonMarkViewer::new().show(ui, markdown, &lesson.text);
+        if !steps.is_empty() {
+            ui.add_space(8.0);
+            ui.strong("Try this");
+            for (i, step) in steps.iter().enumerate() {
+                ui.horizontal_wrapped(|ui| {
+                    // A step that moves nothing is something to look at.
+                    if !step.set.is_empty() && ui.small_button(format!("{}", i + 1)).on_hover_text("do it").clicked() {
+                        for setting in &step.set {
+                            model.apply(setting);
+                        }
+                    } else if step.set.is_empty() {
+                        ui.label(format!("{}.", i + 1));
+                    }
+                    ui.label(&step.say);
+                });
+            }
+        }
+        for (i, q) in questions.iter().enumerate() {
+            ui.add_space(8.0);
+            ui.strong("Predict, then look");
+            ui.label(&q.ask);
+            question_ui(ui, lecture, model, i, q);
+        }
+        if let Some(caption) = &caption {
+            ui.add_space(8.0);
+            ui.strong("The figure");
+            let (_, markdown) = lecture.current_with_markdown();
+            egui_commonmark::CommonMarkViewer::new().show(ui, markdown, caption);
+        }
+    });
+}
+
+/// A number field and a check against the live measurement: the "check"
+/// button or Enter in the field gives the verdict.
+fn question_ui(
+    ui: &mut egui::Ui,
+    lecture: &mut Lecture,
+    model: &mut Model,
+    i: usize,
+    q: &shlab_core::lesson::Question,
+) {
+    let answer = lecture.answer_mut(i);
+    ui.horizontal(|ui| {
+        let field = ui.add(egui::TextEdit::singleline(&mut answer.typed).desired_width(80.0).hint_text("your answer"));
+        super::marks::place(ui, &format!("question {}", i + 1), field.rect);
+        let entered = field.lost_focus() && ui.input(|input| input.key_pressed(egui::Key::Enter));
+        if ui.button("check").clicked() || entered {
+            answer.verdict = Some(verdict(&answer.typed, q, model));
+        }
+    });
+    if let Some(v) = &answer.verdict {
+        ui.label(v);
+        super::marks::text(ui, &format!("question {} verdict", i + 1), v);
+    }
+}
+
+/// The app's verdict on `typed` (a number, or a percentage with %) as the
+/// answer to `q`, measured now.
+fn verdict(typed: &str, q: &shlab_core::lesson::Question, model: &mut Model) -> String {
+    let number = typed.trim().trim_end_matches('%').parse::<f64>();
+    let percent = typed.trim().ends_with('%');
+    match (number, model.measure(&q.answer, &mut |_, _, _, _| Err("no pixels here".into()))) {
+        (Err(_), _) => "type a number".to_string(),
+        (_, Err(e)) => e,
+        (Ok(t), Ok(shlab_core::model::Value::Number(v))) => {
+            let t = if percent { t / 100.0 } else { t };
+            let verdict = if q.accepts(t, v) { "right" } else { "not quite" };
+            format!("{verdict}: {} is {v:.4} (you said {t:.4}, within ±{} counts)", q.answer, q.tolerance)
+        }
+        (_, Ok(_)) => format!("{} is not a number", q.answer),
+    }
+}

@@ -1,0 +1,215 @@
+//! Lesson files: every one parses and validates, none is forgotten by the
+//! embedded list, a broken one names file, line and field, and each
+//! lesson's key holds exactly the effects it names.
+
+use shlab::ui::figures::vocabulary;
+use shlab_core::lesson::{self, EMBEDDED};
+use shlab_core::scene::Effects;
+
+#[test]
+fn every_lesson_parses_and_validates() {
+    let lessons = lesson::embedded(&vocabulary())
+        .unwrap_or_else(|errors| panic!("{}", errors.iter().map(|e| e.to_string()).collect::<Vec<_>>().join("\n")));
+    assert_eq!(lessons.len(), EMBEDDED.len());
+    for l in &lessons {
+        assert!(!l.title.is_empty() && !l.slide.is_empty() && !l.text.trim().is_empty(), "{}", l.file);
+    }
+}
+
+#[test]
+fn the_embedded_list_is_the_lessons_folder() {
+    let dir = std::path::Path::new(repo!()).join("lessons");
+    let mut on_disk: Vec<String> = std::fs::read_dir(&dir)
+        .expect("lessons/")
+        .flatten()
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .filter(|n| n.ends_with(".md"))
+        .collect();
+    on_disk.sort();
+    let mut embedded: Vec<String> = EMBEDDED.iter().map(|(n, _)| n.to_string()).collect();
+    embedded.sort();
+    assert_eq!(on_disk, embedded, "add new lesson files to lesson::EMBEDDED");
+    // And the folder loads the same lessons as the binary has.
+    let from_disk = lesson::load_dir(&dir, &vocabulary()).expect("lessons/ loads");
+    let built_in = lesson::embedded(&vocabulary()).expect("embedded lessons parse");
+    assert_eq!(from_disk.iter().map(|l| &l.id).collect::<Vec<_>>(), built_in.iter().map(|l| &l.id).collect::<Vec<_>>());
+}
+
+#[test]
+fn each_lessons_key_holds_only_the_effects_it_names() {
+    for (file, text) in EMBEDDED {
+        let l = lesson::parse(file, text, &vocabulary()).expect("lessons parse");
+        // The names as written, read from the front matter itself.
+        let front = text.split("+++").nth(1).expect("front matter");
+        let matter: toml::Value = toml::from_str(front).expect("TOML front matter");
+        let names: Vec<&str> = matter
+            .get("scene")
+            .and_then(|s| s.get("effects"))
+            .and_then(|e| e.as_array())
+            .map(|a| a.iter().filter_map(|v| v.as_str()).collect())
+            .unwrap_or_default();
+        let named = Effects::parse(&names.join(",")).expect("names parse");
+        assert_eq!(l.scene.effects, named, "{file}");
+        for (e, name) in Effects::ALL {
+            assert_eq!(l.scene.effects.contains(*e), names.contains(name), "{file}: {name}");
+        }
+    }
+}
+
+fn error_of(text: &str) -> shlab_core::lesson::LessonError {
+    match lesson::parse("broken.md", text, &vocabulary()) {
+        Ok(l) => panic!("{} parsed", l.id),
+        Err(e) => e,
+    }
+}
+
+#[test]
+fn a_broken_lesson_names_file_line_and_field() {
+    let good = "+++\nid = \"x\"\ntitle = \"X\"\nslide = \"S\"\n[scene]\neffects = [\"sh\"]\n+++\nText.\n";
+    assert!(lesson::parse("good.md", good, &vocabulary()).is_ok());
+
+    let e = error_of(&good.replace("[\"sh\"]", "[\"sh\", \"glow\"]"));
+    assert_eq!((e.file.as_str(), e.line), ("broken.md", 6), "{e}");
+    assert!(e.message.contains("scene.effects") && e.message.contains("glow"), "{e}");
+
+    let e = error_of(&good.replace("slide = \"S\"\n", "slide = \"S\"\ncolour = 3\n"));
+    assert_eq!(e.line, 5, "unknown field on line 5: {e}");
+    assert!(e.message.contains("colour"), "{e}");
+
+    let e = error_of(&good.replace("[scene]\n", "[scene]\norder = 40\n"));
+    assert!(e.to_string().starts_with("broken.md:6:") && e.message.contains("order"), "{e}");
+
+    let e = error_of(&good.replace("[scene]\n", "[scene]\nprobe = \"mars.exr\"\n"));
+    assert!(e.message.contains("mars.exr"), "{e}");
+
+    let e = error_of(&good.replace("title = \"X\"\n", ""));
+    assert!(e.message.contains("title"), "{e}");
+
+    assert!(error_of("no front matter").message.contains("+++"));
+    assert!(error_of("+++\nid = \"x\"\n").message.contains("closing"));
+    assert!(error_of(&good.replace("Text.\n", "")).message.contains("no text"));
+
+    let two = vec![("a.md".to_string(), good.to_string()), ("b.md".to_string(), good.to_string())];
+    let errors = lesson::parse_all(&two, &vocabulary()).expect_err("duplicate ids");
+    assert!(errors[0].to_string().starts_with("b.md:2:") && errors[0].message.contains("a.md"), "{}", errors[0]);
+}
+
+#[test]
+fn a_lesson_names_a_known_figure_and_sets_exactly_its_scene() {
+    let good = "+++\nid = \"x\"\ntitle = \"X\"\nslide = \"S\"\nfigure = \"bands\"\n[scene]\neffects = [\"sh\"]\norder = 3\nspin = true\n+++\nText.\n";
+    let l = lesson::parse("good.md", good, &vocabulary()).expect("parses");
+    assert_eq!((l.figure.map(|f| f.as_str()), l.scene.spin), (Some("bands"), true));
+    let e = error_of(&good.replace("\"bands\"", "\"pie-chart\""));
+    assert_eq!(e.line, 5, "{e}");
+    assert!(e.message.contains("pie-chart") && e.message.contains("sh-gallery"), "{e}");
+    let e = error_of(&good.replace("spin = true\n", "spin = true\nmaterial = { ka = 2.0 }\n"));
+    assert!(e.message.contains("scene.material.ka") && e.line == 10, "{e}");
+    // apply() replaces the effects (never merges them with what was on).
+    let mut scene = shlab_core::scene::Scene { effects: Effects::REFLECTION | Effects::BUMP, ..Default::default() };
+    let window = l.apply(&mut scene);
+    assert_eq!((scene.effects, scene.order, window), (Effects::SH_IRRADIANCE, 3, shlab_core::sh::WindowKind::None));
+    let with_material = good.replace("spin = true\n", "spin = true\nmaterial = { ka = 0.3, m = 100.0 }\n");
+    let l = lesson::parse("m.md", &with_material, &vocabulary()).expect("parses");
+    l.apply(&mut scene);
+    assert_eq!((scene.material.ka, scene.material.shininess), (0.3, 100.0));
+    assert_eq!(scene.material.kd, shlab_core::scene::Material::default().kd, "unnamed values stay");
+}
+
+#[test]
+fn every_slide_of_the_lecture_has_a_lesson() {
+    // The slide titles of the lecture; the
+    // "Video" slide has no content to teach.
+    let slides = [
+        "Real-time lighting",
+        "Real-time illumination",
+        "Reflection mapping",
+        "Environment mapping",
+        "Environment maps from light probes",
+        "Bump-mapping",
+        "Irradiance maps",
+        "Precomputed Irradiance Map",
+        "Problem with traditional irradiance maps",
+        "Introduction to spherical harmonics",
+        "Spherical Harmonics",
+        "Representing incident radiance and irradiance",
+        "For Lambertian surfaces",
+        "9 parameter approximation",
+        "Projecting illumination into spherical harmonic basis",
+        "Weighted sums of pixels",
+        "During rendering",
+        "Results",
+        "SH lighting in games",
+    ];
+    let lessons = lesson::embedded(&vocabulary()).expect("lessons parse");
+    for s in slides {
+        assert!(lessons.iter().any(|l| l.slide == s), "no lesson teaches the slide '{s}'");
+    }
+    let figures: std::collections::HashSet<_> = lessons.iter().filter_map(|l| l.figure.map(|f| f.as_str())).collect();
+    for f in shlab::ui::figures::ids() {
+        assert!(figures.contains(f), "no lesson shows the figure '{f}'");
+    }
+}
+
+/// Every figure has its caption file (what a lecturer edits), and every
+/// caption file belongs to a figure the app draws.
+#[test]
+fn every_figure_has_a_caption_file_and_no_file_is_orphaned() {
+    let dir = std::path::Path::new(repo!()).join("lessons/figures");
+    let mut on_disk: Vec<String> = std::fs::read_dir(&dir)
+        .expect("lessons/figures/")
+        .flatten()
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .collect();
+    on_disk.sort();
+    let mut ids: Vec<String> = shlab::ui::figures::ids().iter().map(|id| format!("{id}.md")).collect();
+    ids.sort();
+    assert_eq!(on_disk, ids, "one lessons/figures/<id>.md per figure");
+}
+
+/// What a caption states as a number is what `sh` computes.
+#[test]
+fn the_lambert_caption_states_the_computed_values() {
+    let text = std::fs::read_to_string(std::path::Path::new(repo!()).join("lessons/figures/lambert-filter.md"))
+        .expect("caption");
+    let text = text.split_whitespace().collect::<Vec<_>>().join(" ");
+    for (l, written) in [(2, "π/4 ="), (4, "−π/24 ="), (6, "π/64 =")] {
+        let value = format!("{:.4}", shlab_core::sh::clamped_cosine(l));
+        assert!(text.contains(&format!("{written} {value}")), "Â_{l} = {value} is not what the caption says: {text}");
+    }
+}
+
+#[test]
+fn steps_and_questions_parse_and_their_errors_name_file_and_step() {
+    let good = "+++\nid = \"x\"\ntitle = \"X\"\nslide = \"S\"\ncontrols = [\"sh\"]\n[scene]\neffects = [\"sh\"]\n\n[[step]]\nsay = \"Look.\"\n\n[[step]]\nsay = \"Raise the order.\"\nset = { order = 4, window = \"auto\" }\nexpect = [\"nrms ~= 0.02 +- 0.005\", \"image changes\", \"order >= 4\"]\n\n[[question]]\nask = \"nrms?\"\nanswer = \"nrms\"\ntolerance = 0.05\n+++\nText.\n";
+    let l = lesson::parse("good.md", good, &vocabulary()).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(l.steps.len(), 2);
+    assert_eq!((l.steps[0].line, l.steps[1].line), (9, 12));
+    assert_eq!(
+        l.steps[1].set,
+        vec![
+            shlab_core::model::Setting::Order(4),
+            shlab_core::model::Setting::Window(shlab_core::sh::WindowKind::Auto)
+        ]
+    );
+    assert_eq!(l.steps[1].needs, vec![lesson::Control::Sh]);
+    assert_eq!(l.steps[1].expect[0].claim, lesson::Claim::Compare(lesson::Op::About(0.005), 0.02));
+    assert_eq!(l.steps[1].expect[1].claim, lesson::Claim::Relative(lesson::Trend::Changes));
+    assert_eq!((l.questions[0].answer.as_str(), l.questions[0].line), ("nrms", 17));
+    assert!(l.questions[0].accepts(0.06, 0.02) && !l.questions[0].accepts(0.08, 0.02));
+
+    let cases = [
+        ("order = 4, window", "order = 4, colour = 1, window", "step 2", 14, "colour"),
+        ("\"image changes\"", "\"glow changes\"", "step 2", 12, "unknown measurement 'glow'"),
+        ("\"order >= 4\"", "\"order >= four\"", "step 2", 12, "not a number"),
+        ("\"order >= 4\"", "\"order ~= 4\"", "step 2", 12, "tolerance"),
+        ("\"order >= 4\"", "\"order is 4\"", "step 2", 12, "expected NAME"),
+        ("\"image changes\"", "\"image > 3\"", "step 2", 12, "list"),
+        ("say = \"Look.\"", "say = \"Look.\"\nsoon = 1", "step 1", 11, "soon"),
+        ("answer = \"nrms\"", "answer = \"matrices\"", "question 1", 17, "matrices"),
+    ];
+    for (from, to, at, line, word) in cases {
+        let e = error_of(&good.replace(from, to));
+        assert_eq!(e.file, "broken.md", "{e}");
+        assert!(e.message.contains(at) && e.message.contains(word) && e.line == line, "{from} → {to}: {e}");
+    }
+}
