@@ -1,6 +1,7 @@
 //! wgpu only: the device, one pipeline per [`Effects`] key (built lazily,
 //! cached, [`pipelines`]), its bind group layout binding only what the key
-//! reads ([`bindings`]: the one place that says which effect binds what),
+//! reads ([`bindings`]: the layout for shlab-core's table of which effect
+//! binds what),
 //! the passes, uploads from the model ([`upload`]), offscreen render and
 //! readback (`readback.rs`), typed errors ([`error`]) and shader hot reload
 //! ([`reload`]).

@@ -29,7 +29,7 @@ const HEAVY_CASES: u64 = 60_000;
 /// Cases in the fast tier: 500 per decoder, a smoke run of the same rules.
 const FAST_CASES: u64 = 3_000;
 /// Live-allocation growth one case may make: 1 GiB, as exrs's allocation
-/// test caps it. The largest accepted probe needs about half (README).
+/// test caps it. The largest accepted probe needs about half (docs/robustness.md).
 const CASE_ALLOCATION_CAP: usize = 1 << 30;
 /// Failures listed in the assertion message.
 const SHOWN_FAILURES: usize = 20;

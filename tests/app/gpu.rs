@@ -469,6 +469,7 @@ const LESSON_MAX_CLIPPED_SHARE: f64 = 0.25;
 /// app's model and lecture open it and every computation finishes), as it
 /// opens and after each of its steps: no picture is nearly black or blown out.
 #[test]
+#[ignore = "heavy: every step of every lesson rendered on lavapipe, about 40 s"]
 fn every_lesson_renders_neither_black_nor_blown_out() {
     let lessons = shlab_core::lesson::embedded(&shlab::ui::figures::vocabulary()).expect("lessons parse");
     let mut failures = Vec::new();

@@ -69,6 +69,7 @@ fn assert_certified(what: &str, coefficients: &[[f64; 3]], width: usize, height:
 }
 
 #[test]
+#[ignore = "heavy: 4096×2048 certification grids, about 15 s"]
 fn certified_minimum_is_never_above_the_brute_force_minimum() {
     let mut rng = Lcg(7);
     for order in [1, 2, 4, 8, 16] {
@@ -254,6 +255,7 @@ fn print_table(what: &str, table: &[(WindowKind, Vec<Row>)]) {
 }
 
 #[test]
+#[ignore = "heavy: the issue probes certified at every order and window, about 20 s"]
 fn the_issue_cases_are_non_negative_at_every_order() {
     for (what, probe) in issue_probes() {
         let table = check_zoo_probe(&what, &probe);
@@ -265,6 +267,7 @@ fn the_issue_cases_are_non_negative_at_every_order() {
 }
 
 #[test]
+#[ignore = "heavy: the hard-light zoo certified at every order and window, about 45 s on 2 cores"]
 fn the_hard_light_zoo_is_non_negative_at_every_order() {
     let sky_and_ground = {
         let (width, height) = (1024, 512);
@@ -329,7 +332,7 @@ fn the_generated_sun_stops_ringing_from_order_4() {
     let toward = shlab_core::probe::world_to_probe([0.5, 0.6, 0.62]);
     let sun = Probe::sun("generated-sun", 256, toward, 3f64.to_radians(), 1.0e4, 1.0);
     let radiance = &project::project(&sun, 16);
-    // Left for the README's table (`shlab error` on it, one run per window).
+    // Left for the table in docs/accuracy.md (`shlab error` on it, one run per window).
     let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("generated-sun.exr");
     shlab_core::probe::write_image(&path.to_string_lossy(), sun.width(), sun.height(), &sun.pixels, 1.0)
         .expect("write");

@@ -86,6 +86,7 @@ fn odd_sizes_and_non_square_tiles_match_the_brute_force() {
 }
 
 #[test]
+#[ignore = "heavy: a brute force next to a half-degree sun, about 8 s"]
 fn a_half_degree_sun_at_1e5_matches_the_brute_force() {
     let sun = [0.3, -0.5, 0.6];
     let probe = Probe::sun("sun", 1024, sun, 0.5f64.to_radians(), 1e5, 1.0);

@@ -16,6 +16,7 @@ mod noise;
 
 mod conventions;
 mod deringing;
+mod docs;
 mod derived_worker;
 mod exact_hierarchy;
 mod exact_worker;

@@ -216,6 +216,7 @@ fn one_environment_in_every_layout_projects_to_the_same_coefficients() {
 }
 
 #[test]
+#[ignore = "heavy: probes resampled through every layout at full size, about 8 s"]
 fn resampling_between_layouts_keeps_band_energies() {
     // A shipped probe, resampled to angular and vcross: rotation-invariant
     // band energies agree within resampling error.

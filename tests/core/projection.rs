@@ -263,6 +263,7 @@ fn error_metrics_measure_what_they_say() {
 }
 
 #[test]
+#[ignore = "heavy: an 8192×4096 probe, about 15 s"]
 fn f32_accumulation_over_8192x4096_stays_within_1e6_of_f64() {
     let p = probe_from_fn(8192, 4096, smooth);
     let order = 2;

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Independent check of `shlab sh --format json`: a plain weighted sum over the
-pixels in numpy, with the probe-frame convention of the README (row i, col j of
+pixels in numpy, with the probe-frame convention of docs/conventions.md (row i, col j of
 an HxW equirect map: theta = pi(i+0.5)/H, phi = 2pi(j+0.5)/W, direction
 (sin t cos p, sin t sin p, cos t), weight = exact cell solid angle), and real
 SH up to order 8 from the closed-form Cartesian polynomials of sympy-free

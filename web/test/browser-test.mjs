@@ -118,7 +118,7 @@ checkBundleSize();
 /// Issue 12's goal for the first frame in headless Chromium, from navigation
 /// start (a cold load: fetch, compile, start, first pass painted): printed
 /// as met or missed. SwiftShader on a shared 2-core runner misses it (see
-/// README "In the browser"), so it does not fail the test.
+/// docs/web.md), so it does not fail the test.
 const FIRST_FRAME_GOAL_MS = 3_000;
 /// A page that has drawn nothing this long after navigation is broken, not
 /// slow: this fails the test (the slowest start seen, WebGL2 on SwiftShader
@@ -603,7 +603,7 @@ async function views(page, name, query, errors) {
     const [blue, orange] = [KERNEL_BLUE, KERNEL_ORANGE].map((c) => colourCount(img, kernel, c));
     console.log(`${name}: kernel plot: ${blue} pixels of max(0, cos θ), ${orange} of its order-2 rebuild`);
     if (blue < KERNEL_PIXELS || orange < KERNEL_PIXELS) fail(`kernel plot: max(0, cos θ) ${blue} px, rebuilt ${orange} px (each needs ${KERNEL_PIXELS})`);
-    // Â_4 = −π/24 ≈ −0.1309 (ERRATA 1): typed with Enter, the app checks it.
+    // Â_4 = −π/24 ≈ −0.1309 (docs/errata.md item 1): typed with Enter, the app checks it.
     const lesson = await place("question 1");
     const over = { x: lesson.rect.x + lesson.rect.w / 2, y: 120 };
     const answer = async (typed) => {

@@ -40,7 +40,7 @@ for (let i = 0; i < args.length; i++) {
 if (!dists.length) dists.push(path.resolve("web/dist"));
 if (shots) fs.mkdirSync(shots, { recursive: true });
 
-// The browser test's flags (web/test/browser-test.mjs; shared/ENVIRONMENT.md).
+// The browser test's flags (web/test/serve.mjs).
 const BACKENDS = { webgpu: { flags: WEBGPU_FLAGS, query: "" }, webgl: { flags: [], query: "?backend=webgl" } };
 /// The deep link the browser test's first frame is timed on.
 const HASH = "#order=2&effects=diffuse,specular,sh,background";

@@ -8,7 +8,7 @@ import path from "node:path";
 /// Every run: headless, no network chatter of Chromium's own.
 export const BASE_FLAGS = ["--headless", "--no-sandbox", "--disable-quic", "--no-first-run",
   "--disable-background-networking", "--disable-component-update", "--disable-sync"];
-/// WebGPU on SwiftShader (../shared/ENVIRONMENT.md's flags).
+/// WebGPU on SwiftShader (the flags docs/web.md lists).
 export const WEBGPU_FLAGS = ["--enable-unsafe-webgpu", "--enable-features=Vulkan", "--use-vulkan=swiftshader",
   "--use-angle=swiftshader", "--enable-unsafe-swiftshader"];
 

@@ -38,7 +38,7 @@
 //!   limit and [`MAX_DECODE_BYTES`] for the decoder's own allocations.
 //! * Decoding then converts in place or streams (no second full-size copy
 //!   per channel), so the largest accepted probe peaks at a stated
-//!   multiple of its 400 MB of f32 RGB (README, "Robustness").
+//!   multiple of its 400 MB of f32 RGB (docs/robustness.md).
 
 mod decode;
 mod layout;

@@ -1,5 +1,5 @@
 //! Projection of a probe onto SH: L_lm = ∫ L(ω) Y_lm(ω) dω as a weighted
-//! sum over texels, Σ L(texel) Y_lm(dir) Δω (ERRATA.md item 2: over the whole
+//! sum over texels, Σ L(texel) Y_lm(dir) Δω (docs/errata.md item 2: over the whole
 //! sphere, θ ∈ [0, π]).
 //!
 //! Three paths compute the same sum:

@@ -268,7 +268,7 @@ pub fn grid_direction(row: usize, col: usize, width: usize, height: usize) -> [f
 
 /// Â_l: the SH coefficients of the clamped cosine max(cos θ, 0), scaled so
 /// that irradiance E_lm = Â_l L_lm (Ramamoorthi & Hanrahan 2001, eq. 8–9,
-/// corrected per ERRATA.md item 1).
+/// corrected per docs/errata.md item 1).
 ///
 /// Â_0 = π, Â_1 = 2π/3, Â_l = 0 for odd l > 1, and for even l ≥ 2
 /// Â_l = 2π (−1)^(l/2−1) / ((l+2)(l−1)) · l! / (2^l ((l/2)!)²).
@@ -379,7 +379,7 @@ pub fn polynomial_constants() -> [f64; 5] {
     [a2 * y22, a1 * y1 / 2.0, 3.0 * a2 * y20, a0 * y00, a2 * y20]
 }
 
-/// The 9-term polynomial (ERRATA.md item 3), from radiance L_lm of one
+/// The 9-term polynomial (docs/errata.md item 3), from radiance L_lm of one
 /// channel (at least 9 coefficients, k order):
 /// E(n) = c1 L22 (x²−y²) + c3 L20 z² + c4 L00 − c5 L20
 ///      + 2c1 (L2−2 xy + L21 xz + L2−1 yz) + 2c2 (L11 x + L1−1 y + L10 z).
@@ -392,7 +392,7 @@ pub fn irradiance_polynomial(l: &[f64], n: [f64; 3]) -> f64 {
 }
 
 /// The symmetric 4×4 matrix M of one channel, E(n) = n^T M n with
-/// n = (x, y, z, 1) (ERRATA.md item 4). Row-major.
+/// n = (x, y, z, 1) (docs/errata.md item 4). Row-major.
 pub fn irradiance_matrix(l: &[f64]) -> [[f64; 4]; 4] {
     let [c1, c2, c3, c4, c5] = polynomial_constants();
     let (l00, l1m1, l10, l11) = (l[0], l[1], l[2], l[3]);
