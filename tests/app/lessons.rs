@@ -23,7 +23,7 @@ fn the_embedded_list_is_the_lessons_folder() {
         .expect("lessons/")
         .flatten()
         .map(|e| e.file_name().to_string_lossy().into_owned())
-        .filter(|n| n.ends_with(".md"))
+        .filter(|n| n.ends_with(".md") && n != "README.md")
         .collect();
     on_disk.sort();
     let mut embedded: Vec<String> = EMBEDDED.iter().map(|(n, _)| n.to_string()).collect();

@@ -182,7 +182,7 @@ fn a_lesson_folder_with_a_broken_file_is_reloaded_while_jobs_run() {
         .expect("lessons/")
         .flatten()
         .map(|e| e.path())
-        .filter(|p| p.extension().is_some_and(|x| x == "md"))
+        .filter(|p| p.extension().is_some_and(|x| x == "md") && p.file_name().is_some_and(|n| n != "README.md"))
         .take(2)
         .collect();
     for path in &good {
