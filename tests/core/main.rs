@@ -16,8 +16,8 @@ mod noise;
 
 mod conventions;
 mod deringing;
-mod docs;
 mod derived_worker;
+mod docs;
 mod exact_hierarchy;
 mod exact_worker;
 mod fast_projection;
