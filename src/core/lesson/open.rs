@@ -17,10 +17,11 @@ impl Lesson {
     /// all open lessons here, so what the checks see is what a student who
     /// opens the lesson sees, whatever was on screen before.
     pub fn open(&self, model: &mut crate::model::Model) {
-        model.scene = crate::scene::Scene::fresh();
-        model.window_choice = self.apply(&mut model.scene);
-        model.scene.exposure =
-            self.scene.exposure.unwrap_or_else(|| crate::model::picture_exposure(model.scene.effects, model.probe()));
+        let mut scene = crate::scene::Scene::fresh();
+        let window = self.apply(&mut scene);
+        scene.exposure =
+            self.scene.exposure.unwrap_or_else(|| crate::model::picture_exposure(scene.effects, model.probe()));
+        model.apply(&crate::model::Setting::Scene(Box::new(scene), window));
         self.enter(model);
     }
 
@@ -30,8 +31,8 @@ impl Lesson {
     /// blend (a blend belongs to the step that chose it), and its probe
     /// asked for (it loads as the model's jobs run: [`crate::model::Model::settle`]).
     pub fn enter(&self, model: &mut crate::model::Model) {
-        model.lesson_exposure = self.scene.exposure;
-        model.spin = self.scene.spin;
+        model.apply(&crate::model::Setting::LessonExposure(self.scene.exposure));
+        model.apply(&crate::model::Setting::Spin(self.scene.spin));
         model.apply(&crate::model::Setting::BlendProbe(None));
         model.apply(&crate::model::Setting::Blend(0.0));
         if let Some(probe) = &self.scene.probe {

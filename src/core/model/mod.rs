@@ -541,6 +541,90 @@ impl Model {
     pub fn exact_effects(&self) -> Effects {
         self.exact_effects
     }
+
+    /// The scene drawn (changed only by [`Model::apply`]).
+    pub fn scene(&self) -> &Scene {
+        &self.scene
+    }
+
+    /// The window shape chosen ([`Model::window`] is it resolved for the order).
+    pub fn window_choice(&self) -> WindowKind {
+        self.window_choice
+    }
+
+    /// Whether the probe turns about the up axis ([`Setting::Spin`]).
+    pub fn spin(&self) -> bool {
+        self.spin
+    }
+
+    /// The exposure the shown lesson fixes ([`Setting::LessonExposure`]).
+    pub fn lesson_exposure(&self) -> Option<f32> {
+        self.lesson_exposure
+    }
+
+    /// The blend factor t ([`Setting::Blend`]).
+    pub fn blend_t(&self) -> f32 {
+        self.blend_t
+    }
+
+    /// The error row of every probe whose exact map has been computed.
+    pub fn results(&self) -> &[ResultRow] {
+        &self.results
+    }
+
+    /// The background jobs: what runs, its progress, the layout and
+    /// projection path files are read with.
+    pub fn jobs(&self) -> &Jobs {
+        &self.jobs
+    }
+
+    /// The memoised values (their counters say what was computed).
+    pub fn derived(&self) -> &Derived {
+        &self.derived
+    }
+
+    /// Decodes and projects the file `name` (its bytes read by the UI or
+    /// handed over by the page) on a worker, with the layout chosen; it is
+    /// shown when it arrives, as the student's latest choice.
+    pub fn load_file(&mut self, name: String, bytes: Vec<u8>) {
+        self.jobs.load(name, bytes);
+    }
+
+    /// The desktop's "Open probe…": `pick` (a blocking file dialog, so it
+    /// runs on the worker) chooses a file, which is read and loaded like
+    /// [`Model::load_file`]; nothing happens when it chooses none.
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn load_chosen_file(&mut self, pick: impl FnOnce() -> Option<std::path::PathBuf> + Send + 'static) {
+        let (choice, projection) = (self.jobs.layout, self.jobs.projection.clone());
+        self.jobs.spawn(JobKind::Choose, move |progress| match pick() {
+            None => JobResult::Cancelled,
+            Some(path) => {
+                let name = path.display().to_string();
+                JobResult::Probe(match std::fs::read(&path) {
+                    Ok(bytes) => jobs::load_projected(&name, &bytes, choice, &projection, progress),
+                    Err(e) => Err(LoadError::Read { path: name, reason: e.to_string() }),
+                })
+            }
+        });
+    }
+
+    /// Where probes opened from now on are projected (the host's device,
+    /// or the CPU): set when the app starts or finds a new device.
+    pub fn set_projection_path(&mut self, path: ProjectionPath) {
+        self.jobs.projection = path;
+    }
+
+    /// The page has a module worker for the certified minimum and the SH
+    /// error: they are asked of it from now on ([`Model::derived_worker_lost`] undoes it).
+    pub fn use_derived_worker(&mut self) {
+        self.jobs.derived_worker = true;
+    }
+
+    /// The page has a module worker for exact maps: they are asked of it
+    /// from now on ([`Model::exact_worker_lost`] undoes it).
+    pub fn use_exact_worker(&mut self) {
+        self.jobs.exact_worker = true;
+    }
 }
 
 #[cfg(test)]

@@ -54,8 +54,21 @@ pub enum Setting {
     Light(LightChange),
     /// "add light" (up to [`MAX_LIGHTS`]).
     AddLight,
-    /// Orbit and zoom in the viewport: yaw°, pitch°, distance.
+    /// A light row's "remove" (0-based index; none past the last).
+    RemoveLight(usize),
+    /// A lesson's or a link's `camera`: yaw°, pitch°, distance.
     Camera([f32; 3]),
+    /// Dragging in the viewport: the camera orbits by the drag's
+    /// horizontal and vertical steps, in radians
+    /// ([`crate::scene::Camera::orbit`]: the pitch stops short of the poles).
+    Orbit([f32; 2]),
+    /// The scroll wheel over the viewport: the camera's distance times this factor.
+    Zoom(f32),
+    /// A double click in the viewport: the camera as it starts.
+    ResetCamera,
+    /// The error view's "error scale top": the relative error shown at
+    /// the top of the colour scale (clamped to 0.01..2).
+    ErrorRange(f32),
     /// The probe's layout menu: the shown probe file is read again as this
     /// layout (natively), and so is every probe opened after.
     Layout(crate::probe::LayoutChoice),
@@ -73,6 +86,14 @@ pub enum Setting {
     BlendProbe(Option<String>),
     /// The blend slider t in 0..1: the lighting is (1 − t)·L_A + t·L_B.
     Blend(f32),
+    /// The exposure the shown lesson fixes (its `[scene] exposure`), kept
+    /// when its probe arrives; None: each probe gets one chosen for its picture.
+    LessonExposure(Option<f32>),
+    /// A whole scene and window choice at once: a lesson's opening scene,
+    /// or the one the student left in a lesson, put back on returning to
+    /// it. Taken as it is (the probe it is shown with may still be loading),
+    /// its window resolved for its order.
+    Scene(Box<crate::scene::Scene>, WindowKind),
 }
 
 impl Model {
@@ -122,12 +143,7 @@ impl Model {
                 let pi = std::f32::consts::PI;
                 scene.probe_rotation.yaw = (deg.to_radians() + pi).rem_euclid(std::f32::consts::TAU) - pi;
             }
-            Setting::Turn(turn) => {
-                let pi = std::f32::consts::PI;
-                let wrap = |a: f32| (a + pi).rem_euclid(std::f32::consts::TAU) - pi;
-                scene.probe_rotation =
-                    crate::scene::ProbeRotation { yaw: wrap(turn.yaw), pitch: wrap(turn.pitch), roll: wrap(turn.roll) };
-            }
+            Setting::Turn(turn) => scene.probe_rotation = turn.wrapped(),
             Setting::Spin(on) => self.spin = *on,
             Setting::Exposure(x) => scene.exposure = x.clamp(0.001, 100.0),
             Setting::Material { ka, kd, ks, m } => {
@@ -154,6 +170,11 @@ impl Model {
                     scene.lights.push(crate::scene::Light::point([-2.0, 1.0, 2.0], 0.8));
                 }
             }
+            Setting::RemoveLight(i) => {
+                if *i < scene.lights.len() {
+                    scene.lights.remove(*i);
+                }
+            }
             Setting::Layout(choice) => {
                 self.jobs.layout = *choice;
                 self.reread_probe();
@@ -168,6 +189,15 @@ impl Model {
                 camera.orbit(0.0, pitch.to_radians());
                 camera.zoom(distance / camera.distance);
                 scene.camera = camera;
+            }
+            Setting::Orbit([yaw, pitch]) => scene.camera.orbit(*yaw, *pitch),
+            Setting::Zoom(factor) => scene.camera.zoom(*factor),
+            Setting::ResetCamera => scene.camera = crate::scene::Camera::default(),
+            Setting::ErrorRange(top) => scene.error_range = top.clamp(0.01, 2.0),
+            Setting::LessonExposure(x) => self.lesson_exposure = *x,
+            Setting::Scene(shown, window) => {
+                *scene = (**shown).clone();
+                self.window_choice = *window;
             }
         }
         self.refresh();
@@ -208,6 +238,98 @@ mod tests {
         assert_eq!((m.scene.lights.len(), m.scene.lights[1].kind), (2, LightKind::Directional));
         m.apply(&Setting::Layout(LayoutChoice::Forced(Layout::MirrorBall)));
         assert_eq!(m.jobs.layout, LayoutChoice::Forced(Layout::MirrorBall));
+    }
+
+    /// A light row's "remove": that light goes, the ones after it move up;
+    /// an index past the last removes none.
+    #[test]
+    fn the_remove_light_setting_takes_that_light_out() {
+        let mut m = model();
+        m.apply(&Setting::AddLight);
+        m.apply(&Setting::Light(LightChange { index: 1, kind: Some(LightKind::Directional), ..Default::default() }));
+        assert_eq!(m.scene().lights.len(), 2);
+        m.apply(&Setting::RemoveLight(0));
+        assert_eq!(m.scene().lights.len(), 1);
+        assert_eq!(m.scene().lights[0].kind, LightKind::Directional, "the second light is the first now");
+        m.apply(&Setting::RemoveLight(5));
+        assert_eq!(m.scene().lights.len(), 1, "none past the last");
+    }
+
+    /// The viewport's drag orbits the camera by its steps (as
+    /// `Camera::orbit` takes them), the pitch stopping short of the poles.
+    #[test]
+    fn the_orbit_setting_turns_the_camera() {
+        let mut m = model();
+        let before = m.scene().camera;
+        m.apply(&Setting::Orbit([0.3, 0.2]));
+        let c = m.scene().camera;
+        assert_eq!((c.yaw, c.pitch, c.distance), (before.yaw - 0.3, before.pitch + 0.2, before.distance));
+        m.apply(&Setting::Orbit([0.0, 10.0]));
+        assert_eq!(m.scene().camera.pitch, 1.5, "short of the pole");
+    }
+
+    /// The scroll wheel scales the camera's distance, within its range.
+    #[test]
+    fn the_zoom_setting_moves_the_camera_in_and_out() {
+        let mut m = model();
+        let before = m.scene().camera.distance;
+        m.apply(&Setting::Zoom(2.0));
+        assert_eq!(m.scene().camera.distance, before * 2.0);
+        m.apply(&Setting::Zoom(100.0));
+        assert_eq!(m.scene().camera.distance, 20.0, "the farthest the camera goes");
+    }
+
+    /// A double click puts the camera back as it starts.
+    #[test]
+    fn the_reset_camera_setting_restores_the_starting_camera() {
+        let mut m = model();
+        m.apply(&Setting::Orbit([1.0, 0.5]));
+        m.apply(&Setting::Zoom(0.5));
+        assert_ne!(m.scene().camera, crate::scene::Camera::default());
+        m.apply(&Setting::ResetCamera);
+        assert_eq!(m.scene().camera, crate::scene::Camera::default());
+    }
+
+    /// The error view's scale slider sets the error at the top of the ramp,
+    /// clamped to the slider's range.
+    #[test]
+    fn the_error_range_setting_moves_the_top_of_the_error_scale() {
+        let mut m = model();
+        m.apply(&Setting::ErrorRange(0.5));
+        assert_eq!(m.scene().error_range, 0.5);
+        m.apply(&Setting::ErrorRange(10.0));
+        assert_eq!(m.scene().error_range, 2.0, "the slider's top");
+        m.apply(&Setting::ErrorRange(0.0));
+        assert_eq!(m.scene().error_range, 0.01, "the slider's bottom");
+    }
+
+    /// A lesson's fixed exposure is kept when a probe arrives; without one,
+    /// each probe gets the exposure chosen for its picture.
+    #[test]
+    fn the_lesson_exposure_setting_fixes_the_exposure_probes_arrive_with() {
+        let mut m = model();
+        m.apply(&Setting::LessonExposure(Some(2.5)));
+        assert_eq!(m.lesson_exposure(), Some(2.5));
+        m.apply(&Setting::Probe(crate::model::SUN_PROBE_NAME.to_string()));
+        assert_eq!(m.scene().exposure, 2.5, "kept when the probe arrives");
+        m.apply(&Setting::LessonExposure(None));
+        m.apply(&Setting::Probe(crate::assets::PAPER_PRESETS[1].0.to_string()));
+        let chosen = crate::model::picture_exposure(m.scene().effects, m.probe());
+        assert_eq!(m.scene().exposure, chosen, "chosen for the picture again");
+    }
+
+    /// A whole scene and window at once (a lesson opening, or the lecture
+    /// returning to where the student left it): taken as it is, its window
+    /// resolved for its order.
+    #[test]
+    fn the_scene_setting_shows_that_scene_and_window() {
+        let mut m = model();
+        let scene = crate::scene::Scene { order: 5, mesh: MeshKind::Torus, split: 0.3, ..crate::scene::Scene::fresh() };
+        m.apply(&Setting::Scene(Box::new(scene.clone()), WindowKind::Hann));
+        assert_eq!((m.scene().order, m.scene().mesh, m.scene().split), (5, MeshKind::Torus, 0.3));
+        assert_eq!(m.scene().material, scene.material);
+        assert_eq!(m.window_choice(), WindowKind::Hann);
+        assert_eq!(m.window(), crate::sh::Window::Hann(6.0), "resolved for order 5");
     }
 
     type NoPixels =

@@ -190,10 +190,11 @@ impl ProbeRotation {
         multiply(&yaw, &multiply(&pitch, &roll))
     }
 
-    /// Each angle wrapped into −π..π (the sliders' range).
+    /// Each angle wrapped into −π..π (the sliders' range); one already in
+    /// it is kept as it is (wrapping would round it by an ulp of π).
     pub fn wrapped(self) -> ProbeRotation {
         let pi = std::f32::consts::PI;
-        let wrap = |a: f32| (a + pi).rem_euclid(std::f32::consts::TAU) - pi;
+        let wrap = |a: f32| if (-pi..pi).contains(&a) { a } else { (a + pi).rem_euclid(std::f32::consts::TAU) - pi };
         ProbeRotation { yaw: wrap(self.yaw), pitch: wrap(self.pitch), roll: wrap(self.roll) }
     }
 }
