@@ -49,7 +49,7 @@ fn app_device(limits: Option<wgpu::Limits>) -> Option<(wgpu::Adapter, wgpu::Devi
 fn model_on(state: ProbeState, path: ProjectionPath) -> Model {
     let mut model =
         Model::new(state, Scene::default(), WindowKind::None, std::sync::Arc::new(|| {}), Bindings::exact_effects());
-    model.jobs.projection = path;
+    model.set_projection_path(path);
     model
 }
 
@@ -69,7 +69,7 @@ fn forced_gpu_projects_the_default_probe_and_the_sun_like_the_cpu() {
 
     // The default probe through the Load job, on the loader thread.
     let name = shlab_core::assets::DEFAULT_PROBE_NAME;
-    model.jobs.load(name.to_string(), shlab_core::assets::DEFAULT_PROBE.to_vec());
+    model.load_file(name.to_string(), shlab_core::assets::DEFAULT_PROBE.to_vec());
     model.settle(Needs::default(), JOB_TIMEOUT_SECONDS).unwrap_or_else(|e| panic!("the Load job: {e}"));
     assert_eq!(model.probe().probe.name, name, "the loaded probe is shown");
     let cpu = ProbeState::new(shlab_core::assets::default_probe());

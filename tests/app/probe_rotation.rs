@@ -7,7 +7,7 @@
 use crate::picture;
 use picture::{brightest, project};
 
-use shlab_core::model::{self, Model, Needs, ProbeState, probe_frame_rotation};
+use shlab_core::model::{self, Model, Needs, ProbeState, Setting, probe_frame_rotation};
 use shlab_core::probe::{Geometry, Layout, Probe, world_to_probe};
 use shlab_core::scene::{Effects, MeshKind, ProbeRotation, Scene};
 use shlab_core::sh::rotation;
@@ -92,8 +92,7 @@ fn directions() -> Vec<[f64; 3]> {
 fn turning_the_probe_changes_m_as_the_turned_lighting_requires() {
     let mut model = model_of(ProbeState::new(shlab_core::assets::default_probe().downsampled_to(128 * 64)), 2);
     let before = matrices(&model);
-    model.scene.probe_rotation = generic_turn();
-    model.refresh();
+    model.apply(&Setting::Turn(generic_turn()));
     let after = matrices(&model);
     let scale = before.iter().flatten().flatten().fold(0.0f64, |a, v| a.max(v.abs()));
     let moved = before
@@ -116,8 +115,7 @@ fn turning_the_probe_changes_m_as_the_turned_lighting_requires() {
         }
     }
     // Turning back gives the coefficients back.
-    model.scene.probe_rotation = ProbeRotation::default();
-    model.refresh();
+    model.apply(&Setting::Turn(ProbeRotation::default()));
     assert_eq!(matrices(&model), before, "the identity turn is the probe itself");
 }
 
@@ -148,7 +146,7 @@ fn the_error_at_order_8_stays_as_low_after_a_turn() {
     model.settle(Needs::default(), SETTLE_SECONDS).unwrap_or_else(|e| panic!("{e}"));
     let unturned = model.error().expect("the exact map is known").nrms[3];
     for turn in [generic_turn(), ProbeRotation::yaw(2.0), ProbeRotation { pitch: 1.3, roll: -2.2, yaw: 0.0 }] {
-        model.scene.probe_rotation = turn;
+        model.apply(&Setting::Turn(turn));
         model.settle(Needs::default(), SETTLE_SECONDS).unwrap_or_else(|e| panic!("{e}"));
         let turned = model.error().expect("the exact map is known").nrms[3];
         eprintln!("{turn:?}: nrms {turned:.5} (unturned {unturned:.5})");

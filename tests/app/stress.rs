@@ -7,7 +7,7 @@
 //! file is named, and memory returns to its level once the jobs end.
 
 use shlab_core::assets;
-use shlab_core::model::{Model, Needs, ProbeState};
+use shlab_core::model::{Model, Needs, ProbeState, Setting};
 use shlab_core::scene::{Effects, Scene};
 use shlab_core::sh::WindowKind;
 use shlab_render::Bindings;
@@ -54,23 +54,23 @@ fn storm(model: &mut Model) -> String {
         match i {
             3 => {
                 dropped.push("broken.exr".to_string());
-                model.jobs.load("broken.exr".to_string(), b"not an OpenEXR file".to_vec());
+                model.load_file("broken.exr".to_string(), b"not an OpenEXR file".to_vec());
             }
             6 => model.open_named_probe(assets::PAPER_PRESETS[0].0),
             _ => {
                 let name = names[i % names.len()];
                 dropped.push(name.to_string());
-                model.jobs.load(name.to_string(), bytes(name));
+                model.load_file(name.to_string(), bytes(name));
             }
         }
         for f in 0..3 {
-            model.scene.order = (i * 3 + f) % 17;
-            model.window_choice = WindowKind::ALL[(i + f) % WindowKind::ALL.len()].0;
+            model.apply(&Setting::Order((i * 3 + f) % 17));
+            model.apply(&Setting::Window(WindowKind::ALL[(i + f) % WindowKind::ALL.len()].0));
             frame(model, Needs { exact: true });
         }
     }
-    model.scene.order = 2;
-    model.window_choice = WindowKind::None;
+    model.apply(&Setting::Order(2));
+    model.apply(&Setting::Window(WindowKind::None));
     settle(model);
     dropped.last().cloned().unwrap_or_default()
 }
@@ -120,7 +120,7 @@ fn storms() {
     assert_eq!(distinct.len(), model.messages.len(), "a probe shown twice repeats its warnings: {:?}", model.messages);
     // The exact map shown is the one of the shown probe, not of one it replaced.
     let mut fresh = new_model();
-    fresh.jobs.load(last.clone(), bytes(&last));
+    fresh.load_file(last.clone(), bytes(&last));
     settle(&mut fresh);
     assert_eq!(fresh.probe().probe.name, last);
     let (shown, own) = (model.probe().exact.as_ref(), fresh.probe().exact.as_ref());
@@ -155,7 +155,7 @@ fn a_preset_chosen_while_a_file_decodes_stays() {
     let mut model = new_model();
     settle(&mut model);
     let name = assets::BUNDLED_PROBE_NAMES[0];
-    model.jobs.load(name.to_string(), bytes(name));
+    model.load_file(name.to_string(), bytes(name));
     // Chosen after the drop, so it wins even though the file finishes later.
     let preset = assets::PAPER_PRESETS[1].0;
     model.open_named_probe(preset);
@@ -193,7 +193,7 @@ fn a_lesson_folder_with_a_broken_file_is_reloaded_while_jobs_run() {
 
     let mut model = new_model();
     let name = assets::BUNDLED_PROBE_NAMES[0];
-    model.jobs.load(name.to_string(), bytes(name));
+    model.load_file(name.to_string(), bytes(name));
     frame(&mut model, Needs { exact: true });
     let mut lecture = shlab::ui::lecture::Lecture::new(Some(dir.clone()), &mut model);
     assert!(

@@ -35,7 +35,7 @@ fn model(effects: Effects) -> Model {
         Model::new(ProbeState::new(sun_probe()), scene, WindowKind::None, Arc::new(|| {}), Bindings::exact_effects());
     // (Not `settle`: it would also make the exact map an error view asks for.)
     wait_until(&mut model, |m| !m.busy());
-    model.jobs.derived_worker = true;
+    model.use_derived_worker();
     model.apply(&Setting::Order(ORDER));
     model
 }
@@ -69,14 +69,14 @@ fn the_minimum_is_asked_of_the_worker_and_its_answer_is_the_native_jobs() {
     model.refresh();
     let (id, request) = take(&mut model, DerivedKind::MinIrradiance);
     assert_eq!(request.order, ORDER);
-    assert_eq!(decode_window(&request.window), Some(model.scene.window));
+    assert_eq!(decode_window(&request.window), Some(model.scene().window));
     assert!(model.take_derived_request().is_none(), "asked once");
     model.refresh();
     assert!(model.take_derived_request().is_none(), "not asked again while the worker computes it");
     assert_eq!(model.min_irradiance(), None, "the status line says computing… meanwhile");
     assert!(model.busy(), "measurements wait for the worker");
     let values = answer_derived(&request).expect("the worker's half");
-    let native = shlab_core::sh::min_irradiance(&model.probe().radiance, ORDER, &model.scene.window);
+    let native = shlab_core::sh::min_irradiance(&model.probe().radiance, ORDER, &model.scene().window);
     assert_eq!(values, native.to_vec(), "the worker runs the native job's function on what it was handed");
     assert!(model.take_worker_derived(id, &values), "the answer for the shown state is taken");
     let shown = native.iter().fold(f64::INFINITY, |a, &b| a.min(b));
@@ -88,7 +88,7 @@ fn the_minimum_is_asked_of_the_worker_and_its_answer_is_the_native_jobs() {
 fn the_error_is_asked_with_the_exact_map_and_arrives_as_the_native_job_computes_it() {
     let mut model = model(Effects::SH_IRRADIANCE | Effects::ERROR_VIEW);
     let probe = model.probe().probe.clone();
-    model.jobs.exact_worker = true;
+    model.use_exact_worker();
     model.ensure(Needs { exact: true });
     let (probe_id, _) = model.take_exact_request().expect("the error view asks for the exact map");
     assert!(model.take_worker_exact(probe_id, compute_exact(&probe, &|_| {})));
@@ -100,7 +100,7 @@ fn the_error_is_asked_with_the_exact_map_and_arrives_as_the_native_job_computes_
     assert!(model.error().is_none(), "computing… until the worker answers");
     let values = answer_derived(&request).expect("the worker's half");
     assert_eq!(values.len(), ERROR_VALUES);
-    let native = shlab_core::reference::sh_error(model.radiance(), ORDER, &model.scene.window, &exact).1;
+    let native = shlab_core::reference::sh_error(model.radiance(), ORDER, &model.scene().window, &exact).1;
     assert!(model.take_worker_derived(id, &values));
     let shown = model.error().expect("the error arrived");
     assert_eq!(
@@ -143,7 +143,7 @@ fn a_malformed_answer_is_a_message_and_the_model_computes_it_itself() {
     let (id, _) = take(&mut model, DerivedKind::MinIrradiance);
     assert!(!model.take_worker_derived(id, &[1.0, 2.0]));
     assert!(model.errors.iter().any(|e| e.contains("2 values")), "says what was wrong: {:?}", model.errors);
-    assert!(!model.jobs.derived_worker, "the page computes them from now on");
+    assert!(!model.jobs().derived_worker, "the page computes them from now on");
     wait_until(&mut model, |m| m.min_irradiance().is_some());
 }
 
@@ -218,9 +218,9 @@ fn a_check_that_waits_computes_the_workers_minimum_itself() {
     model.refresh();
     let (id, request) = take(&mut model, DerivedKind::MinIrradiance);
     model.settle(Needs::default(), JOB_TIMEOUT_SECONDS).unwrap_or_else(|e| panic!("{e}"));
-    let native = shlab_core::sh::min_irradiance(&model.probe().radiance, ORDER, &model.scene.window);
+    let native = shlab_core::sh::min_irradiance(&model.probe().radiance, ORDER, &model.scene().window);
     assert_eq!(model.min_irradiance(), Some(native.iter().fold(f64::INFINITY, |a, &b| a.min(b))));
     let late = answer_derived(&request).expect("the worker's half");
     assert!(!model.take_worker_derived(id, &late), "the late answer is dropped");
-    assert!(model.jobs.derived_worker, "the worker stays in use for later jobs");
+    assert!(model.jobs().derived_worker, "the worker stays in use for later jobs");
 }

@@ -21,7 +21,7 @@ fn model_with_worker() -> Model {
     let scene = Scene { effects: Effects::SH_IRRADIANCE | Effects::ERROR_VIEW, order: 2, ..Default::default() };
     let mut model =
         Model::new(ProbeState::new(sun_probe()), scene, WindowKind::None, Arc::new(|| {}), Bindings::exact_effects());
-    model.jobs.exact_worker = true;
+    model.use_exact_worker();
     model
 }
 
@@ -54,7 +54,7 @@ fn the_worker_is_asked_once_and_its_map_goes_in_like_the_native_jobs() {
     model.settle(Needs::default(), JOB_TIMEOUT_SECONDS).unwrap_or_else(|e| panic!("{e}"));
     assert!(!model.busy());
     assert!(model.error().is_some(), "the error view's numbers are measured against it");
-    assert_eq!(model.results.len(), 1, "a results row, as for the native job");
+    assert_eq!(model.results().len(), 1, "a results row, as for the native job");
 }
 
 #[test]

@@ -63,7 +63,7 @@ fn a_sweep_of_the_order_runs_one_job_at_a_time_and_ends_on_the_last_order() {
         model.apply(&Setting::Order(order));
         model.refresh();
         model.poll_jobs();
-        let running = model.jobs.progress().iter().filter(|(label, _)| label.contains("minimum")).count();
+        let running = model.jobs().progress().iter().filter(|(label, _)| label.contains("minimum")).count();
         assert!(running <= 1, "order {order}: {running} minimum jobs at once");
     }
     wait_for_jobs(&mut model);

@@ -203,7 +203,7 @@ mod tests {
             crate::ui::ShLabApp::new(&cc, AppStart::from_hash(hash))
         };
         let mut app = open("#lesson=sh-introduction");
-        let lesson_order = app.model.scene.order;
+        let lesson_order = app.model.scene().order;
         let order = if lesson_order == 7 { 5 } else { 7 };
         app.model.apply(&shlab_core::model::Setting::Order(order));
         app.model.apply(&shlab_core::model::Setting::Mesh(MeshKind::Torus));
@@ -211,11 +211,11 @@ mod tests {
         let link = super::super::link_of(&app.model, &app.lecture);
         let reopened = open(&format!("#{link}"));
         assert_eq!(reopened.lecture.current().map(|l| l.id.as_str()), Some("sh-introduction"));
-        assert_eq!((reopened.model.scene.order, reopened.model.scene.mesh), (order, MeshKind::Torus), "{link}");
-        assert_eq!(reopened.model.scene.effects, app.model.scene.effects, "{link}");
+        assert_eq!((reopened.model.scene().order, reopened.model.scene().mesh), (order, MeshKind::Torus), "{link}");
+        assert_eq!(reopened.model.scene().effects, app.model.scene().effects, "{link}");
         // The link writes angles to 1° and the distance to 0.01; these are whole.
         const CAMERA_TOLERANCE: f32 = 1e-3;
-        let (a, b) = (&reopened.model.scene.camera, &app.model.scene.camera);
+        let (a, b) = (&reopened.model.scene().camera, &app.model.scene().camera);
         assert!(
             (a.yaw - b.yaw).abs() < CAMERA_TOLERANCE && (a.distance - b.distance).abs() < CAMERA_TOLERANCE,
             "{link}"

@@ -51,7 +51,7 @@ fn fresh_model() -> Model {
 pub fn render_lesson(id: &str, steps: usize, width: u32, height: u32) -> Result<Vec<u8>, String> {
     let (model, _) = open_lesson(id, steps)?;
     let mut state = model.probe().clone();
-    shlab_render::upload::render_offscreen(&model.scene, &mut state, width, height).map_err(|e| e.to_string())
+    shlab_render::upload::render_offscreen(model.scene(), &mut state, width, height).map_err(|e| e.to_string())
 }
 
 /// Lesson `id`'s viewport as it opens and after each of its steps, in
@@ -67,8 +67,8 @@ pub fn render_lesson_steps(
     let mut frames = Vec::new();
     let render = |model: &Model| {
         let mut state = model.probe().clone();
-        shlab_render::upload::render_offscreen(&model.scene, &mut state, width, height)
-            .map(|image| (model.scene.effects, image))
+        shlab_render::upload::render_offscreen(model.scene(), &mut state, width, height)
+            .map(|image| (model.scene().effects, image))
             .map_err(|e| e.to_string())
     };
     frames.push(render(&model)?);

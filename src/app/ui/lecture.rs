@@ -5,7 +5,7 @@
 use super::figures::{self, Action, Figure};
 use eframe::egui;
 use shlab_core::lesson::{Control, Lesson};
-use shlab_core::model::{Model, Needs};
+use shlab_core::model::{Model, Needs, Setting};
 use shlab_core::scene::Scene;
 use shlab_core::sh::WindowKind;
 use std::collections::HashMap;
@@ -131,14 +131,13 @@ impl Lecture {
             return;
         }
         if let Some(current) = self.current {
-            self.states.insert(current, (model.scene.clone(), model.window_choice));
+            self.states.insert(current, (model.scene().clone(), model.window_choice()));
         }
         self.current = Some(i);
         self.answers.clear();
         let lesson = &self.lessons[i];
         if let Some((scene, window)) = self.states.get(&i) {
-            model.scene = scene.clone();
-            model.window_choice = *window;
+            model.apply(&Setting::Scene(Box::new(scene.clone()), *window));
             lesson.enter(model);
         } else {
             lesson.open(model);
@@ -355,15 +354,15 @@ mod opening {
         for s in &played {
             app.apply(s);
         }
-        let left = app.scene.clone();
+        let left = app.scene().clone();
         assert!(lecture.open("b", &mut app));
 
         let mut checked = model();
         shlab_core::lesson::verify::open(&lesson("b"), &mut checked).unwrap_or_else(|e| panic!("{e}"));
-        assert_eq!(app.scene, checked.scene, "a first visit opens on the scene verify checks");
-        assert_eq!(app.window_choice, checked.window_choice);
+        assert_eq!(app.scene(), checked.scene(), "a first visit opens on the scene verify checks");
+        assert_eq!(app.window_choice(), checked.window_choice());
 
         assert!(lecture.open("a", &mut app));
-        assert_eq!(app.scene, left, "a return shows the scene the student left");
+        assert_eq!(app.scene(), &left, "a return shows the scene the student left");
     }
 }

@@ -142,7 +142,7 @@ fn projection_of(
 fn link_of(model: &Model, lecture: &Lecture) -> String {
     let state = model.probe();
     let probe = (!state.coefficients_only).then_some(state.probe.name.as_str());
-    let hash = link_hash(&model.scene, model.window_choice, probe);
+    let hash = link_hash(model.scene(), model.window_choice(), probe);
     match lecture.current() {
         Some(l) => format!("lesson={}&{hash}", l.id),
         None => hash,
@@ -191,7 +191,7 @@ impl ShLabApp {
         };
         let window = start.window.unwrap_or(WindowKind::None);
         let mut model = Model::new(state, scene, window, waker, Bindings::exact_effects());
-        model.jobs.projection = projection;
+        model.set_projection_path(projection);
         if let Some(warning) = model.probe().projection.warning.clone() {
             model.note(warning);
         }
@@ -242,7 +242,7 @@ impl ShLabApp {
         // A new context: its fonts sizes and colours are set again.
         app.prefs.styled = None;
         app.viewport = Viewport::new(cc);
-        app.model.jobs.projection = projection_of(cc, app.projection);
+        app.model.set_projection_path(projection_of(cc, app.projection));
         app.model.note(format!(
             "The GPU device was lost ({reason}). SH Lab made a new one on {} and kept your probe, lesson and \
              settings.",
@@ -265,15 +265,15 @@ impl ShLabApp {
     /// Loads a probe from bytes the page hands over (file input, drop,
     /// fetch): the browser's way in.
     pub fn open_probe_bytes(&mut self, name: String, bytes: Vec<u8>) {
-        self.model.jobs.load(name, bytes);
-        (self.model.jobs.waker())();
+        self.model.load_file(name, bytes);
+        (self.model.jobs().waker())();
     }
 
     /// A probe decoded and projected elsewhere (the browser's worker), or
     /// why it failed: the previous probe stays then.
     pub fn open_state(&mut self, state: Result<ProbeState, shlab_core::model::LoadError>) {
         self.model.open(state);
-        (self.model.jobs.waker())();
+        (self.model.jobs().waker())();
     }
 
     /// The model (what the page's hooks read).
@@ -336,7 +336,7 @@ impl ShLabApp {
         for file in ctx.input(|i| i.raw.dropped_files.clone()) {
             let name = file.path().display().to_string();
             match file.bytes() {
-                Ok(bytes) => model.jobs.load(name, bytes),
+                Ok(bytes) => model.load_file(name, bytes),
                 Err(e) => model.errors.push(format!("{name}: cannot read the dropped file: {e}")),
             }
         }
@@ -352,7 +352,7 @@ impl ShLabApp {
 
     fn apply(&mut self, action: figures::Action) {
         match action {
-            figures::Action::SetOrder(order) => self.model.scene.order = order.min(MAX_ORDER),
+            figures::Action::SetOrder(order) => self.model.apply(&shlab_core::model::Setting::Order(order)),
             figures::Action::OpenProbe(probe) => self.model.open_named_probe(&probe),
             figures::Action::OpenCoefficients(name, radiance) => {
                 self.model.set_probe(ProbeState::from_coefficients(&name, &radiance))
@@ -362,13 +362,13 @@ impl ShLabApp {
 
     /// Turns the probe (its coefficients) about the up axis while a lesson asks for it.
     fn spin(&mut self, ctx: &egui::Context) {
-        if !self.model.spin {
+        if !self.model.spin() {
             return;
         }
         let dt = ctx.input(|i| i.stable_dt).min(0.1);
-        let turn = &mut self.model.scene.probe_rotation;
+        let mut turn = self.model.scene().probe_rotation;
         turn.yaw += 0.35 * dt;
-        *turn = turn.wrapped();
+        self.model.apply(&shlab_core::model::Setting::Turn(turn));
         ctx.request_repaint();
     }
 }

@@ -148,7 +148,7 @@ impl Host {
                     "device-loss test: recovered ({}); probe '{}', order {}, {} frame(s) drawn on the new device",
                     app.recovered_from.as_deref().unwrap_or(""),
                     app.probe_name(),
-                    app.model.scene.order,
+                    app.model.scene().order,
                     app.viewport.frames_drawn,
                 );
             }

@@ -120,7 +120,7 @@ impl WebHandle {
         if let Some(mut app) = self.app() {
             let model = app.model_mut();
             if on {
-                model.jobs.exact_worker = true;
+                model.use_exact_worker();
             } else {
                 model.exact_worker_lost();
             }

@@ -542,7 +542,7 @@ impl WebHandle {
         if let Some(mut app) = self.app() {
             let model = app.model_mut();
             if on {
-                model.jobs.derived_worker = true;
+                model.use_derived_worker();
             } else {
                 model.derived_worker_lost();
             }

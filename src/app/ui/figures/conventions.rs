@@ -94,8 +94,8 @@ impl Figure for Conventions {
     fn ui(&mut self, ui: &mut egui::Ui, model: &Model) -> Option<Action> {
         let ctx = ui.ctx().clone();
         let radiance = sh::windowed(model.radiance(), 2, &sh::Window::None);
-        let exposure = model.scene.exposure;
-        let key = (model.probe_id(), model.scene.probe_rotation, exposure.to_bits());
+        let exposure = model.scene().exposure;
+        let key = (model.probe_id(), model.scene().probe_rotation, exposure.to_bits());
         let spheres = self.spheres.get(key, || spheres(&ctx, &radiance, exposure));
         let mut action = None;
         ui.horizontal_wrapped(|ui| {
@@ -251,7 +251,7 @@ pub fn copy_buttons_ui(ui: &mut egui::Ui, model: &Model) {
 
 /// The copy buttons alone, into a row the caller lays out.
 pub fn engine_buttons(ui: &mut egui::Ui, model: &Model) {
-    let radiance = sh::windowed(model.radiance(), model.scene.order, &model.window());
+    let radiance = sh::windowed(model.radiance(), model.scene().order, &model.window());
     for engine in Engine::ALL {
         if ui.small_button(engine.name()).on_hover_text(hover_text(engine)).clicked() {
             ui.ctx().copy_text(engine.write(&radiance));

@@ -37,7 +37,7 @@ impl Figure for HardCases {
 
     fn ui(&mut self, ui: &mut egui::Ui, model: &Model) -> Option<Action> {
         let state = model.probe();
-        let order = model.scene.order;
+        let order = model.scene().order;
         let mut action = None;
         ui.horizontal_wrapped(|ui| {
             ui.label(format!("{} at order {order}:", state.probe.name));

@@ -31,7 +31,7 @@ impl Figure for Lambert {
         let a: Vec<Bar> =
             (0..=BANDS).map(|l| Bar::new(l as f64, sh::clamped_cosine(l) / std::f64::consts::PI).width(0.6)).collect();
         let w: PlotPoints = (0..=BANDS).map(|l| [l as f64, window.weight(l)]).collect();
-        let order = model.scene.order;
+        let order = model.scene().order;
         let text: Vec<String> = (0..=order.min(4))
             .map(|l| format!("A_{l} = {:.4}, Â_{l} = {:.4}", cosine_lobe(l), sh::clamped_cosine(l)))
             .collect();

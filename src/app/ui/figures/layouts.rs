@@ -38,7 +38,7 @@ impl Figure for Layouts {
     fn ui(&mut self, ui: &mut egui::Ui, model: &Model) -> Option<Action> {
         let ctx = ui.ctx().clone();
         let small = &model.probe().small;
-        let exposure = model.scene.exposure;
+        let exposure = model.scene().exposure;
         let images = self.images.get(model.probe_id(), || Images {
             layouts: LAYOUTS
                 .iter()

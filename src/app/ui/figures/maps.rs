@@ -65,8 +65,8 @@ impl Figure for Maps {
     fn ui(&mut self, ui: &mut egui::Ui, model: &Model) -> Option<Action> {
         let ctx = ui.ctx().clone();
         let state = model.probe();
-        let key =
-            (model.probe_id(), model.scene.order, model.window(), state.exact.is_some(), model.scene.probe_rotation);
+        let scene = model.scene();
+        let key = (model.probe_id(), scene.order, model.window(), state.exact.is_some(), scene.probe_rotation);
         let directional = self.directional;
         let images = self.images.get(key, || images(&ctx, model, directional));
         let waiting = state.exact.is_none() && !state.coefficients_only;
@@ -107,7 +107,7 @@ impl Figure for Maps {
 
 fn images(ctx: &egui::Context, model: &Model, directional: bool) -> Vec<(String, egui::TextureHandle)> {
     let state = model.probe();
-    let exposure = model.scene.exposure;
+    let exposure = model.scene().exposure;
     let (w, h) = MAP;
     let mut images = Vec::new();
     if directional {
@@ -131,7 +131,7 @@ fn images(ctx: &egui::Context, model: &Model, directional: bool) -> Vec<(String,
     }
     // As the probe rotation turned it, like the viewport (the directional
     // figure explains the brute force on the probe as loaded).
-    let turn = if directional { ProbeRotation::default() } else { model.scene.probe_rotation };
+    let turn = if directional { ProbeRotation::default() } else { model.scene().probe_rotation };
     let radiance = shlab_core::model::turned_equirect(&state.small, &turn, h);
     images.push(("natural illumination L (the probe)".to_string(), probe_texture(ctx, "nat-L", &radiance, exposure)));
     let exact = if directional { state.exact.as_ref() } else { model.turned_exact() };
@@ -146,7 +146,7 @@ fn images(ctx: &egui::Context, model: &Model, directional: bool) -> Vec<(String,
         ));
     }
     if !directional {
-        let order = model.scene.order;
+        let order = model.scene().order;
         let e = sh::irradiance_coefficients(model.radiance(), order, &model.window());
         let map = shlab_core::reference::sh_irradiance(&e, w, h);
         let label = format!("irradiance E_{order} (SH, {} terms)", sh::coefficient_count(order));

@@ -46,7 +46,7 @@ impl Figure for OrderCostFigure {
             ui.label("Computing the exact irradiance first (the truth each order is measured against)…");
             return None;
         }
-        let window = model.window_choice;
+        let window = model.window_choice();
         let key = (model.probe_id(), window, state.exact.is_some());
         let caption = format!(
             "{} with window {}; the exact map (tile hierarchy) took {} over {} texels for {} normals.",

@@ -28,7 +28,7 @@ pub fn placeholder(ui: &mut egui::Ui, size: egui::Vec2, text: &str) -> egui::Res
 
 /// "computing the exact irradiance: 40%" while the brute force runs.
 pub fn computing_text(model: &Model) -> String {
-    let fraction = model.jobs.progress().into_iter().find(|(l, _)| l.starts_with("exact")).map(|(_, f)| f);
+    let fraction = model.jobs().progress().into_iter().find(|(l, _)| l.starts_with("exact")).map(|(_, f)| f);
     match fraction {
         Some(f) => format!("computing the exact irradiance: {:.0}%", 100.0 * f),
         None => "computing the exact irradiance…".to_string(),
@@ -167,7 +167,7 @@ pub fn measurement<K: PartialEq, R: Clone + Send + 'static>(
             ui.label("Waiting for the app's own work to finish before timing anything…");
             return None;
         }
-        *slot = Some((key, Stepped::start(model.jobs.waker(), steps())));
+        *slot = Some((key, Stepped::start(model.jobs().waker(), steps())));
     }
     let (_, job) = slot.as_mut()?;
     job.poll();

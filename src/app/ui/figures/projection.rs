@@ -57,10 +57,10 @@ impl Figure for Projection {
             play = ui.button(if self.playing { "pause" } else { "sum row by row" }).clicked();
         });
         let (l, m) = self.lm;
-        let exposure = model.scene.exposure;
+        let exposure = model.scene().exposure;
         let small = &model.probe().small;
         // The probe as the probe rotation turned it, and the turned L_lm.
-        let turn = model.scene.probe_rotation;
+        let turn = model.scene().probe_rotation;
         let sums = self.sums.get((model.probe_id(), l, m, turn), || sums(&ctx, small, &turn, l, m, exposure));
         let rows = sums.partial.len();
         if play {

@@ -48,7 +48,7 @@ impl Figure for Results {
         let ctx = ui.ctx().clone();
         let mut action = None;
         if let Some(exact) = &state.exact {
-            let exposure = model.scene.exposure;
+            let exposure = model.scene().exposure;
             let images = self.images.get(model.probe_id(), || {
                 let (approx, _) =
                     shlab_core::reference::sh_error(&state.radiance, APPROXIMATE_ORDER, &sh::Window::None, exact);
@@ -93,7 +93,7 @@ impl Figure for Results {
             ui.label("Irradiance error (nrms of the channel mean) of every probe measured so far:");
             #[cfg(not(target_arch = "wasm32"))]
             if self.bundled.is_none() && ui.button("measure every bundled probe").clicked() {
-                self.bundled = Some(Stepped::start(model.jobs.waker(), bundled_steps()));
+                self.bundled = Some(Stepped::start(model.jobs().waker(), bundled_steps()));
             }
             #[cfg(target_arch = "wasm32")]
             ui.label("(open more probes from the page's menu to add rows)");
@@ -115,11 +115,11 @@ impl Figure for Results {
                 ui.add(egui::ProgressBar::new(job.fraction()).text("bundled probes").show_percentage());
             }
         }
-        let key = (model.results.len(), model.probe_id(), state.exact.is_some(), self.measured.len());
+        let key = (model.results().len(), model.probe_id(), state.exact.is_some(), self.measured.len());
         let measured = &self.measured;
         let rows = self.table.get(key, || {
             let mut rows = measured.clone();
-            for row in &model.results {
+            for row in model.results() {
                 measure::remember(&mut rows, row.clone());
             }
             rows

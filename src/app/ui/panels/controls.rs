@@ -226,7 +226,7 @@ fn blend_ui(ui: &mut egui::Ui, model: &mut Model) {
         model.apply(&Setting::BlendProbe(chosen));
     }
     if model.blend_probe().is_some() {
-        let mut t = model.blend_t;
+        let mut t = model.blend_t();
         if ui.add(egui::Slider::new(&mut t, 0.0..=1.0).text("blend t")).changed() {
             model.apply(&Setting::Blend(t));
         }
@@ -257,14 +257,14 @@ fn layout_ui(ui: &mut egui::Ui, model: &mut Model) {
         LayoutChoice::Forced(Layout::HCross) => "horizontal cross (4:3)",
         LayoutChoice::Forced(Layout::VCross) => "vertical cross (3:4)",
     };
-    let mut choice = model.jobs.layout;
+    let mut choice = model.jobs().layout;
     menu(ui, "layout", label(choice), |ui| {
         ui.selectable_value(&mut choice, LayoutChoice::Auto, label(LayoutChoice::Auto));
         for l in Layout::ALL {
             ui.selectable_value(&mut choice, LayoutChoice::Forced(l), label(LayoutChoice::Forced(l)));
         }
     });
-    if choice != model.jobs.layout {
+    if choice != model.jobs().layout {
         model.apply(&Setting::Layout(choice));
     }
 }
@@ -272,23 +272,11 @@ fn layout_ui(ui: &mut egui::Ui, model: &mut Model) {
 /// "Open probe…" (the desktop's dialog) and a typed path.
 #[cfg(not(target_arch = "wasm32"))]
 fn open_file_ui(ui: &mut egui::Ui, model: &mut Model, prefs: &mut Prefs) {
-    use shlab_core::model::{JobKind, JobResult, LoadError, jobs};
+    use shlab_core::model::LoadError;
     if ui.button("Open probe…").clicked() {
-        let (choice, projection) = (model.jobs.layout, model.jobs.projection.clone());
         // The dialog blocks, so it runs on the worker with the decoding.
-        model.jobs.spawn(JobKind::Choose, move |progress| {
-            let picked =
-                rfd::FileDialog::new().add_filter("light probes", &["exr", "hdr", "png", "jpg", "jpeg"]).pick_file();
-            match picked {
-                None => JobResult::Cancelled,
-                Some(path) => {
-                    let name = path.display().to_string();
-                    JobResult::Probe(match std::fs::read(&path) {
-                        Ok(bytes) => jobs::load_projected(&name, &bytes, choice, &projection, progress),
-                        Err(e) => Err(LoadError::Read { path: name, reason: e.to_string() }),
-                    })
-                }
-            }
+        model.load_chosen_file(|| {
+            rfd::FileDialog::new().add_filter("light probes", &["exr", "hdr", "png", "jpg", "jpeg"]).pick_file()
         });
     }
     ui.horizontal_wrapped(|ui| {
@@ -296,7 +284,7 @@ fn open_file_ui(ui: &mut egui::Ui, model: &mut Model, prefs: &mut Prefs) {
         if ui.button("Load").clicked() && !prefs.open_path.trim().is_empty() {
             let path = prefs.open_path.trim().to_string();
             match std::fs::read(&path) {
-                Ok(bytes) => model.jobs.load(path, bytes),
+                Ok(bytes) => model.load_file(path, bytes),
                 Err(e) => model.errors.push(LoadError::Read { path, reason: e.to_string() }.to_string()),
             }
         }
@@ -304,13 +292,13 @@ fn open_file_ui(ui: &mut egui::Ui, model: &mut Model, prefs: &mut Prefs) {
 }
 
 fn mesh_ui(ui: &mut egui::Ui, model: &mut Model) {
-    let mut mesh = model.scene.mesh;
+    let mut mesh = model.scene().mesh;
     menu(ui, "mesh", mesh.name(), |ui| {
         for m in MeshKind::ALL {
             ui.selectable_value(&mut mesh, m, m.name());
         }
     });
-    if mesh != model.scene.mesh {
+    if mesh != model.scene().mesh {
         model.apply(&Setting::Mesh(mesh));
     }
 }
@@ -318,7 +306,7 @@ fn mesh_ui(ui: &mut egui::Ui, model: &mut Model) {
 fn effects_ui(ui: &mut egui::Ui, model: &mut Model) {
     let coefficients_only = model.probe().coefficients_only;
     for (e, name) in Effects::ALL {
-        let mut on = model.scene.effects.contains(*e);
+        let mut on = model.scene().effects.contains(*e);
         let enabled = !(coefficients_only && Bindings::of(*e).exact);
         if ui.add_enabled(enabled, egui::Checkbox::new(&mut on, *name)).changed() {
             model.apply(&Setting::Effect(*e, on));
@@ -327,25 +315,27 @@ fn effects_ui(ui: &mut egui::Ui, model: &mut Model) {
 }
 
 fn sh_ui(ui: &mut egui::Ui, model: &mut Model) {
-    let mut order = model.scene.order;
+    let mut order = model.scene().order;
     if ui.add(egui::Slider::new(&mut order, 0..=MAX_ORDER).text("order L")).changed() {
         model.apply(&Setting::Order(order));
     }
-    let mut window = model.window_choice;
+    let mut window = model.window_choice();
     menu(ui, "window", window.label(), |ui| {
         for (w, _, label) in WindowKind::ALL {
             ui.selectable_value(&mut window, w, label);
         }
     });
-    if window != model.window_choice {
+    if window != model.window_choice() {
         model.apply(&Setting::Window(window));
     }
-    let mut exposure = model.scene.exposure;
+    let mut exposure = model.scene().exposure;
     if ui.add(egui::Slider::new(&mut exposure, 0.001..=100.0).logarithmic(true).text("exposure")).changed() {
         model.apply(&Setting::Exposure(exposure));
     }
-    let scene = &mut model.scene;
-    ui.add(egui::Slider::new(&mut scene.error_range, 0.01..=2.0).logarithmic(true).text("error scale top"));
+    let mut top = model.scene().error_range;
+    if ui.add(egui::Slider::new(&mut top, 0.01..=2.0).logarithmic(true).text("error scale top")).changed() {
+        model.apply(&Setting::ErrorRange(top));
+    }
 }
 
 /// Yaw, pitch and roll of the probe (about world +Y, +X and −Z, in that
@@ -353,12 +343,12 @@ fn sh_ui(ui: &mut egui::Ui, model: &mut Model) {
 /// lighting's coefficients; Shift+drag and Alt+drag in the viewport do too.
 fn probe_rotation_ui(ui: &mut egui::Ui, model: &mut Model) {
     let pi = std::f32::consts::PI;
-    let mut turn = model.scene.probe_rotation;
+    let mut turn = model.scene().probe_rotation;
     let mut moved = ui.add(egui::Slider::new(&mut turn.yaw, -pi..=pi).text("probe yaw")).changed();
     moved |= ui.add(egui::Slider::new(&mut turn.pitch, -pi..=pi).text("probe pitch")).changed();
     moved |= ui.add(egui::Slider::new(&mut turn.roll, -pi..=pi).text("probe roll")).changed();
     ui.horizontal(|ui| {
-        let mut spin = model.spin;
+        let mut spin = model.spin();
         if ui.checkbox(&mut spin, "turn the probe").changed() {
             model.apply(&Setting::Spin(spin));
         }
@@ -374,7 +364,7 @@ fn probe_rotation_ui(ui: &mut egui::Ui, model: &mut Model) {
 }
 
 fn material_ui(ui: &mut egui::Ui, model: &mut Model) {
-    let mut m = model.scene.material;
+    let mut m = model.scene().material;
     let mut moved = ui.add(egui::Slider::new(&mut m.ka, 0.0..=1.0).text("k_a")).changed();
     moved |= ui.add(egui::Slider::new(&mut m.kd, 0.0..=1.0).text("k_d")).changed();
     moved |= ui.add(egui::Slider::new(&mut m.ks, 0.0..=1.0).text("k_s")).changed();
@@ -382,7 +372,7 @@ fn material_ui(ui: &mut egui::Ui, model: &mut Model) {
     if moved {
         model.apply(&Setting::Material { ka: Some(m.ka), kd: Some(m.kd), ks: Some(m.ks), m: Some(m.shininess) });
     }
-    let mut bump = model.scene.bump_strength;
+    let mut bump = model.scene().bump_strength;
     if ui.add(egui::Slider::new(&mut bump, 0.0..=2.0).text("bump strength")).changed() {
         model.apply(&Setting::Bump(bump));
     }
@@ -391,7 +381,7 @@ fn material_ui(ui: &mut egui::Ui, model: &mut Model) {
 fn lights_ui(ui: &mut egui::Ui, model: &mut Model) {
     let mut remove = None;
     let mut changes = Vec::new();
-    for (i, old) in model.scene.lights.iter().enumerate() {
+    for (i, old) in model.scene().lights.iter().enumerate() {
         let mut light = *old;
         ui.push_id(i, |ui| {
             ui.horizontal_wrapped(|ui| {
@@ -437,9 +427,9 @@ fn lights_ui(ui: &mut egui::Ui, model: &mut Model) {
         model.apply(&Setting::Light(change));
     }
     if let Some(i) = remove {
-        model.scene.lights.remove(i);
+        model.apply(&Setting::RemoveLight(i));
     }
-    if model.scene.lights.len() < MAX_LIGHTS && ui.button("add light").clicked() {
+    if model.scene().lights.len() < MAX_LIGHTS && ui.button("add light").clicked() {
         model.apply(&Setting::AddLight);
     }
 }
@@ -447,7 +437,7 @@ fn lights_ui(ui: &mut egui::Ui, model: &mut Model) {
 /// The numbers section: order, terms, error against the truth, ringing,
 /// and what the probe and the frame cost. Drawn in the status line.
 pub fn numbers_ui(ui: &mut egui::Ui, model: &Model) {
-    let order = model.scene.order;
+    let order = model.scene().order;
     ui.horizontal_wrapped(|ui| {
         ui.strong(title(Control::Numbers));
         ui.label(format!(
@@ -475,7 +465,7 @@ pub fn numbers_ui(ui: &mut egui::Ui, model: &Model) {
             Some(min) => {
                 let text = format!("min E_L {min:.3e}");
                 // Ringing matters where SH irradiance is on screen.
-                if min < 0.0 && model.scene.effects.intersects(Effects::SH_IRRADIANCE | Effects::ERROR_VIEW) {
+                if min < 0.0 && model.scene().effects.intersects(Effects::SH_IRRADIANCE | Effects::ERROR_VIEW) {
                     ui.colored_label(super::MAGENTA, format!("{text} (ringing)"));
                 } else {
                     ui.label(text);

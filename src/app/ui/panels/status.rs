@@ -34,7 +34,7 @@ pub fn panel_ui(ui: &mut egui::Ui, model: &mut Model, lecture: &Lecture, prefs: 
                 ui.ctx().copy_text(format!("#{link}"));
             }
         });
-        viewport.shader_ui(ui, model.scene.effects, &model.probe().projection.status());
+        viewport.shader_ui(ui, model.scene().effects, &model.probe().projection.status());
         ui.label(
             egui::RichText::new(format!("frame {:.1} ms · render {:.1} ms", model.frame_ms, model.render_ms)).small(),
         );
@@ -64,7 +64,7 @@ fn warnings_ui(ui: &mut egui::Ui, model: &mut Model) {
 
 /// The lecture's illumination equation with the terms that are on.
 fn equation_ui(ui: &mut egui::Ui, model: &Model) {
-    let scene = &model.scene;
+    let scene = model.scene();
     let e = scene.effects;
     let m = &scene.material;
     let mut terms = Vec::new();
@@ -100,7 +100,7 @@ fn equation_ui(ui: &mut egui::Ui, model: &Model) {
 /// The value of every term at the surface point under the cursor, one
 /// line each (drawn over the viewport's corner).
 pub fn cursor_lines(model: &Model, hit: &shlab_core::scene::Hit) -> Vec<String> {
-    let scene = &model.scene;
+    let scene = model.scene();
     let e = scene.effects;
     if e.contains(Effects::ERROR_VIEW) {
         return Vec::new();

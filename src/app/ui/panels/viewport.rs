@@ -5,9 +5,9 @@
 //! view gets its colour legend.
 
 use eframe::egui;
-use shlab_core::model::Model;
+use shlab_core::model::{Model, Setting};
 use shlab_core::platform::Timer;
-use shlab_core::scene::{Camera, Effects, MeshKind};
+use shlab_core::scene::{Effects, MeshKind};
 use shlab_render::upload::Uploaded;
 use shlab_render::{Renderer, TARGET_FORMAT};
 
@@ -108,9 +108,9 @@ impl Viewport {
         let (rect, response) = ui.allocate_exact_size(size, egui::Sense::click_and_drag());
         self.rect = Some(rect);
         super::marks::place(ui, "viewport", rect);
-        let split = model.scene.effects.contains(Effects::SPLIT);
+        let split = model.scene().effects.contains(Effects::SPLIT);
         if response.drag_started() {
-            let near = |p: egui::Pos2| (p.x - divider_x(rect, model.scene.split)).abs() <= DIVIDER_GRAB;
+            let near = |p: egui::Pos2| (p.x - divider_x(rect, model.scene().split)).abs() <= DIVIDER_GRAB;
             self.dragging_divider = split && response.interact_pointer_pos().is_some_and(near);
         }
         if self.dragging_divider
@@ -118,22 +118,25 @@ impl Viewport {
             && let Some(p) = response.interact_pointer_pos()
         {
             let x = (p.x - rect.left()) / rect.width().max(1.0);
-            model.apply(&shlab_core::model::Setting::Split(x));
+            model.apply(&Setting::Split(x));
         }
         if response.drag_stopped() {
             self.dragging_divider = false;
         }
-        let scene = &mut model.scene;
         if response.dragged() && !self.dragging_divider {
             let d = response.drag_delta();
             let modifiers = ui.input(|i| i.modifiers);
-            if !turn_probe_by_drag(&mut scene.probe_rotation, modifiers, d) {
-                scene.camera.orbit(d.x * 0.01, d.y * 0.01);
+            let mut turn = model.scene().probe_rotation;
+            if turn_probe_by_drag(&mut turn, modifiers, d) {
+                model.apply(&Setting::Turn(turn));
+            } else {
+                model.apply(&Setting::Orbit([d.x * 0.01, d.y * 0.01]));
             }
         }
         if response.double_clicked() {
-            scene.camera = Camera::default();
+            model.apply(&Setting::ResetCamera);
         }
+        let scene = model.scene();
         // The surface point under the cursor, for the equation's values.
         self.hover = None;
         if scene.effects.intersects(Effects::AMBIENT | Effects::DIFFUSE | Effects::SPECULAR)
@@ -154,7 +157,7 @@ impl Viewport {
         if response.hovered() {
             let scroll = ui.input(|i| i.smooth_scroll_delta.y);
             if scroll != 0.0 {
-                scene.camera.zoom((-scroll * 0.002).exp());
+                model.apply(&Setting::Zoom((-scroll * 0.002).exp()));
             }
         }
         let ppp = ui.pixels_per_point();
@@ -165,11 +168,12 @@ impl Viewport {
             self.overlays(ui, rect, model);
             return;
         };
-        // A drag may have turned the probe this frame: the coefficients follow now.
+        // Every change this frame (a drag's turn too) went through `apply`,
+        // which refreshed; this costs nothing then and keeps the upload current.
         model.refresh();
-        let turned = (model.scene.probe_rotation, model.radiance().as_slice());
+        let turned = (model.scene().probe_rotation, model.radiance().as_slice());
         // Until the exact map is done, draw what is already true: the SH result.
-        let effects = while_computing(model.scene.effects, model.probe().exact.is_some());
+        let effects = while_computing(model.scene().effects, model.probe().exact.is_some());
         if self.frames_drawn == 0 {
             shlab_core::platform::mark("upload begins");
         }
@@ -195,10 +199,10 @@ impl Viewport {
         let Some(target) = self.target.as_ref() else { return };
         let timer = Timer::start();
         let shown;
-        let scene = if effects == model.scene.effects {
-            &model.scene
+        let scene = if effects == model.scene().effects {
+            model.scene()
         } else {
-            shown = shlab_core::scene::Scene { effects, ..model.scene.clone() };
+            shown = shlab_core::scene::Scene { effects, ..model.scene().clone() };
             &shown
         };
         let drawn = renderer.render(scene, &target.view, px.0, px.1);
@@ -222,9 +226,9 @@ impl Viewport {
     /// What is drawn over the picture: the error legend, the values at the
     /// cursor, the progress of what is being computed.
     fn overlays(&self, ui: &egui::Ui, rect: egui::Rect, model: &Model) {
-        let effects = while_computing(model.scene.effects, model.probe().exact.is_some());
+        let effects = while_computing(model.scene().effects, model.probe().exact.is_some());
         if effects.contains(Effects::ERROR_VIEW) {
-            error_legend(ui, rect, model.scene.error_range);
+            error_legend(ui, rect, model.scene().error_range);
         }
         if effects.contains(Effects::SPLIT) {
             split_divider(ui, rect, model);
@@ -251,17 +255,17 @@ fn divider_x(rect: egui::Rect, split: f32) -> f32 {
 
 /// The split view's divider line with a grip, and what each side shows.
 fn split_divider(ui: &egui::Ui, rect: egui::Rect, model: &Model) {
-    let x = divider_x(rect, model.scene.split);
+    let x = divider_x(rect, model.scene().split);
     let painter = ui.painter();
     painter.vline(x, rect.y_range(), egui::Stroke::new(2.0, egui::Color32::WHITE));
     let grip = egui::Rect::from_center_size(egui::pos2(x, rect.center().y), egui::vec2(10.0, 36.0));
     painter.rect_filled(grip, 3.0, egui::Color32::WHITE);
     super::marks::place(ui, "split divider", grip);
-    let effects = model.scene.effects;
+    let effects = model.scene().effects;
     let right = if effects.contains(Effects::ERROR_VIEW) {
-        format!("SH order {}: error |E_L − E|/E", model.scene.order)
+        format!("SH order {}: error |E_L − E|/E", model.scene().order)
     } else {
-        format!("SH order {}", model.scene.order)
+        format!("SH order {}", model.scene().order)
     };
     let radiance = effects.contains(Effects::RADIANCE);
     let left = if radiance { "exact (probe behind)" } else { "exact" };
@@ -308,7 +312,7 @@ pub fn while_computing(effects: Effects, exact_ready: bool) -> Effects {
 /// "computing the exact irradiance: 40%".
 pub fn progress_lines(model: &Model) -> Vec<String> {
     let mut lines: Vec<String> = model
-        .jobs
+        .jobs()
         .progress()
         .into_iter()
         .map(|(label, fraction)| {

@@ -240,11 +240,11 @@ fn idle_frames_recompute_nothing() {
                 frame(&ctx, &mut app, Vec::new());
             }
         }
-        let before = (app.model.derived.counters(), app.lecture.figure_counters());
+        let before = (app.model.derived().counters(), app.lecture.figure_counters());
         for _ in 0..IDLE_FRAMES {
             frame(&ctx, &mut app, Vec::new());
         }
-        let after = (app.model.derived.counters(), app.lecture.figure_counters());
+        let after = (app.model.derived().counters(), app.lecture.figure_counters());
         assert_eq!(before, after, "{lesson}: {IDLE_FRAMES} idle frames recomputed something");
         assert!(after.0.iter().all(|(_, n)| *n >= 1), "{lesson}: {after:?}");
         assert!(after.1.iter().any(|(_, n)| *n >= 1), "{lesson}: its figure computed its values: {after:?}");
@@ -263,7 +263,7 @@ fn one_exact_job_per_probe_and_a_replaced_probes_result_is_dropped() {
     model.ensure(needs);
     model.ensure(needs);
     // (The certified minimum and the error run as jobs of their own.)
-    let exact_jobs = model.jobs.progress().iter().filter(|(label, _)| label.starts_with("exact")).count();
+    let exact_jobs = model.jobs().progress().iter().filter(|(label, _)| label.starts_with("exact")).count();
     assert_eq!(exact_jobs, 1, "one brute force per probe");
     // Replace the probe before the result is taken: it must be dropped.
     model.set_probe(shlab_core::model::ProbeState::new(shlab_core::model::sun_probe()));
@@ -272,7 +272,7 @@ fn one_exact_job_per_probe_and_a_replaced_probes_result_is_dropped() {
     model.ensure(needs);
     wait_for_jobs(&mut model);
     assert!(model.probe().exact.is_some(), "the new probe gets its own");
-    assert_eq!(model.results.len(), 1, "one results row, for the new probe");
+    assert_eq!(model.results().len(), 1, "one results row, for the new probe");
 }
 
 // ---- Type and layout for a projector (issue 15) ----

@@ -100,14 +100,14 @@ fn a_lesson_can_fix_its_exposure() {
     assert_eq!(lesson.scene.exposure, Some(FIXED));
     app.lecture.set_lessons(vec![lesson, lesson_with("", None)]);
     app.lecture.go_to(0, &mut app.model);
-    assert_eq!(app.model.scene.exposure, FIXED, "on opening");
+    assert_eq!(app.model.scene().exposure, FIXED, "on opening");
     while app.model.probe().probe.name != "night.exr" {
         std::thread::sleep(std::time::Duration::from_millis(5));
         app.model.poll_jobs();
     }
-    assert_eq!(app.model.scene.exposure, FIXED, "after its probe arrived");
+    assert_eq!(app.model.scene().exposure, FIXED, "after its probe arrived");
     app.lecture.go_to(1, &mut app.model);
-    assert_eq!(app.model.lesson_exposure, None, "a lesson without one chooses for the picture again");
+    assert_eq!(app.model.lesson_exposure(), None, "a lesson without one chooses for the picture again");
 }
 
 /// Drawing the coefficient sliders edits nothing (no rounding or clamping
