@@ -44,25 +44,37 @@ pub struct Needs {
 }
 
 /// The state a frame draws.
+///
+/// Every scene change goes through [`Model::apply`] with a [`Setting`]:
+/// the controls panel, the viewport's drags, the lecture and a lesson's
+/// steps share that one path, and the compiler holds them to it, since the
+/// scene, the window choice, the spin, the blend, the jobs and what is
+/// derived are private (read them through [`Model::scene`],
+/// [`Model::window_choice`], [`Model::jobs`] and their neighbours). Four
+/// fields stay public, none of them a scene change:
+/// - `messages` and `errors`, the user's messages: the UI adds its own (a
+///   file it could not read, a lesson file that does not parse) and clears
+///   them when the student dismisses them;
+/// - `frame_ms` and `render_ms`, the frame timings the UI measures.
 pub struct Model {
-    pub scene: Scene,
+    scene: Scene,
     /// The window shape chosen (the cutoff follows the order).
-    pub window_choice: WindowKind,
+    window_choice: WindowKind,
     /// Turn the probe about the up axis (a lesson can ask for it).
-    pub spin: bool,
+    spin: bool,
     /// An exposure the shown lesson fixes (its `[scene] exposure`): kept
     /// when its probe arrives, instead of the one chosen for the picture.
-    pub lesson_exposure: Option<f32>,
+    lesson_exposure: Option<f32>,
     state: ProbeState,
     probe_id: ProbeId,
-    pub derived: Derived,
-    pub jobs: Jobs,
+    derived: Derived,
+    jobs: Jobs,
     /// Warnings for the user (bad pixels replaced, ignored values), oldest first.
     pub messages: Vec<String>,
     /// Errors for the user (a file that could not be read or decoded), oldest first.
     pub errors: Vec<String>,
     /// The error row of every probe whose exact map has been computed, by name.
-    pub results: Vec<ResultRow>,
+    results: Vec<ResultRow>,
     /// A bundled probe the page should fetch (the browser embeds only the default).
     probe_request: Option<String>,
     /// Milliseconds of the last frame and of its render pass.
@@ -78,7 +90,7 @@ pub struct Model {
     /// The blend's second probe ([`Setting::Blend`] moves toward it).
     blend: Option<BlendProbe>,
     /// The blend factor t: the lighting is (1 − t)·L_A + t·L_B.
-    pub blend_t: f32,
+    blend_t: f32,
     /// Blend probes chosen so far (each gets the next id).
     blend_ids: u64,
     /// The coefficient table (name, L_lm) before the first slider moved.
