@@ -40,8 +40,8 @@ fn handle_every_bad_file() {
 #[test]
 fn the_cap_refuses_an_allocation_over_it() {
     // The child process aborts on the refused allocation: the parent checks it did.
-    let test = "alloc_cap::the_cap_refuses_an_allocation_over_it";
-    if crate::isolated::is_child(test) {
+    let test = crate::isolated::test_name(module_path!(), "the_cap_refuses_an_allocation_over_it");
+    if crate::isolated::is_child(&test) {
         crate::ALLOCATOR.set_limit(CAP).expect("the test process holds less than the cap");
         let big: Vec<u8> = Vec::with_capacity(CAP + 1);
         println!("allocated {} bytes", big.capacity());
@@ -49,8 +49,8 @@ fn the_cap_refuses_an_allocation_over_it() {
     }
     let exe = std::env::current_exe().expect("test binary");
     let out = std::process::Command::new(exe)
-        .args(["--exact", test, "--nocapture"])
-        .env(crate::isolated::CHILD, test)
+        .args(["--exact", &test, "--nocapture"])
+        .env(crate::isolated::CHILD, &test)
         .output()
         .expect("run child");
     let stderr = String::from_utf8_lossy(&out.stderr);

@@ -61,6 +61,7 @@ fn relative_to_largest(a: &Coefficients, b: &Coefficients) -> f64 {
 }
 
 #[test]
+#[ignore = "heavy: the GPU projection on a software rasteriser, about 17 s"]
 fn forced_gpu_projects_the_default_probe_and_the_sun_like_the_cpu() {
     let Some((adapter, device, queue)) = app_device(None) else { return };
     let path = app_projection(Projection::Gpu, &adapter, &device, &queue);

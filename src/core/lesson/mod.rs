@@ -1,57 +1,18 @@
 //! Lessons are data: one file per lecture slide in lessons/, Markdown with
 //! TOML front matter between `+++` lines. A lecturer edits text, not Rust.
-//!
-//! ```text
-//! +++
-//! id = "real-time-lighting"
-//! title = "Real-time lighting"
-//! slide = "Real-time lighting"
-//! [scene]
-//! mesh = "sphere"                       # sphere, torus, plane, teapot
-//! effects = ["diffuse", "specular"]     # names as in `shlab render --effects`
-//! probe = "sunrise.exr"                 # a bundled probe or a paper preset
-//! order = 2                             # 0..=16
-//! window = "none"                       # none, hann, lanczos, sinc4, auto
-//! camera = [0.0, 0.0, 3.2]              # yaw°, pitch°, distance
-//! exposure = 1.5                       # image-based terms; else chosen for the picture
-//! spin = false                         # turn the probe slowly
-//! material = { ka = 0.15, m = 32.0 }    # k_a, k_d, k_s in 0..1, m in 1..10000
-//! controls = ["effects", "material"]    # panels this lesson shows
-//! figure = "sh-gallery"                 # a live figure beside the viewport
-//!
-//! [[step]]                              # what the student does, in order
-//! say = "Raise the order to 4: the magenta is gone."
-//! set = { order = 4 }                   # the controls it moves (see below)
-//! expect = ["min_irradiance >= 0", "image changes"]
-//!
-//! [[question]]                          # a prediction the app checks
-//! ask = "What nrms do you expect at order 1?"
-//! answer = "nrms"                       # a measurement name
-//! tolerance = 0.05
-//! +++
-//! Markdown text of the panel.
-//! ```
+//! The file format (every field, the `set` grammar, the `expect` checks) is
+//! documented for lecturers in lessons/README.md; this module parses and
+//! applies it.
 //!
 //! A step is executable: `set` moves controls through [`Model::apply`], the
-//! same path as the controls panel (`order`, `window`, `mesh`, `effects` (exactly
-//! these), `on`/`off` (checkboxes), `probe`, `rotation` (degrees), `spin`,
-//! `exposure`, `material`, `bump`, `light = { index = 1, kind, on, color,
-//! intensity, attenuation, position }`, `add_light`, `camera`, `split` (the
-//! split view's divider, 0..1), `coefficient = { l, m, value }` (a
-//! coefficient slider of a coefficient preset: the luminance, colour kept;
-//! `channel = "R"`, "G" or "B" moves that channel alone), `reset_coefficients`,
-//! `blend_probe` (a probe name, "" for none) and `blend` (t, 0..1)), and every
-//! `expect` is a check on a live measurement ([`crate::model::measurements`]):
-//! `NAME OP NUMBER` with `<`, `<=`, `>`, `>=`, or `~=` with its tolerance
-//! (`nrms ~= 0.02 +- 0.005`), or `NAME changes|unchanged|increases|decreases`
-//! against the step before (the lesson as it opens, for the first step).
-//! `shlab lessons --verify` performs them all ([`verify`]).
+//! same path as the controls panel, and every `expect` is a check on a live
+//! measurement ([`crate::model::measurements`]); `shlab lessons --verify`
+//! performs them all ([`verify`]).
 //!
-//! Every field but id, title and slide has a default. Errors name the file,
-//! the line and the field. What is parsed is typed ([`Control`],
-//! [`FigureId`], [`MeshKind`], [`WindowKind`], [`Effects`]): no raw string
-//! is kept beside a parsed value. Figure ids are checked against the
-//! figures the app has (its registry hands them in as a [`Vocabulary`]).
+//! Errors name the file, the line and the field. What is parsed is typed
+//! ([`Control`], [`FigureId`], [`MeshKind`], [`WindowKind`], [`Effects`]).
+//! Figure ids are checked against the figures the app has (its registry
+//! hands them in as a [`Vocabulary`]).
 
 mod open;
 mod step;

@@ -4,8 +4,8 @@
 //! GPU it is a two-stage reduction over millions of texels that the GPU
 //! finishes in a few milliseconds; on a software rasteriser (lavapipe,
 //! llvmpipe, SwiftShader) the "GPU" is the same CPU cores running a
-//! shader interpreter, about 300× slower than the CPU path (README,
-//! Performance). So the app chooses ([`Projection`]): `Auto` takes the GPU
+//! shader interpreter, about 300× slower than the CPU path
+//! (docs/performance.md). So the app chooses ([`Projection`]): `Auto` takes the GPU
 //! only when the adapter has compute and is not a CPU adapter.
 //!
 //! The model knows no wgpu: the host (the app's window) hands it a

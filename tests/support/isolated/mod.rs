@@ -15,12 +15,19 @@ pub fn is_child(test: &str) -> bool {
     std::env::var(CHILD).is_ok_and(|t| t == test)
 }
 
+/// The name libtest gives the test `name` of `module` (a `module_path!()`,
+/// which starts with the crate's name where libtest's names do not).
+pub fn test_name(module: &str, name: &str) -> String {
+    match module.split_once("::") {
+        Some((_, path)) => format!("{path}::{name}"),
+        None => name.to_string(),
+    }
+}
+
 /// Runs `body` alone in a child process (see the module doc). `module` is
 /// the test's `module_path!()`, `name` its function's name.
 pub fn isolated(module: &str, name: &str, body: impl FnOnce()) {
-    // module_path!() starts with the crate's name, libtest's names do not.
-    let path = module.split_once("::").map_or("", |(_, rest)| rest);
-    let test = if path.is_empty() { name.to_string() } else { format!("{path}::{name}") };
+    let test = test_name(module, name);
     if is_child(&test) {
         body();
         return;

@@ -126,7 +126,7 @@ fn the_coefficient_sliders_edit_one_channel_or_all_through_the_panel() {
     assert_eq!(app.model.probe().radiance, before, "reset restores every channel");
 }
 
-/// A question of the lambertian-low-pass lesson (Â_4, which ERRATA gives as
+/// A question of the lambertian-low-pass lesson (Â_4, which docs/errata.md gives as
 /// −π/24 ≈ −0.1309): typing into its field and pressing Enter shows the
 /// app's verdict, "right" for −0.13 and "not quite" for 5.
 #[test]
