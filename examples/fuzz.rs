@@ -1,7 +1,7 @@
 //! The long fuzz run: `cargo run --release -p shlab --example fuzz -- N [DECODER] [FIRST]`
 //! runs N mutated cases per decoder (exr, hdr, png, jpeg, lesson, link; all
 //! when none is named), from case number FIRST (default 0), through the same
-//! entries and rules as tests/fuzz.rs, under the same 1 GiB allocation cap.
+//! entries and rules as tests/app/input/fuzz.rs, under the same 1 GiB allocation cap.
 //! A case that breaks a rule is written to target/fuzz-failures/ (turn it
 //! into a file in tests/data/bad/ with a regression test); a case that
 //! aborts the process is kept with SHLAB_FUZZ_TRACE=1 (see below).
@@ -21,7 +21,7 @@ use fuzz_cases::{DECODERS, Outcome};
 #[global_allocator]
 static ALLOCATOR: cap::Cap<std::alloc::System> = cap::Cap::new(std::alloc::System, usize::MAX);
 
-/// As in tests/fuzz.rs.
+/// As in tests/app/input/fuzz.rs.
 const CASE_ALLOCATION_CAP: usize = 1 << 30;
 /// Progress lines per decoder.
 const PROGRESS_EVERY: u64 = 100_000;

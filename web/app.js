@@ -20,7 +20,7 @@ function fail(title, detail) {
   console.error(title + (detail ? ": " + detail : ""));
 }
 
-// The app's first drawn frame, for the browser test: src/web.rs calls this
+// The app's first drawn frame, for the browser test: src/app/web/mod.rs calls this
 // once, when its first pass ends (the frame is painted right after it in
 // the same animation frame); window.shlabFirstFrame is the start of the
 // next animation frame, in ms since navigation start (performance.now()).
@@ -30,7 +30,7 @@ window.shlabFramePainted = () => {
   requestAnimationFrame(() => { window.shlabFirstFrame ??= performance.now(); });
 };
 
-// A step of the start (src/web.rs's mark: device ready, default probe
+// A step of the start (src/app/web/mod.rs's mark: device ready, default probe
 // decoded and projected, each pipeline built, first pass begun), kept the
 // first time it happens, in ms since navigation start, beside the page's
 // own steps: web/test/first-frame.mjs prints them.
@@ -55,7 +55,7 @@ function hasWebGl2() {
 
 // The running app. It changes when the GPU device is lost: the app is
 // parked, its runner stopped, and a new one starts on a fresh canvas with
-// the same state (src/ui/recovery.rs).
+// the same state (src/app/ui/recovery.rs).
 function current() { return window.shlab; }
 
 // A lost GPU device: a lost WebGL context (a driver reset, a GPU switch,

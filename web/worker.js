@@ -16,7 +16,7 @@ import init, { decode_probe, compute_exact_map, compute_derived, bench_table } f
 
 let ready = null;
 
-// The page's start marks (src/web.rs's mark) have nothing to time here.
+// The page's start marks (src/app/web/mod.rs's mark) have nothing to time here.
 self.shlabMark = () => {};
 
 // The wasm's progress hook while an exact map is computed (a global: the

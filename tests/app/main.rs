@@ -24,17 +24,8 @@ mod isolated;
 #[path = "../support/picture/mod.rs"]
 mod picture;
 
-mod alloc_cap;
-mod bench_cli;
 mod cli;
-mod cli_conventions;
-mod cli_dering;
-mod cli_parsers;
-mod device_loss;
-mod fuzz;
 mod gpu;
-mod gpu_projection_app;
+mod input;
 mod lessons;
-mod lessons_verify;
-mod probe_rotation;
 mod stress;

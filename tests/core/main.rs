@@ -14,19 +14,11 @@ mod grid_extremes;
 #[path = "../support/noise/mod.rs"]
 mod noise;
 
-mod conventions;
-mod deringing;
-mod derived_worker;
-mod docs;
-mod exact_hierarchy;
-mod exact_worker;
-mod fast_projection;
-mod figures;
-mod meshes;
-mod model_jobs;
-mod probe_input;
-mod probe_layouts;
-mod projection;
-mod rotation;
-mod sh_basis;
-mod web_page;
+mod export;
+mod model;
+mod probe;
+mod project;
+mod reference;
+mod repository;
+mod scene;
+mod sh;

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Generates tests/data/sh_reference.json: real SH values Y_lm in high
-precision (mpmath, 50 digits) for the basis test in tests/sh_basis.rs.
+precision (mpmath, 50 digits) for the basis test in tests/core/sh/basis.rs.
 
 Convention (SH Lab's, see src/sh.rs): real, orthonormal, no Condon-Shortley
 phase, z up. Computed here from the textbook definition with factorials,

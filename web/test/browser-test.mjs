@@ -127,7 +127,7 @@ const FIRST_FRAME_LIMIT_MS = 30_000;
 /// Each run's first drawn frame (ms since navigation start), by run name.
 const firstFrames = {};
 /// The app's first drawn frame in this page: web/app.js records it when
-/// src/web.rs says the first pass has ended (window.shlabFirstFrame).
+/// src/app/web/mod.rs says the first pass has ended (window.shlabFirstFrame).
 async function firstFrame(page) {
   await waitUntil(page, () => window.shlabFirstFrame !== undefined, null, { timeout: 30_000 }).catch(() => {});
   const times = await page.evaluate(() => window.shlabStartTimes || {});
@@ -424,7 +424,7 @@ const VIEW_POLLS = 10;
 /// How long a view may take to get what it waits for (the split view's
 /// exact irradiance of a small probe, a probe fetch).
 const VIEW_TIMEOUT_MS = 120_000;
-/// The kernel plot's colours (src/ui/figures/plot.rs: BLUE, ORANGE) and how
+/// The kernel plot's colours (src/app/ui/figures/plot.rs: BLUE, ORANGE) and how
 /// far an antialiased line pixel may be from them.
 const KERNEL_BLUE = [60, 140, 255], KERNEL_ORANGE = [240, 150, 40], COLOUR_NEAR = 60;
 /// Pixels of each kernel curve the plot must show (each line runs ~400 px).
@@ -494,7 +494,7 @@ function smallProbePng() {
 /// The radiance, split and kernel views, each opened by a deep link and
 /// checked on its picture; the coefficient sliders and a question driven
 /// with the real mouse and keyboard at the places the app says it drew
-/// them (shlab.widget_rect; src/ui/panels/marks.rs). Each check fails if
+/// them (shlab.widget_rect; src/app/ui/panels/marks.rs). Each check fails if
 /// its view does not work. Screenshots: NAME-view-*.png.
 async function views(page, name, query, errors) {
   const fail = (what) => errors.push(`views: ${what}`);

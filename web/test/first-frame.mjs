@@ -8,7 +8,7 @@
 //   script, backend, compiled, instantiated, started   web/app.js's steps
 //   device, fonts, probe decoded, probe projected, renderer, app, pass,
 //   upload begins/done, pipeline KEY begins/built, scene encoded
-//                  src/web.rs's mark() (first time each happens)
+//                  src/app/web/mod.rs's mark() (first time each happens)
 //   first pass, first frame   window.shlabFirstPass / shlabFirstFrame
 //
 // then the median of each step per (folder, backend). Runs of several

@@ -84,7 +84,7 @@ pub struct Args {
     sum: String,
     /// Project on the GPU (compute shaders on Vulkan, Metal or DX12): f32
     /// sums as a deterministic two-stage reduction, within 1e-4 of f64
-    /// (tests/gpu_compute.rs). `seconds` then includes the texel records,
+    /// (tests/render/gpu_compute.rs). `seconds` then includes the texel records,
     /// upload and readback, not building the pipelines.
     #[arg(long)]
     gpu: bool,

@@ -71,7 +71,7 @@ impl WakeTarget {
     }
 }
 
-/// A forced loss for the native recovery test (tests/device_loss.rs):
+/// A forced loss for the native recovery test (tests/app/gpu/device_loss.rs):
 /// `SHLAB_DEVICE_LOSS_TEST=1` destroys the device after a few frames, lets
 /// the recovered app draw a few more, prints what happened and quits.
 #[derive(Debug, Default)]

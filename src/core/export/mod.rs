@@ -18,7 +18,7 @@
 //! * **layout**: k order, [channel][k], or packed shader vectors.
 //!
 //! Each engine's file in this module says which it uses, with a link to the
-//! engine's source, and `tests/conventions.rs` evaluates each export with the
+//! engine's source, and `tests/core/export/conventions.rs` evaluates each export with the
 //! engine's own evaluation formula re-implemented from that source.
 //!
 //! SH Lab's coefficients are radiance in the probe frame (z up, no

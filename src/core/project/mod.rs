@@ -41,7 +41,7 @@ pub fn project(probe: &Probe, order: usize) -> Coefficients {
 
 /// Projects with the fastest exact path: the f32 SIMD separable sums with
 /// f64 accumulation for equirect maps (within 1e-6 of [`project`], see
-/// `tests/fast_projection.rs`), [`project`] otherwise.
+/// `tests/core/project/fast.rs`), [`project`] otherwise.
 pub fn project_fast(probe: &Probe, order: usize) -> Coefficients {
     match probe.layout() {
         Layout::Equirect => project_separable_f32(probe, order),

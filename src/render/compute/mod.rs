@@ -1,7 +1,7 @@
 //! GPU compute where there is one: the projection onto SH ([`GpuProjector`])
 //! and the exact irradiance E(n) = Σ L Δω max(0, n·ω) at any list of normals
 //! ([`GpuExactIrradiance`]), both held against the CPU on lavapipe
-//! (`tests/gpu_compute.rs`).
+//! (`tests/render/gpu_compute.rs`).
 //!
 //! Compute exists natively on Vulkan, Metal and DX12 and in the browser on
 //! WebGPU; WebGL2 has none (wgpu's `DownlevelFlags::COMPUTE_SHADERS`), and

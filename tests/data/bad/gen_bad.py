@@ -5,7 +5,7 @@ Each is a file a decoder has been known to choke on (exrs keeps a corpus
 of such: huge sizes, truncated offset tables, DWA sections claiming
 terabytes; image-rs's HDR decoder had no allocation limit). Every one must
 be refused with a message naming it, within the allocation cap
-(tests/alloc_cap.rs, tests/probe_input.rs). Files that the fuzzer found
+(tests/app/input/alloc_cap.rs, tests/core/probe/input.rs). Files that the fuzzer found
 are added beside these, named fuzz-<decoder>-<case>-<seed>.
 """
 import struct, zlib

@@ -1,5 +1,5 @@
-//! Mutation fuzzing of every input path, shared by `tests/fuzz.rs` (a
-//! bounded, seeded run in CI), `tests/alloc_cap.rs` and `examples/fuzz.rs`
+//! Mutation fuzzing of every input path, shared by `tests/app/input/fuzz.rs` (a
+//! bounded, seeded run in CI), `tests/app/input/alloc_cap.rs` and `examples/fuzz.rs`
 //! (millions of cases).
 //!
 //! A *seed* is a valid file of one kind, generated here with the crates'

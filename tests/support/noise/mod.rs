@@ -1,5 +1,5 @@
 //! Reproducible noise for random test maps, without a dependency
-//! (tests/exact_hierarchy.rs, tests/fast_projection.rs).
+//! (tests/core/reference/hierarchy.rs, tests/core/project/fast.rs, tests/render/gpu_compute.rs).
 
 /// xorshift64*: values in [0, 1), the same sequence for the same seed.
 pub fn noise(seed: u64) -> impl FnMut() -> f32 {

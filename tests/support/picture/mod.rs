@@ -1,5 +1,5 @@
 //! Where things land in a rendered picture: the GPU tests that find a bright
-//! spot on the sphere (tests/gpu.rs, tests/probe_rotation.rs) share these.
+//! spot on the sphere (tests/app/gpu/pictures.rs, tests/app/gpu/probe_rotation.rs) share these.
 
 use shlab_core::scene::Camera;
 

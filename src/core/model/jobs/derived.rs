@@ -151,7 +151,7 @@ pub fn decode_window(numbers: &[f64]) -> Option<Window> {
 }
 
 /// The worker's half (web/worker.js through `compute_derived` in
-/// src/web.rs): the certified minimum (3 values, RGB) or the SH error
+/// src/app/web/mod.rs): the certified minimum (3 values, RGB) or the SH error
 /// ([`ERROR_VALUES`] values) of what the page handed over, by the same
 /// functions the native job runs. The error says what does not fit.
 pub fn answer_derived(request: &DerivedRequest) -> Result<Vec<f64>, String> {

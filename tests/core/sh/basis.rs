@@ -17,7 +17,7 @@ const CLOSED_FORM_TOLERANCE: f64 = 1e-12;
 const PAPER_DIGITS_TOLERANCE: f64 = 2e-6;
 
 fn reference() -> serde_json::Value {
-    let text = include_str!("../data/sh_reference.json");
+    let text = include_str!("../../data/sh_reference.json");
     serde_json::from_str(text).expect("tests/data/sh_reference.json parses")
 }
 

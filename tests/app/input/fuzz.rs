@@ -1,6 +1,6 @@
 //! Mutation fuzzing of every input path, on stable Rust, in the test suite.
 //!
-//! Valid files of every kind the app reads (tests/fuzz_cases/mod.rs: 121
+//! Valid files of every kind the app reads (tests/support/fuzz_cases/mod.rs: 121
 //! OpenEXR files covering each compression, half and float, RGB, RGBA and
 //! Y, scan lines, tiles and mip levels; Radiance RLE and flat; PNG 8 and 16
 //! bit; JPEG; lesson files; a deep link) are mutated case by case and fed

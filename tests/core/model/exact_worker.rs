@@ -1,6 +1,6 @@
 //! The browser's exact irradiance map in the page's Web Worker, as the
 //! model sees it (web/app.js and web/worker.js drive these calls through
-//! src/web.rs): the model asks once per probe, the worker's map is the
+//! src/app/web/mod.rs): the model asks once per probe, the worker's map is the
 //! native job's (`state::compute_exact`), progress reaches the overlay, a
 //! map for a probe replaced meanwhile is dropped, and without the worker
 //! the model falls back to computing it itself.

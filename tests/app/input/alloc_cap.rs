@@ -29,7 +29,7 @@ fn handle_every_bad_file() {
     for file in &files {
         let outcome = fuzz_cases::run(&file.name, file.decoder, &file.bytes);
         // Links are read leniently (bad keys skipped); the one PNG whose
-        // image part is valid decodes (probe_input.rs); the rest are refused.
+        // image part is valid decodes (tests/core/probe/input.rs); the rest are refused.
         let accepted = file.decoder == fuzz_cases::Decoder::Link || file.name == "png-inflate-bomb.png";
         let want = if accepted { fuzz_cases::Outcome::Accepted } else { fuzz_cases::Outcome::Refused };
         assert_eq!(outcome, Ok(want), "{}", file.name);

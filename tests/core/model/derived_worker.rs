@@ -1,6 +1,6 @@
 //! The browser's certified minimum of E_L and SH error in the page's Web
 //! Worker, as the model sees it (web/app.js and web/worker.js drive these
-//! calls through src/web.rs, like tests/exact_worker.rs for the exact map):
+//! calls through src/app/web/, like exact_worker.rs for the exact map):
 //! the model asks with plain numbers, the worker's answer is the native
 //! job's (`jobs::answer_derived` runs the same functions), the status line
 //! says "computing…" (None) until it arrives, an answer for an order or

@@ -207,8 +207,8 @@ fn six_face_files_assemble_into_a_cross() {
 }
 
 /// What the budget refusals say (checked from the header, before any pixel).
-/// (fuzz-exr-5479-*, found by tests/fuzz.rs, made the exr crate ask for 256
-/// GiB; it is now refused by the scan of its DWA blocks, tests/alloc_cap.rs.)
+/// (fuzz-exr-5479-*, found by tests/app/input/fuzz.rs, made the exr crate ask for 256
+/// GiB; it is now refused by the scan of its DWA blocks, tests/app/input/alloc_cap.rs.)
 const BUDGET_MESSAGES: [(&str, &str); 4] = [
     ("exr-over-budget-channels.exr", "over the budget of 512 MiB"),
     ("exr-tiny-tiles-huge-window.exr", "33554432 chunks"),

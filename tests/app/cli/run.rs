@@ -38,7 +38,7 @@ const JSON_ROUND_TRIP: f64 = 4.0 * f64::EPSILON;
 #[test]
 fn sh_json_has_the_documented_fields_and_matches_the_library() {
     // The f64 path, so the library's f64 projection is the answer to round-off
-    // (the default f32 path is within 1e-6 of it: tests/bench_cli.rs).
+    // (the default f32 path is within 1e-6 of it: tests/app/cli/bench.rs).
     let (ok, out, err) = shlab(&["sh", &probe("night.exr"), "--order", "8", "--format", "json", "--sum", "f64"]);
     assert!(ok, "{err}");
     let v = json(&out);

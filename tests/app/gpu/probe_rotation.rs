@@ -39,7 +39,7 @@ const PIXEL_OUTLIER_SHARE: f64 = 0.02;
 /// zero lines by a pixel; measured 1.5.
 const ERROR_VIEW_MEAN_STEPS: f64 = 4.0;
 /// Pixels between the brightest spot and where R·d projects: a 4° spot on
-/// a 96-pixel sphere, centroid of a quantised peak (as tests/gpu.rs).
+/// a 96-pixel sphere, centroid of a quantised peak (as tests/app/gpu/pictures.rs).
 const SPOT_PIXELS: f64 = 4.0;
 const SIZE: u32 = 96;
 /// A generous bound for a small probe's SH error job on a loaded shared machine.

@@ -1,0 +1,8 @@
+//! The `shlab` command line, run as a user runs it.
+
+mod bench;
+mod conventions;
+mod dering;
+mod lessons_verify;
+mod parsers;
+mod run;

@@ -1,0 +1,4 @@
+//! The projection room: the analytic ladder of known answers, and the fast paths.
+
+mod fast;
+mod ladder;

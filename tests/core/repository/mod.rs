@@ -1,0 +1,4 @@
+//! What the repository itself promises: documents whose links resolve, a web page with no list of probes.
+
+mod docs;
+mod web_page;

@@ -1,0 +1,3 @@
+//! The scene room: the meshes.
+
+mod meshes;

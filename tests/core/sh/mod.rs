@@ -1,0 +1,5 @@
+//! The SH room: the basis, rotation, and deringing with the certified minimum.
+
+mod basis;
+mod deringing;
+mod rotation;
