@@ -14,9 +14,11 @@ pub mod edit;
 pub mod jobs;
 pub mod measure;
 pub mod measurements;
+mod probes;
 pub mod projection;
 pub mod settings;
 pub mod state;
+mod work;
 
 pub use derived::{Derived, Memo, probe_frame_rotation, rotate_radiance, turned_equirect};
 pub use edit::{BlendProbe, EDITABLE_ORDER};
@@ -27,7 +29,6 @@ pub use projection::{Projection, ProjectionPath, ProjectionRun, Projector};
 pub use settings::{LightChange, Setting};
 pub use state::{LoadError, ProbeState, SUN_PROBE_NAME, auto_exposure, picture_exposure, sun_probe};
 
-use crate::platform::Timer;
 use crate::reference::{ErrorMetrics, IrradianceMap};
 use crate::scene::{Effects, Scene};
 use crate::sh::{Window, WindowKind};
@@ -100,9 +101,6 @@ pub struct Model {
 /// Named probes kept after they are replaced (about 7 MB each).
 pub const REMEMBERED_PROBES: usize = 8;
 
-/// Seconds of the browser's stepped exact map per [`Model::settle`] round.
-const SETTLE_STEP_SECONDS: f64 = 1.0;
-
 /// How long [`Model::measure`] may wait: a big exact map takes seconds, minutes mean it is stuck.
 pub const MEASURE_LIMIT_SECONDS: f64 = 600.0;
 
@@ -168,235 +166,6 @@ impl Model {
     /// The id of the probe shown.
     pub fn probe_id(&self) -> ProbeId {
         self.probe_id
-    }
-
-    /// Shows `state` from now on, as the student's latest choice: probes
-    /// still loading from earlier choices are dropped when they finish.
-    pub fn set_probe(&mut self, state: ProbeState) {
-        self.jobs.supersede_probes();
-        self.show(state);
-    }
-
-    /// Shows `state`: a new id, its warnings, an exposure that suits it. A
-    /// coefficient table has no exact view, so the effects that read the
-    /// brute force are turned off for it and the SH irradiance shown instead.
-    fn show(&mut self, state: ProbeState) {
-        for warning in state.probe.report.warnings(&state.probe.name) {
-            self.note(warning);
-        }
-        if let Some(warning) = &state.projection.warning {
-            self.note(warning.clone());
-        }
-        if state.coefficients_only && self.scene.effects.intersects(self.exact_effects) {
-            // What the student looked at becomes the SH irradiance, not an
-            // unlit object.
-            self.scene.effects.set(self.exact_effects, false);
-            self.scene.effects.set(Effects::SH_IRRADIANCE, true);
-        }
-        self.scene.exposure =
-            self.lesson_exposure.unwrap_or_else(|| state::picture_exposure(self.scene.effects, &state));
-        self.remember_probe(&state);
-        self.state = state;
-        self.edited = None;
-        self.probe_id += 1;
-        self.jobs.stepping = None;
-        // A map the worker still computes for the previous probe arrives
-        // with that probe's id and is dropped.
-        self.jobs.worker_exact = None;
-        self.refresh();
-    }
-
-    /// A probe loaded elsewhere (the browser's worker), or why it failed
-    /// (the previous one stays).
-    pub fn open(&mut self, state: Result<ProbeState, LoadError>) {
-        match state {
-            Ok(s) => self.set_probe(s),
-            Err(e) => self.refused(e),
-        }
-    }
-
-    /// A probe that did not load: say why; the shown one stays.
-    fn refused(&mut self, e: LoadError) {
-        self.errors.push(format!("{e} (kept the previous probe)"));
-    }
-
-    /// Takes the results of finished jobs: a probe replaces the shown one,
-    /// an exact map is kept only for the probe it was computed for.
-    pub fn poll_jobs(&mut self) {
-        for result in self.jobs.poll() {
-            match result {
-                // `Jobs::poll` dropped the probes a newer choice replaced.
-                JobResult::Probe(Ok(state)) => self.show(state),
-                JobResult::Probe(Err(e)) => self.refused(e),
-                JobResult::Cancelled => {}
-                JobResult::Exact(result, id) if id == self.probe_id => self.take_exact(result),
-                // A map for a probe replaced meanwhile is dropped.
-                JobResult::Exact(..) => {}
-                // Kept whatever their key: `refresh` starts the job for the
-                // key wanted now if the state moved on meanwhile.
-                JobResult::MinIrradiance(key, value) => {
-                    self.derived.min_irradiance.finish(key, value);
-                    self.refresh();
-                }
-                JobResult::Error(key, value) => {
-                    self.derived.error.finish(key, value);
-                    self.refresh();
-                }
-            }
-        }
-    }
-
-    fn take_exact(&mut self, result: state::ExactResult) {
-        self.state.set_exact(result);
-        let state = self.state.clone();
-        self.remember_probe(&state);
-        if let Some(row) = ResultRow::of(&self.state) {
-            measure::remember(&mut self.results, row);
-        }
-        self.refresh();
-    }
-
-    /// Starts the exact map when `needs` asks for it and it is not there:
-    /// on a worker thread natively (one per probe); in the browser, asked of
-    /// the page's Web Worker ([`Model::take_exact_request`]) or, without
-    /// one, a few rows per frame on the page ([`Model::step`]).
-    pub fn ensure(&mut self, needs: Needs) {
-        if !needs.exact || self.state.exact.is_some() || self.state.coefficients_only {
-            return;
-        }
-        let id = self.probe_id;
-        if self.jobs.exact_worker {
-            if self.jobs.worker_exact.as_ref().is_none_or(|w| w.probe != id) {
-                self.jobs.worker_exact = Some(jobs::WorkerExact { probe: id, fraction: 0.0, sent: false });
-                (self.jobs.waker())();
-            }
-        } else if cfg!(target_arch = "wasm32") {
-            if self.jobs.stepping.as_ref().is_none_or(|s| s.probe != id) {
-                self.jobs.stepping = Some(jobs::SteppedExact::new(&self.state, id));
-                (self.jobs.waker())();
-            }
-        } else if !self.jobs.running(&JobKind::Exact(id)) {
-            let probe = self.state.probe.clone();
-            self.jobs.spawn(JobKind::Exact(id), move |progress| {
-                JobResult::Exact(state::compute_exact(&probe, progress), id)
-            });
-        }
-    }
-
-    /// The exact map the page's Web Worker should compute now, taken once:
-    /// the shown probe's id and its full-resolution probe (the worker runs
-    /// [`state::compute_exact`] on it, the native job's function).
-    pub fn take_exact_request(&mut self) -> Option<(ProbeId, std::sync::Arc<crate::probe::Probe>)> {
-        let id = self.probe_id;
-        let request = self.jobs.worker_exact.as_mut().filter(|w| w.probe == id && !w.sent)?;
-        request.sent = true;
-        Some((id, self.state.probe.clone()))
-    }
-
-    /// The worker's progress on the exact map of `probe` (0 to 1).
-    pub fn worker_exact_progress(&mut self, probe: ProbeId, fraction: f32) {
-        if let Some(w) = self.jobs.worker_exact.as_mut().filter(|w| w.probe == probe) {
-            w.fraction = fraction.clamp(0.0, 1.0);
-            (self.jobs.waker())();
-        }
-    }
-
-    /// An exact map the worker finished for `probe`: taken like the native
-    /// job's result when that probe is still shown, dropped when it was
-    /// replaced meanwhile. Says whether it was taken.
-    pub fn take_worker_exact(&mut self, probe: ProbeId, result: state::ExactResult) -> bool {
-        if self.jobs.worker_exact.as_ref().is_some_and(|w| w.probe == probe) {
-            self.jobs.worker_exact = None;
-        }
-        if probe != self.probe_id || self.state.exact.is_some() || self.state.coefficients_only {
-            return false;
-        }
-        self.take_exact(result);
-        (self.jobs.waker())();
-        true
-    }
-
-    /// The page's worker cannot compute exact maps (it did not start, or
-    /// it failed): from now on they are stepped on the page, starting with
-    /// the one it was asked for.
-    pub fn exact_worker_lost(&mut self) {
-        self.jobs.exact_worker = false;
-        self.jobs.worker_exact = None;
-        (self.jobs.waker())();
-    }
-
-    /// How far the exact irradiance map of the shown probe is (0 to 1) while
-    /// it is being computed; None when it is there, not needed, or cannot
-    /// exist (a coefficient table). The exact and error views read it to say
-    /// "computing…" instead of drawing a map that is not there yet.
-    pub fn exact_progress(&self) -> Option<f32> {
-        if self.state.exact.is_some() {
-            return None;
-        }
-        self.jobs.fraction(&JobKind::Exact(self.probe_id))
-    }
-
-    /// Advances the browser's exact map by about `budget_seconds` of rows.
-    pub fn step(&mut self, budget_seconds: f64) {
-        let Some(stepping) = self.jobs.stepping.as_mut() else { return };
-        if stepping.probe != self.probe_id {
-            self.jobs.stepping = None;
-        } else if stepping.step(budget_seconds) {
-            if let Some(done) = self.jobs.stepping.take() {
-                self.take_exact(done.finish());
-            }
-        } else {
-            (self.jobs.waker())();
-        }
-    }
-
-    /// One frame's work on the model, the same for the app's frame, the
-    /// headless figure and [`Model::settle`]: takes the finished jobs,
-    /// starts what `needs` and the scene's effects call for (the exact map
-    /// for an exact view), advances the browser's stepped work by about
-    /// `budget_seconds`, and resolves the numbers the frame shows.
-    pub fn advance(&mut self, needs: Needs, budget_seconds: f64) {
-        self.poll_jobs();
-        let exact = needs.exact || self.scene.effects.intersects(self.exact_effects);
-        self.ensure(Needs { exact });
-        self.step(budget_seconds);
-        self.refresh();
-    }
-
-    /// The one way to wait on the model: [`Model::advance`] until nothing
-    /// is being computed, so every number `needs` and the scene call for is
-    /// final (exact map, SH error, certified minimum, a loading probe). Work
-    /// handed to the page's Web Worker, whose answer this blocking wait
-    /// cannot receive, is done here with the same functions. For checks and
-    /// headless pictures, never frames. Fails after `limit_seconds`.
-    pub fn settle(&mut self, needs: Needs, limit_seconds: f64) -> Result<(), String> {
-        let timer = Timer::start();
-        loop {
-            self.advance(needs, SETTLE_STEP_SECONDS);
-            if !self.busy() {
-                return Ok(());
-            }
-            self.do_workers_work_here();
-            if timer.seconds() > limit_seconds {
-                return Err(format!("still computing after {limit_seconds} s: {:?}", self.jobs));
-            }
-            #[cfg(not(target_arch = "wasm32"))]
-            std::thread::sleep(std::time::Duration::from_millis(2));
-        }
-    }
-
-    /// What the page's Web Worker was asked, done here with the worker's
-    /// functions, since a blocking wait cannot receive its answers: the
-    /// exact map ([`state::compute_exact`]) and the certified minimum and
-    /// SH error ([`Jobs::take_back_derived`]). A late answer from the
-    /// worker is then dropped.
-    fn do_workers_work_here(&mut self) {
-        self.jobs.take_back_derived();
-        let id = self.probe_id;
-        if self.jobs.worker_exact.take().is_some_and(|w| w.probe == id) && self.state.exact.is_none() {
-            let result = state::compute_exact(&self.state.probe, &|_| {});
-            self.take_exact(result);
-        }
     }
 
     /// Resolves the window and the numbers the status line shows, each
@@ -486,69 +255,6 @@ impl Model {
         self.derived.min_irradiance.current().map(|m| m.iter().fold(f64::INFINITY, |a, &b| a.min(b)))
     }
 
-    /// Whether a job is running: timings taken now would measure it.
-    pub fn busy(&self) -> bool {
-        self.jobs.busy()
-    }
-
-    /// Opens a bundled probe, paper preset or generated probe by name,
-    /// unless it is shown or loading already.
-    pub fn open_named_probe(&mut self, name: &str) {
-        if self.state.probe.name == name || self.jobs.running(&JobKind::Load(name.to_string())) {
-            return;
-        }
-        if let Some(state) = self.remembered.iter().find(|s| s.probe.name == name) {
-            self.set_probe(state.clone());
-            return;
-        }
-        if let Some((n, c)) = crate::assets::PAPER_PRESETS.iter().find(|(n, _)| *n == name) {
-            self.set_probe(ProbeState::from_coefficients(n, c));
-            return;
-        }
-        #[cfg(not(target_arch = "wasm32"))]
-        if let Some(bytes) = crate::assets::bundled_probe(name) {
-            self.jobs.load(name.to_string(), bytes.to_vec());
-            return;
-        }
-        if name == SUN_PROBE_NAME {
-            self.set_probe(ProbeState::projected(sun_probe(), &self.jobs.projection));
-        } else if name == crate::assets::DEFAULT_PROBE_NAME {
-            self.set_probe(ProbeState::projected(crate::assets::default_probe(), &self.jobs.projection));
-        } else if cfg!(target_arch = "wasm32") && crate::assets::BUNDLED_PROBE_NAMES.contains(&name) {
-            // The page fetches it from probes/ (see `take_probe_request`).
-            self.probe_request = Some(name.to_string());
-        } else {
-            self.messages.push(format!("{name} is not a bundled probe: open the file again"));
-        }
-    }
-
-    /// Keeps a named probe (bundled, preset or generated) for when it is asked for again.
-    fn remember_probe(&mut self, state: &ProbeState) {
-        let name = state.probe.name.as_str();
-        let named = crate::assets::BUNDLED_PROBE_NAMES.contains(&name)
-            || name == SUN_PROBE_NAME
-            || crate::assets::PAPER_PRESETS.iter().any(|(n, _)| *n == name);
-        if cfg!(target_arch = "wasm32") || !named {
-            return;
-        }
-        self.remembered.retain(|s| s.probe.name != name);
-        self.remembered.push(state.clone());
-        if self.remembered.len() > REMEMBERED_PROBES {
-            self.remembered.remove(0);
-        }
-    }
-
-    /// Shows a coefficient table read from another engine's format (the
-    /// paste box): a coefficient-only probe named `name`.
-    pub fn open_coefficients(&mut self, name: &str, radiance: &[[f64; 3]]) {
-        self.set_probe(ProbeState::from_coefficients(name, radiance));
-    }
-
-    /// The bundled probe the page should fetch, taken once.
-    pub fn take_probe_request(&mut self) -> Option<String> {
-        self.probe_request.take()
-    }
-
     /// The effects a coefficient-only preset cannot show.
     pub fn exact_effects(&self) -> Effects {
         self.exact_effects
@@ -593,49 +299,6 @@ impl Model {
     /// The memoised values (their counters say what was computed).
     pub fn derived(&self) -> &Derived {
         &self.derived
-    }
-
-    /// Decodes and projects the file `name` (its bytes read by the UI or
-    /// handed over by the page) on a worker, with the layout chosen; it is
-    /// shown when it arrives, as the student's latest choice.
-    pub fn load_file(&mut self, name: String, bytes: Vec<u8>) {
-        self.jobs.load(name, bytes);
-    }
-
-    /// The desktop's "Open probe…": `pick` (a blocking file dialog, so it
-    /// runs on the worker) chooses a file, which is read and loaded like
-    /// [`Model::load_file`]; nothing happens when it chooses none.
-    #[cfg(not(target_arch = "wasm32"))]
-    pub fn load_chosen_file(&mut self, pick: impl FnOnce() -> Option<std::path::PathBuf> + Send + 'static) {
-        let (choice, projection) = (self.jobs.layout, self.jobs.projection.clone());
-        self.jobs.spawn(JobKind::Choose, move |progress| match pick() {
-            None => JobResult::Cancelled,
-            Some(path) => {
-                let name = path.display().to_string();
-                JobResult::Probe(match std::fs::read(&path) {
-                    Ok(bytes) => jobs::load_projected(&name, &bytes, choice, &projection, progress),
-                    Err(e) => Err(LoadError::Read { path: name, reason: e.to_string() }),
-                })
-            }
-        });
-    }
-
-    /// Where probes opened from now on are projected (the host's device,
-    /// or the CPU): set when the app starts or finds a new device.
-    pub fn set_projection_path(&mut self, path: ProjectionPath) {
-        self.jobs.projection = path;
-    }
-
-    /// The page has a module worker for the certified minimum and the SH
-    /// error: they are asked of it from now on ([`Model::derived_worker_lost`] undoes it).
-    pub fn use_derived_worker(&mut self) {
-        self.jobs.derived_worker = true;
-    }
-
-    /// The page has a module worker for exact maps: they are asked of it
-    /// from now on ([`Model::exact_worker_lost`] undoes it).
-    pub fn use_exact_worker(&mut self) {
-        self.jobs.exact_worker = true;
     }
 }
 
