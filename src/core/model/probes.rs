@@ -1,12 +1,12 @@
 //! Which probe the model shows: a probe chosen, loaded, refused, opened
 //! by name (bundled, a paper preset, generated) or remembered from before,
 //! and a coefficient table pasted from another engine. Every new probe gets
-//! a new [`ProbeId`], so what was computed for the one before is dropped.
+//! a new `ProbeId`, so what was computed for the one before is dropped.
 
+use super::{JobKind, LoadError, Model, ProbeState, ProjectionPath, REMEMBERED_PROBES, SUN_PROBE_NAME};
 #[cfg(not(target_arch = "wasm32"))]
-use super::LoadError;
-use super::{JobKind, JobResult, Model, ProbeState, ProjectionPath, REMEMBERED_PROBES, SUN_PROBE_NAME};
-use super::{jobs, state, sun_probe};
+use super::{JobResult, jobs};
+use super::{state, sun_probe};
 use crate::scene::Effects;
 
 impl Model {
