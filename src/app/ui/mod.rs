@@ -170,12 +170,10 @@ impl ShLabApp {
         };
         shlab_core::platform::mark("probe projected");
         let default_effects = Effects::DIFFUSE | Effects::SPECULAR | Effects::SH_IRRADIANCE | Effects::BACKGROUND;
-        let mut camera = Camera::default();
-        if let Some((yaw, pitch, distance)) = start.camera {
-            camera.yaw = yaw.to_radians();
-            camera.orbit(0.0, pitch.to_radians());
-            camera.zoom(distance / camera.distance);
-        }
+        let camera = match start.camera {
+            Some((yaw, pitch, distance)) => Camera::from_degrees(yaw, pitch, distance),
+            None => Camera::default(),
+        };
         let scene = Scene {
             camera,
             exposure: shlab_core::model::auto_exposure(&state.radiance),

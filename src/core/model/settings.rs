@@ -139,10 +139,7 @@ impl Model {
                 }
             }
             Setting::Probe(name) => self.open_named_probe(name),
-            Setting::Rotation(deg) => {
-                let pi = std::f32::consts::PI;
-                scene.probe_rotation.yaw = (deg.to_radians() + pi).rem_euclid(std::f32::consts::TAU) - pi;
-            }
+            Setting::Rotation(deg) => scene.probe_rotation.yaw = crate::scene::wrap_angle(deg.to_radians()),
             Setting::Turn(turn) => scene.probe_rotation = turn.wrapped(),
             Setting::Spin(on) => self.spin = *on,
             Setting::Exposure(x) => scene.exposure = x.clamp(0.001, 100.0),
@@ -184,12 +181,7 @@ impl Model {
             Setting::ResetCoefficients => self.reset_coefficients(),
             Setting::BlendProbe(name) => self.set_blend_probe(name.as_deref()),
             Setting::Blend(t) => self.blend_t = t.clamp(0.0, 1.0),
-            Setting::Camera([yaw, pitch, distance]) => {
-                let mut camera = crate::scene::Camera { yaw: yaw.to_radians(), ..Default::default() };
-                camera.orbit(0.0, pitch.to_radians());
-                camera.zoom(distance / camera.distance);
-                scene.camera = camera;
-            }
+            Setting::Camera([yaw, pitch, distance]) => scene.camera = crate::scene::Camera::from_degrees(*yaw, *pitch, *distance),
             Setting::Orbit([yaw, pitch]) => scene.camera.orbit(*yaw, *pitch),
             Setting::Zoom(factor) => scene.camera.zoom(*factor),
             Setting::ResetCamera => scene.camera = crate::scene::Camera::default(),

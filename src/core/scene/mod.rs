@@ -105,6 +105,16 @@ impl Default for Camera {
 }
 
 impl Camera {
+    /// The default camera turned to `yaw` and `pitch` (degrees, as the
+    /// lessons, the URL hash and the settings give them; pitch clamped as
+    /// [`Camera::orbit`] clamps it) at `distance` from the target.
+    pub fn from_degrees(yaw: f32, pitch: f32, distance: f32) -> Camera {
+        let mut camera = Camera { yaw: yaw.to_radians(), ..Default::default() };
+        camera.orbit(0.0, pitch.to_radians());
+        camera.zoom(distance / camera.distance);
+        camera
+    }
+
     /// Eye position in world space. yaw = 0, pitch = 0 puts the eye on +Z
     /// looking along −Z.
     pub fn eye(&self) -> [f32; 3] {
@@ -193,10 +203,15 @@ impl ProbeRotation {
     /// Each angle wrapped into −π..π (the sliders' range); one already in
     /// it is kept as it is (wrapping would round it by an ulp of π).
     pub fn wrapped(self) -> ProbeRotation {
-        let pi = std::f32::consts::PI;
-        let wrap = |a: f32| if (-pi..pi).contains(&a) { a } else { (a + pi).rem_euclid(std::f32::consts::TAU) - pi };
-        ProbeRotation { yaw: wrap(self.yaw), pitch: wrap(self.pitch), roll: wrap(self.roll) }
+        ProbeRotation { yaw: wrap_angle(self.yaw), pitch: wrap_angle(self.pitch), roll: wrap_angle(self.roll) }
     }
+}
+
+/// An angle in radians wrapped into −π..π (the sliders' range); one already
+/// in it is kept as it is (wrapping would round it by an ulp of π).
+pub fn wrap_angle(a: f32) -> f32 {
+    let pi = std::f32::consts::PI;
+    if (-pi..pi).contains(&a) { a } else { (a + pi).rem_euclid(std::f32::consts::TAU) - pi }
 }
 
 /// Everything the renderer needs to draw one frame.
