@@ -181,7 +181,9 @@ impl Model {
             Setting::ResetCoefficients => self.reset_coefficients(),
             Setting::BlendProbe(name) => self.set_blend_probe(name.as_deref()),
             Setting::Blend(t) => self.blend_t = t.clamp(0.0, 1.0),
-            Setting::Camera([yaw, pitch, distance]) => scene.camera = crate::scene::Camera::from_degrees(*yaw, *pitch, *distance),
+            Setting::Camera([yaw, pitch, distance]) => {
+                scene.camera = crate::scene::Camera::from_degrees(*yaw, *pitch, *distance)
+            }
             Setting::Orbit([yaw, pitch]) => scene.camera.orbit(*yaw, *pitch),
             Setting::Zoom(factor) => scene.camera.zoom(*factor),
             Setting::ResetCamera => scene.camera = crate::scene::Camera::default(),
