@@ -15,7 +15,24 @@
 //!   l2_2·yx + l2_1·yz + l20·(3z²−1) + l21·zx + l22·(x²−y²) = E(n)/π.
 //!
 //! Frame: Babylon's scene is left-handed, +y up, +z forward (into the
-//! screen): (x, y, z)_babylon = (X, Y, −Z)_world.
+//! screen): (x, y, z)_babylon = (X, Y, −Z)_world ([`super::WORLD_TO_BABYLON`]).
+//! That is where `PanoramaToCubeMapTools` (what `HDRCubeTexture` runs on a
+//! panorama) puts it: the centre column in the face
+//! `CubeMapToSphericalPolynomialTools` takes as +Z, the ¾ column in +X.
+//!
+//! What Babylon does to its own sum, and so what to do with these numbers:
+//! `ConvertCubeMapToSphericalPolynomial` adds `addLight(dir, colour, dω)`
+//! over the cube (these raw fields), clamps every channel at
+//! `MAX_HDRI_VALUE` = 4096 first (SH Lab does not: a panorama brighter than
+//! that, like the bundled sunrise, gives Babylon less light), then
+//! `convertIncidentRadianceToIrradiance`, `convertIrradianceToLambertianRadiance`
+//! and `SphericalPolynomial.FromHarmonics`. Of the polynomial's two uses,
+//! `preScaledHarmonics` (the PBR shader's default, `FromPolynomial` then
+//! `preScaleForRendering`) gives E/π exactly; `FromHarmonics` itself expects
+//! radiance (its constants include Â_l) but is handed E/π harmonics, so the
+//! polynomial shader path is low by Â_1/π = 2/3 on band 1 and Â_2/π = 1/4 on
+//! band 2. These numbers are the raw fields: take them through the same
+//! steps as Babylon takes its own.
 //!
 //! SH Lab writes the raw form (`"preScaled": false`) and reads both.
 

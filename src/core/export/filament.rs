@@ -16,11 +16,23 @@
 //! `computeSH`, which uses the Condon–Shortley Legendre recurrence, cancel in
 //! the pre-scaled form).
 //!
-//! Frame: the shader evaluates at the world-space normal, and Filament's
-//! world is right-handed with +y up, taken here as SH Lab's world. (cmgen
-//! mirrors its input cubemap by default, `--no-mirror` skips that: SH
-//! computed by cmgen from the same picture with and without mirroring
-//! differ by an x flip; these numbers are for the world-frame lighting.)
+//! Frame: the shader evaluates at the world-space normal, Filament's world
+//! is right-handed with +y up, and cmgen puts a panorama in it as
+//! libs/ibl's `CubemapUtils::equirectangularToCubemap` reads it (column
+//! (atan2(s.x, s.z)/π + 1)/2·(W−1): the centre column at +Z, the ¾ column
+//! at +X), then mirrored in x by cmgen's default `mirrorCubemap`
+//! (`--no-mirror` skips it): the centre at +Z, the ¾ column at −X. That is
+//! SH Lab's world turned 180° about y ([`super::WORLD_TO_FILAMENT`]); the
+//! numbers are for the default, mirrored cube.
+//!
+//! cmgen's defaults besides: no clamp (`--clamp` is opt-in) and
+//! `--sh-window=auto`, which multiplies band l by a sinc⁴ window whose
+//! cut-off is the largest (bisected, per channel) for which the 3-band SH
+//! has no negative value (`CubemapSH::windowSH`). SH Lab writes unwindowed
+//! numbers unless `--window` asks: they equal cmgen's `--sh-window=no`.
+//! cmgen's own cube resampling (nearest texels at Hammersley points of each
+//! cube texel, columns scaled by W−1) leaves a residual that falls as
+//! `--size` grows (tests/data/filament/).
 
 use super::{basis_constant, lambert_factor, numbers};
 

@@ -11,12 +11,18 @@
 //! * **pre-scaled read as raw**: Filament's pre-scaled numbers c_k·(Â_l/π)·L_k
 //!   pasted where raw radiance is expected (three.js `fromArray`) are scaled
 //!   per band: band 0 by 0.28·1, band 1 by 0.49·2/3, band 2 by about
-//!   0.3..1.1·1/4, so the light is dim and flatter than it should be.
+//!   0.3..1.1·1/4, so the light is dim and flatter than it should be (and,
+//!   as the two engines put a panorama a quarter turn apart, turned too).
 //! * **Condon–Shortley signs**: the (−1)^m of physics' basis functions
 //!   applied or dropped flips L1−1, L11, L2−1, L21. Since
 //!   cos(m(φ+π)) = (−1)^m cos mφ, that is exactly the lighting turned 180°
 //!   about the up axis: the bright side of every object swaps front and
 //!   back, which is why the bug looks like "my light is on the wrong side".
+//! * **another engine's frame**: every engine puts the same panorama in its
+//!   own frame (three.js its centre at +X, Filament at +Z, a quarter turn
+//!   apart), so numbers made for three.js and pasted into Filament light
+//!   the scene from a quarter turn away from where the background shows
+//!   the light.
 
 use super::{Engine, condon_shortley, numbers, to_frame};
 use crate::sh::Coefficients;
@@ -33,11 +39,13 @@ pub enum Mistake {
     PreScaledAsRaw,
     /// The Condon–Shortley sign (−1)^m dropped (or added).
     CondonShortley,
+    /// three.js's numbers (its frame) used as Filament's (its frame).
+    WrongEngine,
 }
 
 impl Mistake {
-    pub const ALL: [Mistake; 4] =
-        [Mistake::YFlip, Mistake::MissingPi, Mistake::PreScaledAsRaw, Mistake::CondonShortley];
+    pub const ALL: [Mistake; 5] =
+        [Mistake::YFlip, Mistake::MissingPi, Mistake::PreScaledAsRaw, Mistake::CondonShortley, Mistake::WrongEngine];
 
     /// A short name for a caption.
     pub fn name(self) -> &'static str {
@@ -46,6 +54,7 @@ impl Mistake {
             Mistake::MissingPi => "missing π",
             Mistake::PreScaledAsRaw => "pre-scaled read as raw",
             Mistake::CondonShortley => "Condon–Shortley signs",
+            Mistake::WrongEngine => "three.js's numbers in Filament",
         }
     }
 
@@ -56,6 +65,7 @@ impl Mistake {
             Mistake::MissingPi => "π× too bright",
             Mistake::PreScaledAsRaw => "dim, flat",
             Mistake::CondonShortley => "turned 180° about up",
+            Mistake::WrongEngine => "turned 90° about up",
         }
     }
 
@@ -78,6 +88,11 @@ impl Mistake {
             }
             Mistake::CondonShortley => {
                 nine.iter().enumerate().map(|(k, c)| c.map(|v| v * condon_shortley(k))).collect()
+            }
+            Mistake::WrongEngine => {
+                // The coefficients in three's frame, taken as Filament's.
+                let three = to_frame(&nine, &Engine::Three.probe_to_frame());
+                to_frame(&three, &crate::sh::rotation::transpose(&Engine::Filament.probe_to_frame()))
             }
         }
     }
@@ -109,6 +124,23 @@ mod tests {
     }
 
     #[test]
+    fn another_engines_numbers_are_a_quarter_turn_about_up() {
+        // Read in Filament's frame, three's numbers show the light turned by
+        // Fᵀ·T (F, T: probe → each frame): a quarter turn about up (probe z).
+        let m = rotation::multiply(
+            &rotation::transpose(&Engine::Filament.probe_to_frame()),
+            &Engine::Three.probe_to_frame(),
+        );
+        let quarter = [PI / 2.0, -PI / 2.0].map(|a| rotation::axis_angle([0.0, 0.0, 1.0], a));
+        let is = |q: &rotation::Matrix3| (0..3).all(|i| (0..3).all(|j| (q[i][j] - m[i][j]).abs() < TOLERANCE));
+        assert!(quarter.iter().any(is), "a quarter turn about up: {m:?}");
+        let turned = rotation::rotate(&light(), &m).expect("a rotation");
+        let wrong = Mistake::WrongEngine.misread(&light());
+        assert!(close(&wrong, &turned), "{wrong:?} vs {turned:?}");
+        assert!(!close(&wrong, &light()), "and not the light itself");
+    }
+
+    #[test]
     fn the_y_flip_lights_from_below() {
         let flipped = Mistake::YFlip.misread(&light());
         let basis = sh::ShBasis::<f64>::new(2);
@@ -126,13 +158,13 @@ mod tests {
         let l = light();
         let bright = Mistake::MissingPi.misread(&l);
         let pre = Mistake::PreScaledAsRaw.misread(&l);
-        // Filament and three.js share a frame (the world's): the scaling
-        // c_k·Â_l/π acts on the world-frame coefficients.
-        let to_world = Engine::Three.probe_to_frame();
-        let world = to_frame(&l, &to_world);
+        // The scaling c_k·Â_l/π acts on Filament's frame's coefficients,
+        // which three.js then reads in its own frame (a half turn and a
+        // quarter turn about y apart: the misreading turns the light too).
+        let filament = to_frame(&l, &Engine::Filament.probe_to_frame());
         let scaled: Coefficients =
-            world.iter().enumerate().map(|(k, c)| c.map(|v| v * basis_constant(k) * lambert_factor(k))).collect();
-        let expected = to_frame(&scaled, &rotation::transpose(&to_world));
+            filament.iter().enumerate().map(|(k, c)| c.map(|v| v * basis_constant(k) * lambert_factor(k))).collect();
+        let expected = to_frame(&scaled, &rotation::transpose(&Engine::Three.probe_to_frame()));
         for k in 0..9 {
             for ch in 0..3 {
                 assert!((bright[k][ch] - PI * l[k][ch]).abs() < TOLERANCE);

@@ -23,17 +23,37 @@
 //!
 //! SH Lab's coefficients are radiance in the probe frame (z up, no
 //! Condon–Shortley phase). World → probe is (x, y, z)_probe = (Z, −X, Y)_world
-//! ([`WORLD_TO_PROBE`], the same map as `probe::world_to_probe`): a
-//! reflection, so re-expressing coefficients in an engine's frame uses an
-//! orthogonal map of determinant ±1, which [`crate::sh::rotation`] handles.
+//! ([`WORLD_TO_PROBE`], the same map as `probe::world_to_probe`). So an
+//! equirect panorama's centre column looks along world −Z and its ¾ column
+//! along +X.
 //!
-//! | engine | frame (x, y, z) | basis signs | numbers are | pre-scaled | layout |
-//! |---|---|---|---|---|---|
-//! | `three` | world (X, Y, Z), y up, right-handed | none | radiance L_lm | no | 27 numbers, k-major |
-//! | `filament` | world (X, Y, Z), y up, right-handed | none (pre-scaled form) | E_lm/π | yes: E(n)/π = Σ sh_k·p_k(n) | 9 lines `(r, g, b); // Llm` |
-//! | `babylon` | left-handed (X, Y, −Z), y up | Condon–Shortley (l1_1, l11, l2_1, l21 negated) | radiance L_lm (`preScaled: false`) | no | fields l00 … l22 |
-//! | `unity` | left-handed (X, Y, −Z), y up | none | c_k·E_lm/π | yes | [3][9] and unity_SHAr…unity_SHC |
-//! | `physics` | probe (z up) | Condon–Shortley, real and complex | radiance L_lm | no | l-major, m = −l..=l |
+//! **Each engine's frame is the one in which that engine puts the same
+//! panorama** when it turns the picture into its own cube and its own SH
+//! (checked by running the engines' own code: `web/test/engines-test.mjs`
+//! for three.js and Babylon.js, the recorded libs/ibl output in
+//! `tests/data/filament/` for Filament). Pasted as exported, the numbers
+//! light a scene the way the engine's own background shows the picture.
+//! Every engine here has y up; they differ by a turn about it and by
+//! handedness:
+//!
+//! | engine | (x, y, z)_engine from SH Lab's world | centre column | ¾ column | from which engine code |
+//! |---|---|---|---|---|
+//! | `three` | (−Z, Y, X): a −90° turn about Y | +X | +Z | `equirectUv` in `WebGLCubeRenderTarget.fromEquirectangularTexture`, `LightProbeGenerator.fromCubeRenderTarget` |
+//! | `filament` | (−X, Y, −Z): a 180° turn about Y | +Z | −X | libs/ibl `CubemapUtils::equirectangularToCubemap`, then cmgen's default `mirrorCubemap` |
+//! | `babylon` | (X, Y, −Z): left-handed | +Z | +X | `PanoramaToCubeMapTools`, `CubeMapToSphericalPolynomialTools._FileFaces` |
+//! | `unity` | (−Z, Y, −X): left-handed | +X | −Z | the built-in `Skybox/Panoramic` shader's `ToRadialCoords` (read, not run) |
+//! | `physics` | the probe frame (x, y, z)_probe | −x | −y | none |
+//!
+//! The maps are signed permutations, so re-expressing coefficients in an
+//! engine's frame is exact ([`crate::sh::rotation`] handles determinant ±1).
+//!
+//! | engine | basis signs | numbers are | pre-scaled | layout |
+//! |---|---|---|---|---|
+//! | `three` | none | radiance L_lm | no | 27 numbers, k-major |
+//! | `filament` | none (pre-scaled form) | E_lm/π | yes: E(n)/π = Σ sh_k·p_k(n) | 9 lines `(r, g, b); // Llm` |
+//! | `babylon` | Condon–Shortley (l1_1, l11, l2_1, l21 negated) | radiance L_lm (`preScaled: false`) | no | fields l00 … l22 |
+//! | `unity` | none | c_k·E_lm/π | yes | [3][9] and unity_SHAr…unity_SHC |
+//! | `physics` | Condon–Shortley, real and complex | radiance L_lm | no | l-major, m = −l..=l |
 
 mod babylon;
 mod filament;
@@ -54,9 +74,31 @@ use std::f64::consts::PI;
 /// (Z, −X, Y)_world, as a matrix (det −1).
 pub const WORLD_TO_PROBE: Matrix3 = [[0.0, 0.0, 1.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
 
-/// World → a left-handed y-up frame with z forward (Babylon.js, Unity):
-/// (x, y, z) = (X, Y, −Z)_world.
-pub const WORLD_TO_LEFT_HANDED: Matrix3 = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]];
+/// World → three.js: (x, y, z)_three = (−Z, Y, X)_world, a −90° turn about
+/// Y. three's `equirectUv(dir)` is u = atan2(dir.z, dir.x)/2π + ½, so the
+/// panorama's centre column (u = ½) looks along its +X and the ¾ column
+/// along +Z; SH Lab's world has them at −Z and +X.
+pub const WORLD_TO_THREE: Matrix3 = [[0.0, 0.0, -1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]];
+
+/// World → Filament (cmgen's default, mirrored): (x, y, z)_filament =
+/// (−X, Y, −Z)_world, a 180° turn about Y. libs/ibl's
+/// `equirectangularToCubemap` reads column (atan2(s.x, s.z)/π + 1)/2·(W−1):
+/// the centre column at +Z, the ¾ column at +X; cmgen then mirrors x
+/// (`mirrorCubemap`, unless `--no-mirror`), which puts the ¾ column at −X.
+pub const WORLD_TO_FILAMENT: Matrix3 = [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]];
+
+/// World → Babylon.js, left-handed: (x, y, z)_babylon = (X, Y, −Z)_world.
+/// `PanoramaToCubeMapTools` samples the panorama's centre column for the
+/// face `CubeMapToSphericalPolynomialTools` calls "front" (+Z) and its ¾
+/// column for "right" (+X).
+pub const WORLD_TO_BABYLON: Matrix3 = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]];
+
+/// World → Unity, left-handed: (x, y, z)_unity = (−Z, Y, −X)_world. The
+/// built-in `Skybox/Panoramic` shader's `ToRadialCoords` is u = ½ −
+/// atan2(z, x)/2π: the centre column at +X, the ¾ column at −Z. Unity's
+/// ambient probe is baked from the skybox as drawn, so its SH is taken to be
+/// in the skybox's frame (not checked with Unity's own code).
+pub const WORLD_TO_UNITY: Matrix3 = [[0.0, 0.0, -1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]];
 
 /// An engine's convention for SH lighting.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -91,13 +133,37 @@ impl Engine {
         Engine::ALL.into_iter().find(|e| e.name() == name)
     }
 
-    /// Maps probe-frame directions to this engine's coordinates.
+    /// Maps probe-frame directions to this engine's coordinates: the frame
+    /// in which the engine puts the same panorama (the module's table).
     pub fn probe_to_frame(self) -> Matrix3 {
         let probe_to_world = rotation::transpose(&WORLD_TO_PROBE);
+        let world_to = match self {
+            Engine::Three => WORLD_TO_THREE,
+            Engine::Filament => WORLD_TO_FILAMENT,
+            Engine::Babylon => WORLD_TO_BABYLON,
+            Engine::Unity => WORLD_TO_UNITY,
+            Engine::Physics => return rotation::IDENTITY,
+        };
+        rotation::multiply(&world_to, &probe_to_world)
+    }
+
+    /// The frame this engine's numbers are in, in one line: what `--from`
+    /// and the paste box say they assumed.
+    pub fn frame_note(self) -> &'static str {
         match self {
-            Engine::Three | Engine::Filament => probe_to_world,
-            Engine::Babylon | Engine::Unity => rotation::multiply(&WORLD_TO_LEFT_HANDED, &probe_to_world),
-            Engine::Physics => rotation::IDENTITY,
+            Engine::Three => {
+                "three.js frame: y up, right-handed; the panorama's centre at +X, its 3/4 column at +Z (fromEquirectangularTexture)"
+            }
+            Engine::Filament => {
+                "Filament frame: y up, right-handed; the panorama's centre at +Z, its 3/4 column at -X (cmgen, default mirror)"
+            }
+            Engine::Babylon => {
+                "Babylon.js frame: y up, left-handed; the panorama's centre at +Z, its 3/4 column at +X (HDRCubeTexture)"
+            }
+            Engine::Unity => {
+                "Unity frame: y up, left-handed; the panorama's centre at +X, its 3/4 column at -Z (Skybox/Panoramic)"
+            }
+            Engine::Physics => "probe frame: z up; the panorama's centre at -x, its 3/4 column at -y",
         }
     }
 

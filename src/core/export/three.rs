@@ -12,10 +12,15 @@
 //!   returns the irradiance E(n), with the π: three's shaders multiply it by
 //!   `BRDF_Lambert` = diffuse/π.
 //!
-//! So the 27 numbers are SH Lab's radiance L_lm re-expressed in three's
-//! world frame, which is SH Lab's world frame (x right, y up, z toward the
-//! viewer, right-handed): coefficients of the world-frame basis, not of the
-//! probe frame's z-up one.
+//! So the 27 numbers are SH Lab's radiance L_lm re-expressed in the frame in
+//! which three.js puts the same panorama ([`super::WORLD_TO_THREE`]):
+//! right-handed, y up, the panorama's centre column at +X and its ¾ column
+//! at +Z, as `WebGLCubeRenderTarget.fromEquirectangularTexture` (its shader's
+//! `equirectUv`, u = atan2(z, x)/2π + ½) renders it and
+//! `LightProbeGenerator.fromCubeRenderTarget` projects it. SH Lab's world
+//! has the centre at −Z: the two differ by a quarter turn about y.
+//! `LightProbeGenerator` weights a cube texel by 4/(|c|³) normalised to 4π
+//! (no window, no clamp), and returns radiance, as here.
 
 use super::{json, numbers};
 

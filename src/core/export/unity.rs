@@ -15,8 +15,15 @@
 //! constant and the 1/π pre-multiplied, no Condon–Shortley sign;
 //! pema99/SHTools `UnityConventionToRawCoefficients` undoes exactly that).
 //!
-//! Frame: Unity is left-handed, +y up, +z forward: (x, y, z)_unity =
-//! (X, Y, −Z)_world.
+//! Frame: Unity is left-handed, +y up. The numbers are in the frame in which
+//! Unity's built-in `Skybox/Panoramic` shader shows the panorama
+//! (`ToRadialCoords`: u = ½ − atan2(z, x)/2π, so the centre column at +X and
+//! the ¾ column at −Z): (x, y, z)_unity = (−Z, Y, −X)_world
+//! ([`super::WORLD_TO_UNITY`]). Unity bakes its ambient probe from the
+//! skybox as drawn, so that is taken as its SH's frame. This is a reading of
+//! the shader's source (Unity's built-in shaders, DefaultResourcesExtra/
+//! Skybox-Panoramic.shader), not a check with Unity's own code, which no
+//! registry carries.
 
 use super::{basis_constant, json, lambert_factor};
 

@@ -6,7 +6,7 @@
 //! colour) at 26 world normals.
 
 use shlab_core::export::{self, Engine};
-use shlab_core::probe::world_to_probe;
+use shlab_core::probe::{Geometry, Layout, world_to_probe};
 use shlab_core::sh::{self, rotation};
 use std::f64::consts::PI;
 
@@ -87,9 +87,45 @@ fn vec3(v: &serde_json::Value) -> [f64; 3] {
     [0, 1, 2].map(|i| v[i].as_f64().expect("number"))
 }
 
-/// Babylon and Unity: left-handed, (x, y, z) = (X, Y, −Z)_world.
+/// Each engine's frame from SH Lab's world, written out here once more
+/// (the documented table, docs/conventions.md), so the known-answer tests
+/// do not read the map they test from the code under test.
+fn three_frame(n: [f64; 3]) -> [f64; 3] {
+    [-n[2], n[1], n[0]]
+}
+fn filament_frame(n: [f64; 3]) -> [f64; 3] {
+    [-n[0], n[1], -n[2]]
+}
+/// Babylon: left-handed, (x, y, z) = (X, Y, −Z)_world.
 fn left_handed(n: [f64; 3]) -> [f64; 3] {
     [n[0], n[1], -n[2]]
+}
+/// Unity: left-handed, (x, y, z) = (−Z, Y, −X)_world.
+fn unity_frame(n: [f64; 3]) -> [f64; 3] {
+    [-n[2], n[1], -n[0]]
+}
+
+/// Where a direction in an engine's frame is in the panorama, as a
+/// fraction of its width, by that engine's own lookup (re-implemented from
+/// its source): what its background shows there.
+fn engine_column(e: Engine, d: [f64; 3]) -> f64 {
+    let [x, _, z] = d;
+    let wrap = |u: f64| u.rem_euclid(1.0);
+    match e {
+        // three.js common.glsl.js `equirectUv`: u = atan(dir.z, dir.x)·(1/2π) + 0.5.
+        Engine::Three => wrap(z.atan2(x) / (2.0 * PI) + 0.5),
+        // libs/ibl CubemapUtils.cpp `equirectangularToCubemap`: xf =
+        // atan2(s.x, s.z)/π, column (xf + 1)/2·(W−1), read at the texel
+        // that cmgen's default `mirrorCubemap` moved here from (−x, y, z).
+        Engine::Filament => wrap(((-x).atan2(z) / PI + 1.0) / 2.0),
+        // Skybox-Panoramic.shader `ToRadialCoords`: u = 0.5 − atan2(z, x)/2π.
+        Engine::Unity => wrap(0.5 - z.atan2(x) / (2.0 * PI)),
+        // Babylon's PanoramaToCubeMapTools + CubeMapToSphericalPolynomialTools
+        // face table are run by web/test/engines-test.mjs; the table says
+        // centre → +Z, ¾ → +X, i.e. u = atan2(x, z)/2π + 0.5.
+        Engine::Babylon => wrap(x.atan2(z) / (2.0 * PI) + 0.5),
+        Engine::Physics => unreachable!("no panorama lookup"),
+    }
 }
 
 #[test]
@@ -101,11 +137,55 @@ fn the_frame_maps_are_the_documented_ones() {
     for e in [Engine::Three, Engine::Filament, Engine::Babylon, Engine::Unity] {
         assert_eq!(rotation::apply(&e.probe_to_frame(), up_probe), [0.0, 1.0, 0.0], "{e:?}: up is +y");
     }
-    // Forward (world −Z) is −z in three/Filament, +z in the left-handed engines.
-    let forward = world_to_probe([0.0, 0.0, -1.0]);
-    assert_eq!(rotation::apply(&Engine::Three.probe_to_frame(), forward), [0.0, 0.0, -1.0]);
-    assert_eq!(rotation::apply(&Engine::Babylon.probe_to_frame(), forward), [0.0, 0.0, 1.0]);
     assert_eq!(Engine::Physics.probe_to_frame(), rotation::IDENTITY);
+    // The panorama's centre column (world −Z) and ¾ column (world +X) in
+    // each engine's frame: the table of docs/conventions.md.
+    let centre = world_to_probe([0.0, 0.0, -1.0]);
+    let three_quarter = world_to_probe([1.0, 0.0, 0.0]);
+    let table = [
+        (Engine::Three, [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]),
+        (Engine::Filament, [0.0, 0.0, 1.0], [-1.0, 0.0, 0.0]),
+        (Engine::Babylon, [0.0, 0.0, 1.0], [1.0, 0.0, 0.0]),
+        (Engine::Unity, [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]),
+    ];
+    for (e, c, q) in table {
+        assert_eq!(rotation::apply(&e.probe_to_frame(), centre), c, "{e:?}: the panorama's centre");
+        assert_eq!(rotation::apply(&e.probe_to_frame(), three_quarter), q, "{e:?}: its ¾ column");
+    }
+    let frames: [(Engine, fn([f64; 3]) -> [f64; 3]); 4] = [
+        (Engine::Three, three_frame),
+        (Engine::Filament, filament_frame),
+        (Engine::Babylon, left_handed),
+        (Engine::Unity, unity_frame),
+    ];
+    for (e, f) in frames {
+        assert_eq!(rotation::apply(&e.probe_to_frame(), world_to_probe([0.6, 0.0, 0.8])), f([0.6, 0.0, 0.8]), "{e:?}");
+        assert_eq!(
+            rotation::apply(&e.probe_to_frame(), world_to_probe([0.0, 0.8, -0.6])),
+            f([0.0, 0.8, -0.6]),
+            "{e:?}"
+        );
+    }
+}
+
+/// Every texel column of SH Lab's equirect panorama, taken into an engine's
+/// frame, is the column that engine's own panorama lookup reads there: the
+/// engine shows the picture where the exported light says it is.
+#[test]
+fn each_engine_reads_the_panorama_where_its_frame_says() {
+    /// The engines' lookups differ from SH Lab's texel centres by at most
+    /// half a texel (Filament scales columns by W−1, not W): 1.5/W covers it.
+    const COLUMN_TOLERANCE: f64 = 1.5 / 64.0;
+    let g = Geometry::new(Layout::Equirect, 64, 32);
+    for e in [Engine::Three, Engine::Filament, Engine::Babylon, Engine::Unity] {
+        for col in 0..64 {
+            let d = g.texel_direction(10, col).expect("every equirect texel looks somewhere");
+            let u = engine_column(e, rotation::apply(&e.probe_to_frame(), d));
+            let want = (col as f64 + 0.5) / 64.0;
+            let off = (u - want).abs().min(1.0 - (u - want).abs());
+            assert!(off < COLUMN_TOLERANCE, "{e:?}: column {col} is read at {u} of the width, not {want}");
+        }
+    }
 }
 
 /// three.js `SphericalHarmonics3.getIrradianceAt`, as in
@@ -157,13 +237,14 @@ fn three_get_irradiance_at_gives_shlab_irradiance() {
         let coeff: [[f64; 3]; 9] = std::array::from_fn(|i| [a[3 * i], a[3 * i + 1], a[3 * i + 2]]);
         for n in normals() {
             let want = shlab_irradiance(&light_coefficients(s), n);
-            // three's frame is SH Lab's world frame: the normal goes in as is.
-            assert_close("three", s, n, three_irradiance(&coeff, n, exact), want, KNOWN_ANSWER_TOLERANCE);
+            // three's frame: SH Lab's world turned −90° about y.
+            let t = three_frame(n);
+            assert_close("three", s, n, three_irradiance(&coeff, t, exact), want, KNOWN_ANSWER_TOLERANCE);
             assert_close(
                 "three (printed constants)",
                 s,
                 n,
-                three_irradiance(&coeff, n, printed),
+                three_irradiance(&coeff, t, printed),
                 want,
                 THREE_PRINTED_CONSTANTS_TOLERANCE,
             );
@@ -192,7 +273,8 @@ fn filament_shader_gives_irradiance_over_pi() {
             })
             .collect();
         for n in normals() {
-            let [x, y, z] = n;
+            // Filament's frame: SH Lab's world turned 180° about y.
+            let [x, y, z] = filament_frame(n);
             let p = [1.0, y, z, x, y * x, y * z, 3.0 * z * z - 1.0, z * x, x * x - y * y];
             let mut got = [0.0; 3];
             for k in 0..9 {
@@ -293,7 +375,7 @@ fn unity_shade_sh9_gives_irradiance_over_pi() {
             assert!((c[ch] - s_(8)).abs() < ROUND_TRIP_TOLERANCE, "unity_SHC packing");
         }
         for n in normals() {
-            let [x, y, z] = left_handed(n);
+            let [x, y, z] = unity_frame(n);
             let n4 = [x, y, z, 1.0];
             let vb = [x * y, y * z, z * z, z * x]; // normal.xyzz * normal.yzzx
             let vc = x * x - y * y;
