@@ -16,13 +16,17 @@ enum Format {
     Json,
     Wgsl,
     Glsl,
-    /// three.js SphericalHarmonics3.fromArray: 27 numbers, world frame.
+    /// three.js SphericalHarmonics3.fromArray: 27 numbers, in the frame three
+    /// puts a panorama in (centre +X, 3/4 column +Z).
     Three,
-    /// Filament cmgen sh.txt, pre-scaled shader form (--sh-shader).
+    /// Filament cmgen sh.txt, pre-scaled shader form (--sh-shader), in cmgen's
+    /// frame (centre +Z, 3/4 column -X).
     Filament,
-    /// Babylon.js SphericalHarmonics l00…l22 (preScaled false), left-handed.
+    /// Babylon.js SphericalHarmonics l00…l22 (preScaled false), left-handed
+    /// (centre +Z, 3/4 column +X).
     Babylon,
-    /// Unity SphericalHarmonicsL2 [3][9] and unity_SHAr…unity_SHC, left-handed.
+    /// Unity SphericalHarmonicsL2 [3][9] and unity_SHAr…unity_SHC, left-handed,
+    /// in Skybox/Panoramic's frame (centre +X, 3/4 column -Z).
     Unity,
     /// Condon–Shortley phase, real and complex, l-major, probe frame.
     Physics,
@@ -119,6 +123,9 @@ pub fn run(args: Args) -> Result<(), CliError> {
         let engine = Engine::from_name(format).ok_or_else(|| CliError::UnknownEngine { name: format.clone() })?;
         let text = std::fs::read_to_string(file).map_err(|source| CliError::Read { path: file.clone(), source })?;
         let radiance = engine.read(&text).map_err(|reason| CliError::EngineFile { path: file.clone(), reason })?;
+        // Which frame the numbers were taken to be in: the one that engine
+        // puts a panorama in (shlab_core::export's table).
+        eprintln!("{file}: read in the {}", engine.frame_note());
         let order = args.order.unwrap_or(sh::order_of(&radiance).unwrap_or(0));
         check_order(order)?;
         (Source { name: file.clone(), image: None }, radiance, order)

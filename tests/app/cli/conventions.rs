@@ -144,6 +144,9 @@ fn every_engine_format_round_trips_through_from() {
         std::fs::write(&file, &text).expect("write");
         let (ok, back, err) = shlab(&["sh", "--from", format, &file, "--format", "json"]);
         assert!(ok, "{format}: {err}");
+        // It says which frame it took the numbers to be in.
+        let engine = shlab_core::export::Engine::from_name(format).expect("an engine");
+        assert!(err.contains(engine.frame_note()), "{format}: --from names its frame: {err}");
         let back = coefficients(&back);
         let tolerance = if format == "filament" { FILAMENT_DECIMALS } else { ROUND_OFF };
         for k in 0..9 {

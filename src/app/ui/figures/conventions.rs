@@ -253,7 +253,11 @@ pub fn copy_buttons_ui(ui: &mut egui::Ui, model: &Model) {
 pub fn engine_buttons(ui: &mut egui::Ui, model: &Model) {
     let radiance = sh::windowed(model.radiance(), model.scene().order, &model.window());
     for engine in Engine::ALL {
-        if ui.small_button(engine.name()).on_hover_text(hover_text(engine)).clicked() {
+        if ui
+            .small_button(engine.name())
+            .on_hover_text(format!("{}\n{}", hover_text(engine), engine.frame_note()))
+            .clicked()
+        {
             ui.ctx().copy_text(engine.write(&radiance));
         }
     }
@@ -284,7 +288,12 @@ pub fn paste_ui(ui: &mut egui::Ui, paste: &mut PasteBox) -> Option<(String, Coef
             match paste.engine.read(&paste.text) {
                 Ok(coefficients) => {
                     let order = sh::order_of(&coefficients).unwrap_or(0);
-                    paste.message = Some(Ok(format!("read {} coefficients (order {order})", coefficients.len())));
+                    // Say which frame the numbers were taken to be in.
+                    paste.message = Some(Ok(format!(
+                        "read {} coefficients (order {order}) in the {}",
+                        coefficients.len(),
+                        paste.engine.frame_note()
+                    )));
                     read = Some((format!("pasted {}", paste.engine.name()), coefficients));
                 }
                 Err(e) => paste.message = Some(Err(e)),
