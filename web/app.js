@@ -111,13 +111,84 @@ let wasmExports = null;
 // start; following another one, or going back and forward, restarts there.
 window.addEventListener("hashchange", () => location.reload());
 
-// Probes come in as bytes and are decoded and projected by the wasm in a
-// Web Worker (worker.js), so a big probe never freezes the page; the app
-// only copies the result in. Without module workers the app decodes
-// in-page (handle.load_probe). window.shlabProbeLoads records each load.
-window.shlabProbeLoads = [];
+// Work leaves the frame one way (src/app/web/mod.rs, model::jobs): the app
+// makes every job (a probe to load, the exact irradiance map, the status
+// line's certified minimum and SH error) and the Web Worker (worker.js, the
+// same wasm module) runs it, so a big probe or a long map never freezes the
+// page. This page is a pipe for bytes: it takes each job the app asks for
+// (take_request), posts its bytes to the worker, and hands back the
+// worker's progress and the bytes of its answer (job_progress, answer).
+// When the worker cannot start, or its wasm traps (out of memory, say),
+// the app is told (worker_lost) and does the work on the page; after a
+// trap a fresh worker takes the jobs to come. window.shlabJobs records
+// each answer, for the browser test.
+window.shlabJobs = [];
+window.shlabProgressMessages = 0;
 let wasmModule = null;
 let worker = null;
+// Bundled probes being fetched for the app (a lesson asked for one).
+let fetching = 0;
+// Whether nothing is under way: no fetch, and the app waits on nothing
+// (handle.quiet: no job, here or in the worker). The browser test
+// screenshots once this has held a while.
+window.shlabQuiet = () => !restarting && fetching === 0 && !current().has_panicked() && current().quiet();
+// Jobs with the worker: id → label.
+const inWorker = new Map();
+function startWorker() {
+  try {
+    worker = new Worker(new URL("./worker.js", import.meta.url), { type: "module" });
+    worker.postMessage({ module: wasmModule });
+  } catch (e) {
+    console.warn("no module worker; the app works on the page: " + e);
+    lostWorker("no module worker (" + e + ")", null, false);
+    return;
+  }
+  worker.onerror = (e) => lostWorker("the worker failed (" + (e.message || "no message") + ")", null, false);
+  worker.onmessage = (event) => {
+    const m = event.data;
+    if (m.progress !== undefined) {
+      window.shlabProgressMessages++;
+      const label = inWorker.get(m.id);
+      if (label && label.startsWith("loading ")) showProgress(label.slice(8), m.progress);
+      current().job_progress(m.id, m.progress);
+      return;
+    }
+    const label = inWorker.get(m.id);
+    inWorker.delete(m.id);
+    if (m.fatal) {
+      lostWorker("the worker could not start (" + m.fatal + ")", null, false);
+    } else if (m.trapped) {
+      // The worker's wasm trapped: its state is gone. The job it ran is
+      // done on the page (a probe load says why it failed); a fresh worker
+      // takes the others.
+      window.shlabJobs.push({ id: m.id, label, via: "worker", kept: false, error: m.trapped });
+      lostWorker(m.trapped, m.id, true);
+    } else {
+      const kept = current().answer(m.id, m.bytes);
+      window.shlabJobs.push({ id: m.id, label, via: "worker", kept });
+    }
+    if (![...inWorker.values()].some((l) => l.startsWith("loading "))) showProgress(null);
+  };
+  current().use_worker();
+}
+function lostWorker(reason, culprit, restart) {
+  if (worker) worker.terminate();
+  worker = null;
+  inWorker.clear();
+  showProgress(null);
+  current().worker_lost(reason, culprit ?? undefined);
+  if (restart) startWorker();
+}
+function postRequests() {
+  if (!worker || restarting || current().has_panicked()) return;
+  for (let request; (request = current().take_request());) {
+    const id = request.id(), label = request.label(), bytes = request.take_bytes();
+    request.free();
+    inWorker.set(id, label);
+    if (label.startsWith("loading ")) showProgress(label.slice(8), 0);
+    worker.postMessage({ id, bytes }, [bytes.buffer]);
+  }
+}
 async function compileWasm() {
   const url = new URL("./shlab_bg.wasm", import.meta.url);
   try {
@@ -141,147 +212,6 @@ function failOutOfMemory(detail) {
        "The browser gives a page at most 4 GiB of WebAssembly memory. Reload the page; " +
        "open a smaller probe (at most 8192×4096 texels), or close other tabs.\n\n" + detail);
 }
-let nextId = 0;
-const pending = new Map();
-
-// The exact irradiance map runs in the worker too (the same function as
-// the native job): the app asks (take_exact_request, polled below), the
-// worker posts progress (the app's "computing the exact irradiance … N%"
-// overlay) and the map, tagged with the probe's id; the app drops a map
-// for a probe it no longer shows. window.shlabExactLoads records each map.
-// After a failure the app steps the maps on the page for the session.
-window.shlabExactLoads = [];
-window.shlabExactProgress = 0;
-let exactInWorker = true;
-function postExactRequest() {
-  if (!worker || !exactInWorker || restarting || current().has_panicked()) return;
-  const request = current().take_exact_request();
-  if (!request) return;
-  const pixels = request.pixels();
-  worker.postMessage({ exact: request.probe_id(), name: request.name(), layout: request.layout(),
-                       width: request.width(), height: request.height(), pixels }, [pixels.buffer]);
-  request.free();
-}
-function onExactMessage(m) {
-  if (m.fraction !== undefined) {
-    window.shlabExactProgress++;
-    current().exact_progress(m.exact, m.fraction);
-  } else if (m.values) {
-    const kept = current().load_exact(m.exact, m.width, m.height, m.values, m.seconds, m.texels);
-    window.shlabExactLoads.push({ probe: m.exact, via: "worker", kept, seconds: m.seconds, texels: m.texels });
-  } else {
-    exactInWorker = false;
-    if (m.fatal) current().exact_failed("the worker could not start (" + m.fatal + ")");
-    else current().exact_failed(m.error);
-    window.shlabExactLoads.push({ probe: m.exact, via: "worker", kept: false, error: m.error || m.fatal });
-    if (m.restart && worker) {
-      // Its wasm trapped: a fresh worker for the probes to come.
-      worker.terminate();
-      startWorker();
-    }
-  }
-}
-
-// The status line's certified minimum of E_L and SH error run in the
-// worker too (JobKind::MinIrradiance and ::Error, the native model jobs):
-// the app asks (take_derived_request, polled below) with the coefficients,
-// order, window and, for the error, the exact map; the worker answers with
-// the numbers, tagged with the job's number; the app drops an answer for
-// an order, window or probe it no longer shows, and says "computing…"
-// meanwhile. window.shlabDerivedLoads records each answer. After a failure
-// the app computes them on the page for the session.
-window.shlabDerivedLoads = [];
-let derivedInWorker = true;
-function postDerivedRequests() {
-  if (!worker || !derivedInWorker || restarting || current().has_panicked()) return;
-  for (let job; (job = current().take_derived_request());) {
-    const radiance = job.radiance(), window_ = job.window(), exact = job.exact();
-    worker.postMessage({ derived: job.id(), kind: job.kind(), radiance, order: job.order(), window: window_,
-                         width: job.exact_width(), height: job.exact_height(), map: exact }, [radiance.buffer, exact.buffer]);
-    pendingDerived.set(job.id(), job.kind());
-    job.free();
-  }
-}
-const pendingDerived = new Map();
-function onDerivedMessage(m) {
-  const kind = pendingDerived.get(m.derived);
-  pendingDerived.delete(m.derived);
-  if (m.values) {
-    const kept = current().load_derived(m.derived, m.values);
-    window.shlabDerivedLoads.push({ kind, via: "worker", kept });
-  } else {
-    derivedInWorker = false;
-    current().derived_failed(m.error || "the worker could not start (" + m.fatal + ")");
-    window.shlabDerivedLoads.push({ kind, via: "worker", kept: false, error: m.error || m.fatal });
-    if (m.restart && worker) {
-      worker.terminate();
-      startWorker();
-    }
-  }
-}
-
-function startWorker() {
-  try {
-    worker = new Worker(new URL("./worker.js", import.meta.url), { type: "module" });
-    worker.postMessage({ module: wasmModule });
-    // A new worker: an exact map asked of a previous one is asked again.
-    current().set_exact_worker(false);
-    current().set_exact_worker(exactInWorker);
-    // The same for the minima and errors asked of a previous one.
-    pendingDerived.clear();
-    current().set_derived_worker(false);
-    current().set_derived_worker(derivedInWorker);
-  } catch (e) {
-    console.warn("no module worker; probes decode on the page: " + e);
-    worker = null;
-    return;
-  }
-  worker.onerror = (e) => {
-    console.warn("the probe worker failed (" + (e.message || "no message") + "); probes decode on the page");
-    worker = null;
-    current().set_exact_worker(false);
-    current().set_derived_worker(false);
-    for (const [, job] of pending) inPage(job.name, job.bytes);
-    pending.clear();
-    showProgress(null);
-  };
-  worker.onmessage = (event) => {
-    const m = event.data;
-    if (m.exact !== undefined) return onExactMessage(m);
-    if (m.derived !== undefined) return onDerivedMessage(m);
-    const job = pending.get(m.id);
-    if (!job) return;
-    if (m.stage) { showProgress(job.name + ": " + m.stage, m.fraction); return; }
-    pending.delete(m.id);
-    showProgress(pending.size ? "loading…" : null);
-    if (m.fatal) {
-      console.warn("the probe worker could not start (" + m.fatal + "); probes decode on the page");
-      worker = null;
-      current().set_exact_worker(false);
-      current().set_derived_worker(false);
-      inPage(job.name, job.bytes);
-    } else if (m.error) {
-      current().probe_failed(m.error);
-      window.shlabProbeLoads.push({ name: job.name, via: "worker", ok: false });
-      if (m.restart) {
-        // The worker's wasm trapped (out of memory, say): its state is
-        // gone, so start a fresh one for the next probe.
-        const waiting = [...pending.entries()];
-        worker.terminate();
-        startWorker();
-        for (const [id, j] of waiting) if (worker) worker.postMessage({ id, name: j.name, bytes: j.bytes.slice(0) });
-      }
-    } else {
-      current().load_decoded(m.name, m.layout, m.width, m.height, m.pixels, m.smallWidth, m.smallHeight,
-                          m.smallPixels, m.radiance, m.seconds, m.report);
-      window.shlabProbeLoads.push({ name: job.name, via: "worker", ok: true });
-    }
-  };
-}
-function inPage(name, bytes) {
-  current().load_probe(name, new Uint8Array(bytes));
-  window.shlabProbeLoads.push({ name, via: "page" });
-}
 function showProgress(text, fraction) {
   const box = document.getElementById("probe_progress");
   box.hidden = !text;
@@ -292,12 +222,7 @@ function showProgress(text, fraction) {
   }
 }
 function loadProbe(name, buffer) {
-  if (!worker) return inPage(name, buffer);
-  const id = nextId++;
-  // The worker gets a copy; the page keeps the bytes for the fallback.
-  pending.set(id, { name, bytes: buffer.slice(0) });
-  showProgress(name + ": sending", 0);
-  worker.postMessage({ id, name, bytes: buffer }, [buffer]);
+  current().load_probe(name, new Uint8Array(buffer));
 }
 
 function wireProbeInputs(bundled) {
@@ -352,17 +277,19 @@ async function runBench() {
   status.appendChild(pre);
   let markdown = "# SH Lab ?bench (wasm in " + navigator.userAgent + ")\n\n" + wasm.bench_machine() + "\n\n";
   pre.textContent = markdown;
+  // The same worker and pipe as the app's jobs: a bench table is a job.
   const benchWorker = new Worker(new URL("./worker.js", import.meta.url), { type: "module" });
   benchWorker.postMessage({ module });
   for (const topic of wasm.bench_topics().split("\n")) {
     statusText.textContent = "SH Lab ?bench: " + topic + "…";
     const answer = await new Promise((ok) => {
-      benchWorker.onmessage = (e) => ok(e.data);
-      benchWorker.onerror = (e) => ok({ error: e.message || "the worker failed" });
-      benchWorker.postMessage({ bench: topic });
+      benchWorker.onmessage = (e) => { if (e.data.progress === undefined) ok(e.data); };
+      benchWorker.onerror = (e) => ok({ trapped: e.message || "the worker failed" });
+      const bytes = wasm.bench_request(topic);
+      benchWorker.postMessage({ id: 0, bytes }, [bytes.buffer]);
     });
-    if (answer.error || answer.fatal) throw new Error("?bench " + topic + ": " + (answer.error || answer.fatal));
-    markdown += answer.markdown;
+    if (answer.fatal || answer.trapped) throw new Error("?bench " + topic + ": " + (answer.fatal || answer.trapped));
+    markdown += wasm.bench_answer(answer.bytes);
     pre.textContent = markdown;
   }
   benchWorker.terminate();
@@ -437,12 +364,16 @@ try {
       if (restarting) return;
       const wanted = current().has_panicked() ? "" : current().take_probe_request();
       if (!wanted) return;
-      const response = await fetch("probes/" + wanted);
-      if (response.ok) loadProbe(wanted, await response.arrayBuffer());
-      else console.warn("probes/" + wanted + ": " + response.status);
+      fetching++;
+      try {
+        const response = await fetch("probes/" + wanted);
+        if (response.ok) loadProbe(wanted, await response.arrayBuffer());
+        else console.warn("probes/" + wanted + ": " + response.status);
+      } finally {
+        fetching--;
+      }
     }, 200);
-    setInterval(postExactRequest, 100);
-    setInterval(postDerivedRequests, 50);
+    setInterval(postRequests, 50);
     // A panic stops the app: say so instead of leaving a frozen canvas.
     // A lost GPUDevice is seen by the app (wgpu's device-lost callback).
     const watch = setInterval(() => {

@@ -91,6 +91,25 @@ impl Plan {
 /// need the native device).
 pub const WEB_TOPICS: [&str; 3] = ["projection", "exact", "decode"];
 
+/// One `?bench` table as Markdown ([`Plan::web`]: the rows `shlab bench
+/// --web` prints natively), by its name in [`WEB_TOPICS`]: the page's
+/// worker runs it as a job (`model::jobs::Work::Bench`).
+pub fn web_table(topic: &str) -> Result<String, String> {
+    let plan = Plan::web();
+    let mut md = String::new();
+    let mut json = serde_json::Map::new();
+    match topic {
+        "projection" => projection(&plan, 1, &mut md, &mut json)?,
+        "exact" => exact(&plan, &mut md, &mut json)?,
+        "decode" => {
+            let inputs = [(crate::assets::DEFAULT_PROBE_NAME.to_string(), crate::assets::DEFAULT_PROBE.to_vec())];
+            decode(&plan, "the bundled probe", &inputs, &mut md, &mut json)?
+        }
+        other => return Err(format!("?bench: no table {other:?} (one of {})", WEB_TOPICS.join(", "))),
+    }
+    Ok(md)
+}
+
 /// Best time of repeated calls (at least one, until `min_seconds` passed).
 pub fn best_seconds(min_seconds: f64, mut f: impl FnMut()) -> f64 {
     let total = Timer::start();

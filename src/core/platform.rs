@@ -6,6 +6,11 @@
 
 use std::sync::OnceLock;
 
+/// Whether this platform runs work on threads of its own: natively yes;
+/// the browser's wasm has one thread (its work goes to the page's Web
+/// Worker, or runs on the page between frames).
+pub const THREADS: bool = cfg!(not(target_arch = "wasm32"));
+
 /// Wall-clock timer (web-time's `Instant` is `performance.now()` on wasm,
 /// where `std::time::Instant` panics).
 #[derive(Debug, Clone, Copy)]

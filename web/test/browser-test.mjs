@@ -27,10 +27,16 @@ fs.mkdirSync(out, { recursive: true });
 
 /// Loading the wasm and the first frames on SwiftShader take a while.
 const START_TIMEOUT_MS = 180_000;
-/// Frames to settle after start (probe projection, first renders).
-const SETTLE_MS = 4_000;
+/// The most a page may take to settle after start or a change (probe
+/// projection, a lesson's probe fetched and loaded, first renders); a page
+/// still busy then is screenshot as it is and its checks say what is wrong.
+const SETTLE_MS = 20_000;
+/// How long the page must have been quiet (nothing fetched, nothing in the
+/// worker, no job in the app: window.shlabQuiet) before a screenshot: at
+/// least two frames drawn after the last result arrived, on SwiftShader's slowest.
+const QUIET_MS = 600;
 /// Frames after each lesson step (its probe loads, its figure draws).
-const LESSON_SETTLE_MS = 2_500;
+const LESSON_SETTLE_MS = SETTLE_MS;
 
 const { server, origin } = await serve(dist);
 
@@ -147,6 +153,22 @@ async function waitUntil(page, fn, arg, { timeout }) {
   }
 }
 
+/// Waits until the page has been quiet for QUIET_MS and has drawn two
+/// animation frames since (at most `limit` ms): what the screenshot shows
+/// is then what the app settled on, not a moment of its loading.
+async function settle(page, limit) {
+  const end = Date.now() + limit;
+  let quietSince = null;
+  while (Date.now() < end) {
+    const quiet = await page.evaluate(() => Boolean(window.shlabQuiet && window.shlabQuiet())).catch(() => false);
+    if (!quiet) quietSince = null;
+    else if (quietSince === null) quietSince = Date.now();
+    else if (Date.now() - quietSince >= QUIET_MS) break;
+    await new Promise((ok) => setTimeout(ok, 100));
+  }
+  await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok)))).catch(() => {});
+}
+
 /// A browser and page that record off-origin requests and CSP violations.
 async function openPage(flags, errors) {
   const browser = await chromium.launch({ executablePath: "/usr/bin/chromium", args: [...BASE_FLAGS, ...flags] });
@@ -211,24 +233,25 @@ async function checkExactInWorker(page, name, query, errors) {
   await page.waitForTimeout(1_000);
   const file = path.join(out, `${name}-exact-error-view.png`);
   const img = decodePng(await page.screenshot({ path: file }));
-  const state = await page.evaluate(() => ({ fraction: window.shlab.exact_fraction(), loads: window.shlabExactLoads, progress: window.shlabExactProgress, probe: window.shlab.probe_name() }));
+  const state = await page.evaluate(() => ({ fraction: window.shlab.exact_fraction(), loads: window.shlabJobs.filter((j) => j.label.startsWith("exact")), progress: window.shlabProgressMessages, probe: window.shlab.probe_name() }));
   console.log(`${name}: exact map of ${state.probe}: fraction ${state.fraction} after ${seconds.toFixed(1)} s, ${state.progress} progress messages, loads ${JSON.stringify(state.loads)}; screenshot ${file}`);
   if (state.fraction !== 1) errors.push(`the error view's exact map did not finish in ${EXACT_TIMEOUT_MS / 1000} s (fraction ${state.fraction})`);
   if (!state.loads.some((l) => l.via === "worker" && l.kept)) errors.push(`the exact map did not come through the worker: ${JSON.stringify(state.loads)}`);
   if (!(state.progress > 0)) errors.push("the worker posted no progress for the exact map");
   if (stats(img, 0.3, 0.0, 1.0, 0.85).sd < 5) errors.push("the error view is uniform");
   // The status line's min E_L and SH error came from the worker too
-  // (JobKind::MinIrradiance and ::Error, not inline on the page).
+  // (jobs of the same runner, not inline on the page).
   await waitUntil(page, () => {
     const n = JSON.parse(window.shlab.status_numbers() || "{}");
     return n.min_irradiance !== null && n.nrms !== null && n.min_irradiance !== undefined;
   }, null, { timeout: DERIVED_TIMEOUT_MS }).catch(() => {});
-  const numbers = await page.evaluate(() => ({ shown: window.shlab.status_numbers(), loads: window.shlabDerivedLoads }));
+  const numbers = await page.evaluate(() => ({ shown: window.shlab.status_numbers(), loads: window.shlabJobs }));
   console.log(`${name}: status line ${numbers.shown}; worker answers ${JSON.stringify(numbers.loads)}`);
   const shown = JSON.parse(numbers.shown || "{}");
   if (!Number.isFinite(shown.min_irradiance) || !Number.isFinite(shown.nrms)) errors.push(`the status line's min E_L and error did not arrive: ${numbers.shown}`);
-  for (const kind of ["min", "error"]) {
-    if (!numbers.loads.some((l) => l.kind === kind && l.via === "worker" && l.kept)) errors.push(`no ${kind} answer from the worker was kept: ${JSON.stringify(numbers.loads)}`);
+  // The labels of JobKind::MinIrradiance and ::Error (src/core/model/jobs).
+  for (const label of ["certified minimum of E_L", "SH error against the exact map"]) {
+    if (!numbers.loads.some((l) => l.label === label && l.via === "worker" && l.kept)) errors.push(`no "${label}" answer from the worker was kept: ${JSON.stringify(numbers.loads)}`);
   }
 }
 /// How long the status line's min E_L and error may take after the exact map.
@@ -254,7 +277,7 @@ async function run(name, flags, query, expectBackend, probes, lessons) {
       firstFrames[name] = await firstFrame(page);
       console.log(`${name}: first frame ${firstFrames[name] === undefined ? "never drawn" : firstFrames[name].toFixed(0) + " ms"} after navigation start`);
     }
-    await page.waitForTimeout(SETTLE_MS);
+    await settle(page, SETTLE_MS);
     const file = path.join(out, `${name}-${label}.png`);
     const png = await page.screenshot({ path: file });
     shots[label] = decodePng(png);
@@ -264,7 +287,7 @@ async function run(name, flags, query, expectBackend, probes, lessons) {
     // A probe through the file input replaces the background…
     await page.setInputFiles("#probe_file", path.join(repo, "assets/probes/night.exr"));
     await waitUntil(page, () => window.shlab.probe_name() === "night.exr", null, { timeout: 60_000 }).catch(() => {});
-    await page.waitForTimeout(SETTLE_MS);
+    await settle(page, SETTLE_MS);
     const file = path.join(out, `${name}-night.png`);
     shots.night = decodePng(await page.screenshot({ path: file }));
     console.log(`${name}: screenshot ${file}`);
@@ -272,7 +295,7 @@ async function run(name, flags, query, expectBackend, probes, lessons) {
     if (loaded !== "night.exr") errors.push(`the file input did not load night.exr (shows ${loaded})`);
     // …and a corrupt one says so while the page keeps running.
     await page.setInputFiles("#probe_file", corrupt);
-    await page.waitForTimeout(SETTLE_MS);
+    await settle(page, SETTLE_MS);
     const after = await page.evaluate(() => ({ probe: window.shlab.probe_name(), messages: window.shlab.messages(), panicked: window.shlab.has_panicked() }));
     const file2 = path.join(out, `${name}-corrupt.png`);
     shots.corrupt = decodePng(await page.screenshot({ path: file2 }));
@@ -281,10 +304,10 @@ async function run(name, flags, query, expectBackend, probes, lessons) {
     if (after.probe !== "night.exr" || after.panicked) errors.push(`after the corrupt file: probe ${after.probe}, panicked ${after.panicked}`);
 
     // Both went through the Web Worker, not the page's thread.
-    const loads = await page.evaluate(() => window.shlabProbeLoads);
+    const loads = await page.evaluate(() => window.shlabJobs.filter((j) => j.label.startsWith("loading ")));
     console.log(`${name}: probe loads ${JSON.stringify(loads)}`);
-    const via = (n, ok) => loads.some((l) => l.name === n && l.via === "worker" && l.ok === ok);
-    if (!via("night.exr", true) || !via("broken.exr", false)) errors.push(`probes did not load through the worker: ${JSON.stringify(loads)}`);
+    const via = (n) => loads.some((l) => l.label === `loading ${n}` && l.via === "worker" && l.kept);
+    if (!via("night.exr") || !via("broken.exr")) errors.push(`probes did not load through the worker: ${JSON.stringify(loads)}`);
   }
   if (probes && shots.order0) await checkExactInWorker(page, name, query, errors);
   if (lessons && shots.order0) {
@@ -301,7 +324,7 @@ async function run(name, flags, query, expectBackend, probes, lessons) {
     for (let i = 0; i < ids.length; i++) {
       if (i > 0) await page.keyboard.press("ArrowRight");
       await waitUntil(page, (id) => window.shlab.lesson() === id, ids[i], { timeout: 30_000 }).catch(() => {});
-      await page.waitForTimeout(LESSON_SETTLE_MS);
+      await settle(page, LESSON_SETTLE_MS);
       const shown = await page.evaluate(() => window.shlab.lesson());
       const file = path.join(out, `${name}-${lessons}-${String(i).padStart(2, "0")}-${ids[i]}.png`);
       const img = decodePng(await page.screenshot({ path: file }));
@@ -338,7 +361,7 @@ async function run(name, flags, query, expectBackend, probes, lessons) {
     }, expectBackend === "Gl");
     if (!how) errors.push("device loss: no way to lose the device (no WEBGL_lose_context / no GPUDevice captured)");
     await waitUntil(page, () => window.shlabRecoveries.length > 0 && window.shlab.recovered_from() !== "", null, { timeout: 60_000 }).catch(() => {});
-    await page.waitForTimeout(SETTLE_MS);
+    await settle(page, SETTLE_MS);
     const file3 = path.join(out, `${name}-device-lost.png`);
     shots.recovered = decodePng(await page.screenshot({ path: file3 }));
     const recovered = await page.evaluate(() => ({ recoveries: window.shlabRecoveries, from: window.shlab.recovered_from(), probe: window.shlab.probe_name(), lesson: window.shlab.lesson(), panicked: window.shlab.has_panicked(), messages: window.shlab.messages() }));
@@ -417,8 +440,8 @@ function checkFirstFrames() {
 
 // ---- The lecture's views and the UI a student drives, in the browser ----
 
-/// Frames after a view opens (its probe loads, the figure draws).
-const VIEW_SETTLE_MS = 2_500;
+/// The most a view may take to settle once open (its probe loads, the figure draws).
+const VIEW_SETTLE_MS = SETTLE_MS;
 /// Screenshots, a second apart, a slider's effect may take to show.
 const VIEW_POLLS = 10;
 /// How long a view may take to get what it waits for (the split view's
@@ -502,7 +525,7 @@ async function views(page, name, query, errors) {
     await page.goto("about:blank");
     await page.goto(`${origin}/${query}#${hash}`);
     await waitUntil(page, () => window.shlab && document.getElementById("status").style.display === "none", null, { timeout: START_TIMEOUT_MS });
-    await page.waitForTimeout(VIEW_SETTLE_MS);
+    await settle(page, VIEW_SETTLE_MS);
   };
   const place = async (widget) => {
     const json = await page.evaluate((w) => window.shlab.widget_rect(w), widget);
@@ -648,7 +671,7 @@ async function views(page, name, query, errors) {
     await page.mouse.down();
     for (let i = 1; i <= 5; i++) await page.mouse.move(c.x + 8 * i, c.y);
     await page.mouse.up();
-    await page.waitForTimeout(VIEW_SETTLE_MS);
+    await settle(page, VIEW_SETTLE_MS);
   };
   const gButton = await inView("channel G", controls);
   if (gButton) await click(gButton);
@@ -669,7 +692,7 @@ async function views(page, name, query, errors) {
   const pressReset = async () => {
     const reset = await inView("reset coefficients", controls);
     if (reset) await click(reset);
-    await page.waitForTimeout(VIEW_SETTLE_MS);
+    await settle(page, VIEW_SETTLE_MS);
     return boxStats(await shotUntil("coefficients-reset", sphere, boxStats(all, sphere).rgb, 1), sphere).rgb;
   };
   let back = await pressReset();
@@ -693,7 +716,11 @@ const runs = [
   ["bench", runBench],
 ].filter(([name]) => only.length === 0 || only.includes(name));
 try {
-  for (const [, go] of runs) await go();
+  for (const [name, go] of runs) {
+    const began = Date.now();
+    await go();
+    console.log(`${name}: run took ${((Date.now() - began) / 1000).toFixed(1)} s`);
+  }
 } finally {
   server.close();
 }

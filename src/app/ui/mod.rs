@@ -267,13 +267,6 @@ impl ShLabApp {
         (self.model.jobs().waker())();
     }
 
-    /// A probe decoded and projected elsewhere (the browser's worker), or
-    /// why it failed: the previous probe stays then.
-    pub fn open_state(&mut self, state: Result<ProbeState, shlab_core::model::LoadError>) {
-        self.model.open(state);
-        (self.model.jobs().waker())();
-    }
-
     /// The model (what the page's hooks read).
     pub fn model(&self) -> &Model {
         &self.model

@@ -4,34 +4,27 @@
 //! result as `backend`: "webgpu" when one is there, "webgl" otherwise or
 //! when the URL says `?backend=webgl`. The same `ShLabApp` runs as natively.
 //!
-//! A dropped or opened probe is decoded and projected off the page's
-//! thread: web/worker.js loads this same module in a Web Worker and calls
-//! [`decode_probe`] and [`DecodedProbe::project`]; the page hands the result
-//! to [`WebHandle::load_decoded`], which only copies it in.
+//! Work leaves the frame one way ([`shlab_core::model::jobs`]): a probe to
+//! load, the exact irradiance map, the certified minimum and the SH error
+//! are jobs, and the page's Web Worker (web/worker.js, this same module
+//! loaded a second time) runs them. The page takes each job as bytes
+//! ([`WebHandle::take_request`]), the worker runs [`run_job`] on them (the
+//! native thread's function) and posts its progress and the answer's
+//! bytes, which the page hands back ([`WebHandle::job_progress`],
+//! [`WebHandle::answer`]); an answer for a probe, order or window no longer
+//! shown is dropped. When the worker cannot start or its wasm traps, the
+//! page says so ([`WebHandle::worker_lost`]) and the app does the work on
+//! the page. JavaScript reads none of these bytes.
 //!
-//! The exact irradiance map runs in that worker too: when the exact or
-//! error view needs it, the model asks ([`WebHandle::take_exact_request`]
-//! hands the page the probe's id and full-resolution pixels), the worker
-//! runs [`compute_exact_map`] (the native job's
-//! [`shlab_core::model::state::compute_exact`]: row arcs on an equirect probe,
-//! the tile hierarchy otherwise, on the same [`shlab_core::model::state::EXACT_GRID`]),
-//! posts progress ([`WebHandle::exact_progress`], the "computing the exact
-//! irradiance … N%" overlay) and the map ([`WebHandle::load_exact`]),
-//! tagged with the probe's id so a map for a probe replaced meanwhile is
-//! dropped. Without a module worker the page steps the map itself.
-//!
-//! `?bench` runs [`bench_table`] in the worker: the tables of `shlab
-//! bench` ([`shlab_core::bench`]) on the browser's sizes, one thread.
+//! `?bench` runs the tables of `shlab bench` ([`shlab_core::bench`]) on
+//! the browser's sizes as jobs of that worker too ([`bench_request`],
+//! [`bench_answer`]).
 
 use crate::ui::recovery::Host;
 use crate::ui::{AppStart, ShLabApp};
-use shlab_core::model::{LoadError, ProbeState};
-use shlab_core::probe::{Layout, LoadReport, Probe};
+use shlab_core::model::jobs::{Answer, Work, serve};
 use std::sync::Arc;
 use wasm_bindgen::prelude::*;
-
-mod exact;
-pub use exact::{ExactMap, ExactRequest, compute_exact_map};
 
 #[wasm_bindgen]
 extern "C" {
@@ -39,10 +32,10 @@ extern "C" {
     /// painted next); the page records `window.shlabFirstFrame`.
     #[wasm_bindgen(js_name = shlabFramePainted)]
     fn frame_painted();
-    /// web/worker.js's hook (a global of the worker): the exact map's
-    /// progress, 0 to 1, which it posts to the page.
-    #[wasm_bindgen(js_name = shlabExactProgress)]
-    fn exact_progress_hook(fraction: f64);
+    /// web/worker.js's hook (a global of the worker): the progress of the
+    /// job it runs, 0 to 1, which it posts to the page.
+    #[wasm_bindgen(js_name = shlabJobProgress)]
+    fn job_progress_hook(fraction: f64);
     /// web/app.js's hook: a step of the start (window.shlabStartTimes\[step\]
     /// = performance.now(), the first time only), for web/test/first-frame.mjs.
     #[wasm_bindgen(js_name = shlabMark)]
@@ -182,6 +175,15 @@ impl WebHandle {
         self.app().and_then(|mut app| app.take_probe_request()).unwrap_or_default()
     }
 
+    /// Whether the app waits on nothing: no job running (here or in the
+    /// page's worker) and no bundled probe asked for and not yet taken. The
+    /// page's `shlabQuiet` adds its own fetches and worker messages; the
+    /// browser test takes its screenshots once both have been quiet a while.
+    #[wasm_bindgen]
+    pub fn quiet(&self) -> bool {
+        self.app().is_some_and(|app| !app.model().busy() && !app.model().probe_requested())
+    }
+
     /// Whether presenter mode (F) is on.
     #[wasm_bindgen]
     pub fn presenter(&self) -> bool {
@@ -225,176 +227,75 @@ pub fn bundled_probe_names() -> String {
     shlab_core::assets::BUNDLED_PROBE_NAMES.join("\n")
 }
 
-/// A probe decoded in the worker, ready to cross to the page as plain
-/// arrays (pixels as RGB f32, coefficients as RGB f64 up to order 16).
-/// Decoding and projecting are two calls so the worker can report progress
-/// between them.
+/// A job for the page's worker ([`WebHandle::take_request`]).
 #[wasm_bindgen]
-pub struct DecodedProbe(Stage);
-
-enum Stage {
-    Decoded(Probe),
-    /// After [`DecodedProbe::project`]: the app's own projection.
-    Projected(ProbeState),
-}
-
-impl std::fmt::Debug for DecodedProbe {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("DecodedProbe").field("name", &self.probe().name).finish_non_exhaustive()
-    }
-}
-
-/// Decodes file bytes as the app does ([`shlab_core::model::state::decode`]): the first
-/// half of the worker's job. The error names the file.
-#[wasm_bindgen]
-pub fn decode_probe(name: String, bytes: Vec<u8>) -> Result<DecodedProbe, String> {
-    let probe = shlab_core::model::state::decode(&name, &bytes).map_err(|e| e.to_string())?;
-    Ok(DecodedProbe(Stage::Decoded(probe)))
-}
-
-impl DecodedProbe {
-    fn probe(&self) -> &Probe {
-        match &self.0 {
-            Stage::Decoded(p) => p,
-            Stage::Projected(s) => &s.probe,
-        }
-    }
-
-    fn state(&self) -> Option<&ProbeState> {
-        match &self.0 {
-            Stage::Decoded(_) => None,
-            Stage::Projected(s) => Some(s),
-        }
-    }
-}
+#[derive(Debug)]
+pub struct JobRequest(shlab_core::model::jobs::Request);
 
 #[wasm_bindgen]
-impl DecodedProbe {
-    /// Projects onto SH up to the app's maximum order: the second half.
-    /// (In JS this consumes the object: use the one it returns.)
-    pub fn project(self) -> DecodedProbe {
-        match self.0 {
-            Stage::Decoded(probe) => DecodedProbe(Stage::Projected(ProbeState::new(probe))),
-            projected => DecodedProbe(projected),
-        }
+impl JobRequest {
+    /// Its number: the page passes it back with the answer.
+    pub fn id(&self) -> f64 {
+        self.0.id as f64
     }
 
-    pub fn name(&self) -> String {
-        self.probe().name.clone()
+    /// What it is ("loading night.exr"), for the page's progress line.
+    pub fn label(&self) -> String {
+        self.0.label.clone()
     }
 
-    pub fn layout(&self) -> String {
-        self.probe().layout().name().to_string()
-    }
-
-    pub fn width(&self) -> usize {
-        self.probe().width()
-    }
-
-    pub fn height(&self) -> usize {
-        self.probe().height()
-    }
-
-    pub fn pixels(&self) -> Vec<f32> {
-        self.probe().pixels.iter().flatten().copied().collect()
-    }
-
-    /// The area-averaged copy the brute force sums over (made with the
-    /// projection, so the page does not downsample): width, height, pixels.
-    pub fn small_width(&self) -> usize {
-        self.state().map_or(0, |s| s.small.width())
-    }
-
-    pub fn small_height(&self) -> usize {
-        self.state().map_or(0, |s| s.small.height())
-    }
-
-    pub fn small_pixels(&self) -> Vec<f32> {
-        self.state().iter().flat_map(|s| s.small.pixels.iter().flatten().copied()).collect()
-    }
-
-    /// Empty before [`DecodedProbe::project`].
-    pub fn radiance(&self) -> Vec<f64> {
-        self.state().iter().flat_map(|s| s.radiance.iter().flatten().copied()).collect()
-    }
-
-    pub fn project_seconds(&self) -> f64 {
-        self.state().map_or(0.0, |s| s.projection.seconds)
-    }
-
-    /// What decoding changed (bad pixels, downsampling), as JSON.
-    pub fn report(&self) -> String {
-        serde_json::to_string(&self.probe().report).unwrap_or_default()
+    /// The bytes to post to the worker (taken: a second call is empty).
+    pub fn take_bytes(&mut self) -> Vec<u8> {
+        std::mem::take(&mut self.0.bytes)
     }
 }
 
 #[wasm_bindgen]
 impl WebHandle {
-    /// Takes a probe the worker decoded and projected ([`DecodedProbe`]'s
-    /// arrays). Checks the sizes again; a mismatch is a message, not a panic.
-    #[allow(clippy::too_many_arguments)]
-    pub fn load_decoded(
-        &self,
-        name: String,
-        layout: String,
-        width: usize,
-        height: usize,
-        pixels: Vec<f32>,
-        small_width: usize,
-        small_height: usize,
-        small_pixels: Vec<f32>,
-        radiance: Vec<f64>,
-        project_seconds: f64,
-        report: String,
-    ) {
-        let Some(mut app) = self.app() else { return };
-        let arrays = DecodedArrays { width, height, pixels, small_width, small_height, small_pixels, radiance };
-        let state = arrays.state(&name, &layout, project_seconds, &report);
-        app.open_state(state.map_err(LoadError::Handover));
-    }
-
-    /// The worker could not decode a file: show why; the probe stays.
-    pub fn probe_failed(&self, message: String) {
+    /// The page has a Web Worker: jobs go to it from now on (those
+    /// waiting too) until [`WebHandle::worker_lost`].
+    pub fn use_worker(&self) {
         if let Some(mut app) = self.app() {
-            app.open_state(Err(LoadError::Handover(message)));
+            app.model_mut().use_worker();
+        }
+    }
+
+    /// The next job for the worker, taken once (the page polls this), or undefined.
+    pub fn take_request(&self) -> Option<JobRequest> {
+        self.app()?.model_mut().take_request().map(JobRequest)
+    }
+
+    /// The worker's progress on job `id` (0 to 1).
+    pub fn job_progress(&self, id: f64, fraction: f64) {
+        if let Some(mut app) = self.app() {
+            app.model_mut().job_progress(id as u64, fraction);
+        }
+    }
+
+    /// The worker's answer to job `id` ([`run_job`]'s bytes): true when it
+    /// was taken, false when it was dropped (it was for a probe, order or
+    /// window no longer shown, or the job was taken back) or did not read
+    /// (then the page does the job itself and the app says why).
+    pub fn answer(&self, id: f64, bytes: Vec<u8>) -> bool {
+        self.app().is_some_and(|mut app| app.model_mut().answer(id as u64, &bytes))
+    }
+
+    /// The worker is gone: it could not start, or its wasm trapped while
+    /// running job `culprit`. The app does the jobs it had on the page,
+    /// and the culprit is not asked of a worker again.
+    pub fn worker_lost(&self, reason: String, culprit: Option<f64>) {
+        if let Some(mut app) = self.app() {
+            app.model_mut().worker_lost(&reason, culprit.map(|id| id as u64));
         }
     }
 }
 
-/// A [`DecodedProbe`]'s arrays as the page received them.
-struct DecodedArrays {
-    width: usize,
-    height: usize,
-    pixels: Vec<f32>,
-    small_width: usize,
-    small_height: usize,
-    small_pixels: Vec<f32>,
-    radiance: Vec<f64>,
-}
-
-impl DecodedArrays {
-    /// The probe state they describe; checks the sizes again (a mismatch
-    /// is a message naming the probe, not a panic).
-    fn state(self, name: &str, layout: &str, project_seconds: f64, report: &str) -> Result<ProbeState, String> {
-        let DecodedArrays { width, height, pixels, small_width, small_height, small_pixels, radiance } = self;
-        let layout = Layout::from_name(layout).ok_or_else(|| format!("{name}: unknown layout '{layout}'"))?;
-        if pixels.len() != 3 * width * height
-            || small_pixels.len() != 3 * small_width * small_height
-            || radiance.len() != 3 * shlab_core::sh::coefficient_count(shlab_core::scene::MAX_ORDER)
-        {
-            return Err(format!("{name}: the decoded arrays do not match {width}×{height}"));
-        }
-        let rgb = |v: &[f32]| v.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect::<Vec<_>>();
-        let report = serde_json::from_str::<LoadReport>(report).unwrap_or_default();
-        let mut probe = Probe::from_pixels(name, layout, width, height, rgb(&pixels)).map_err(|e| e.to_string())?;
-        let mut small = Probe::from_pixels(name, layout, small_width, small_height, rgb(&small_pixels))
-            .map_err(|e| e.to_string())?;
-        small.report = report.clone();
-        probe.report = report;
-        let radiance = radiance.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect();
-        let run = shlab_core::model::ProjectionRun::cpu(shlab_core::model::projection::cpu_label(), project_seconds);
-        Ok(ProbeState::from_parts(probe, small, radiance, run))
-    }
+/// The worker's whole part ([`serve`]): reads a job's bytes, does it with
+/// the native thread's function, and returns the answer's bytes. Progress
+/// goes to the worker's `shlabJobProgress`.
+#[wasm_bindgen]
+pub fn run_job(bytes: Vec<u8>) -> Vec<u8> {
+    serve(&bytes, &job_progress_hook)
 }
 
 /// The `?bench` tables, in the order the page runs them.
@@ -409,26 +310,21 @@ pub fn bench_machine() -> String {
     format!("wasm32, {} thread(s), SIMD: {}", shlab_core::bench::threads(), shlab_core::project::simd_level())
 }
 
-/// One `?bench` table as Markdown ([`shlab_core::bench::Plan::web`]: the rows
-/// `shlab bench --web` prints natively).
+/// The job that measures one `?bench` table, as bytes for the worker.
 #[wasm_bindgen]
-pub fn bench_table(topic: String) -> Result<String, String> {
-    let plan = shlab_core::bench::Plan::web();
-    let mut md = String::new();
-    let mut json = serde_json::Map::new();
-    match topic.as_str() {
-        "projection" => shlab_core::bench::projection(&plan, 1, &mut md, &mut json)?,
-        "exact" => shlab_core::bench::exact(&plan, &mut md, &mut json)?,
-        "decode" => {
-            let inputs =
-                [(shlab_core::assets::DEFAULT_PROBE_NAME.to_string(), shlab_core::assets::DEFAULT_PROBE.to_vec())];
-            shlab_core::bench::decode(&plan, "the bundled probe", &inputs, &mut md, &mut json)?
-        }
-        other => {
-            return Err(format!("?bench: no table {other:?} (one of {})", shlab_core::bench::WEB_TOPICS.join(", ")));
-        }
+pub fn bench_request(topic: String) -> Vec<u8> {
+    Work::Bench { topic }.encode().unwrap_or_default()
+}
+
+/// The worker's answer to [`bench_request`]: the table as Markdown, or why
+/// it could not be measured.
+#[wasm_bindgen]
+pub fn bench_answer(bytes: Vec<u8>) -> Result<String, String> {
+    match Answer::decode(&bytes) {
+        Answer::Bench(table) => table,
+        Answer::Failed(e) => Err(e),
+        other => Err(format!("the bench's worker answered {other:?}")),
     }
-    Ok(md)
 }
 
 /// Test hooks for the browser test (web/test/browser-test.mjs): egui draws
@@ -459,116 +355,15 @@ impl WebHandle {
     }
 }
 
-/// A certified minimum or SH error the model asks the worker for
-/// ([`shlab_core::model::jobs::DerivedRequest`]): its number, to pass back with
-/// the answer, and the plain arrays the worker's [`compute_derived`] takes.
-#[wasm_bindgen]
-pub struct DerivedJob {
-    id: u64,
-    request: shlab_core::model::jobs::DerivedRequest,
-}
-
-impl std::fmt::Debug for DerivedJob {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("DerivedJob").field("id", &self.id).field("kind", &self.request.kind).finish_non_exhaustive()
-    }
-}
-
-#[wasm_bindgen]
-impl DerivedJob {
-    pub fn id(&self) -> f64 {
-        self.id as f64
-    }
-
-    /// "min" or "error".
-    pub fn kind(&self) -> String {
-        self.request.kind.name().to_string()
-    }
-
-    /// RGB radiance coefficients, row by row.
-    pub fn radiance(&self) -> Vec<f64> {
-        self.request.radiance.clone()
-    }
-
-    pub fn order(&self) -> usize {
-        self.request.order
-    }
-
-    /// The window as numbers (`jobs::encode_window`).
-    pub fn window(&self) -> Vec<f64> {
-        self.request.window.clone()
-    }
-
-    /// The exact map for the error (0×0 and empty for the minimum).
-    pub fn exact_width(&self) -> usize {
-        self.request.exact_width
-    }
-
-    pub fn exact_height(&self) -> usize {
-        self.request.exact_height
-    }
-
-    /// RGB per normal, row by row (a copy, transferred to the worker).
-    pub fn exact(&self) -> Vec<f64> {
-        self.request.exact.clone()
-    }
-}
-
-/// The worker's half of a [`DerivedJob`]: `jobs::answer_derived`, the
-/// native job's functions, on the arrays the page handed over. The error
-/// says what does not fit.
-#[wasm_bindgen]
-#[allow(clippy::too_many_arguments)]
-pub fn compute_derived(
-    kind: String,
-    radiance: Vec<f64>,
-    order: usize,
-    window: Vec<f64>,
-    exact_width: usize,
-    exact_height: usize,
-    exact: Vec<f64>,
-) -> Result<Vec<f64>, String> {
-    use shlab_core::model::jobs::{DerivedKind, DerivedRequest, answer_derived};
-    let kind = DerivedKind::from_name(&kind).ok_or_else(|| format!("no derived job {kind:?}"))?;
-    answer_derived(&DerivedRequest { kind, radiance, order, window, exact_width, exact_height, exact })
-}
-
 #[wasm_bindgen]
 impl WebHandle {
-    /// The page has a module worker for the certified minimum and the SH
-    /// error (on), or has lost it (off: the page computes them, the ones
-    /// asked and not answered too).
-    pub fn set_derived_worker(&self, on: bool) {
-        if let Some(mut app) = self.app() {
-            let model = app.model_mut();
-            if on {
-                model.use_derived_worker();
-            } else {
-                model.derived_worker_lost();
-            }
-        }
-    }
-
-    /// The next certified minimum or SH error for the worker, taken once
-    /// (the page polls this), or undefined.
-    pub fn take_derived_request(&self) -> Option<DerivedJob> {
-        let (id, request) = self.app()?.model_mut().take_derived_request()?;
-        Some(DerivedJob { id, request })
-    }
-
-    /// The worker's answer to job `id`; false when it was dropped (the
-    /// order, window or probe changed meanwhile) or does not fit.
-    pub fn load_derived(&self, id: f64, values: Vec<f64>) -> bool {
-        self.app().is_some_and(|mut app| app.model_mut().take_worker_derived(id as u64, &values))
-    }
-
-    /// The worker failed job `id`: say why; the page computes them from now on.
-    pub fn derived_failed(&self, message: String) {
-        if let Some(mut app) = self.app() {
-            let model = app.model_mut();
-            model.note(format!("{message} (computed on the page instead)"));
-            model.derived_worker_lost();
-        }
+    /// The shown probe's exact map: 1 once it is there, its progress (0 to
+    /// 1) while it is computed, −1 when it is neither (not needed yet, or
+    /// a coefficient table).
+    pub fn exact_fraction(&self) -> f64 {
+        let Some(app) = self.app() else { return -1.0 };
+        let model = app.model();
+        if model.probe().exact.is_some() { 1.0 } else { model.exact_progress().map_or(-1.0, f64::from) }
     }
 
     /// The status line's numbers as JSON, null while computing: `{"min_irradiance",

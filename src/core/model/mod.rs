@@ -200,13 +200,8 @@ impl Model {
                 // wanted when the running one finishes, not fifteen jobs.
                 Some(exact) if !self.jobs.running(&JobKind::Error) => {
                     let (radiance, exact) = (turned.clone(), exact.clone());
-                    self.jobs.spawn_derived(jobs::DerivedWork::Error {
-                        key: error_key,
-                        radiance,
-                        order,
-                        window,
-                        exact,
-                    });
+                    let work = jobs::Work::Error { radiance, order, window, exact };
+                    self.jobs.start(JobKind::Error, jobs::Purpose::Error(error_key), work);
                 }
                 Some(_) => {}
             }
@@ -214,7 +209,8 @@ impl Model {
         let minimum_key = (id, order, window, blend);
         if self.derived.min_irradiance.want(minimum_key) && !self.jobs.running(&JobKind::MinIrradiance) {
             let radiance = unturned.clone();
-            self.jobs.spawn_derived(jobs::DerivedWork::MinIrradiance { key: minimum_key, radiance, order, window });
+            let work = jobs::Work::MinIrradiance { radiance, order, window };
+            self.jobs.start(JobKind::MinIrradiance, jobs::Purpose::MinIrradiance(minimum_key), work);
         }
     }
 

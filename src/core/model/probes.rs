@@ -3,9 +3,7 @@
 //! and a coefficient table pasted from another engine. Every new probe gets
 //! a new `ProbeId`, so what was computed for the one before is dropped.
 
-use super::{JobKind, LoadError, Model, ProbeState, ProjectionPath, REMEMBERED_PROBES, SUN_PROBE_NAME};
-#[cfg(not(target_arch = "wasm32"))]
-use super::{JobResult, jobs};
+use super::{LoadError, Model, ProbeState, ProjectionPath, REMEMBERED_PROBES, SUN_PROBE_NAME};
 use super::{state, sun_probe};
 use crate::scene::Effects;
 
@@ -39,20 +37,11 @@ impl Model {
         self.state = state;
         self.edited = None;
         self.probe_id += 1;
-        self.jobs.stepping = None;
-        // A map the worker still computes for the previous probe arrives
-        // with that probe's id and is dropped.
-        self.jobs.worker_exact = None;
+        // The previous probe's map: no longer stepped on the page; one a
+        // thread or the page's worker still computes finds no job (or the
+        // old probe's id) when it arrives, and is dropped.
+        self.jobs.drop_exact_maps();
         self.refresh();
-    }
-
-    /// A probe loaded elsewhere (the browser's worker), or why it failed
-    /// (the previous one stays).
-    pub fn open(&mut self, state: Result<ProbeState, LoadError>) {
-        match state {
-            Ok(s) => self.set_probe(s),
-            Err(e) => self.refused(e),
-        }
     }
 
     /// A probe that did not load: say why; the shown one stays.
@@ -63,7 +52,7 @@ impl Model {
     /// Opens a bundled probe, paper preset or generated probe by name,
     /// unless it is shown or loading already.
     pub fn open_named_probe(&mut self, name: &str) {
-        if self.state.probe.name == name || self.jobs.running(&JobKind::Load(name.to_string())) {
+        if self.state.probe.name == name || self.jobs.running(&super::JobKind::Load(name.to_string())) {
             return;
         }
         if let Some(state) = self.remembered.iter().find(|s| s.probe.name == name) {
@@ -118,6 +107,11 @@ impl Model {
         self.probe_request.take()
     }
 
+    /// Whether a bundled probe is asked for and the page has not taken it yet.
+    pub fn probe_requested(&self) -> bool {
+        self.probe_request.is_some()
+    }
+
     /// Decodes and projects the file `name` (its bytes read by the UI or
     /// handed over by the page) on a worker, with the layout chosen; it is
     /// shown when it arrives, as the student's latest choice.
@@ -126,21 +120,10 @@ impl Model {
     }
 
     /// The desktop's "Open probe…": `pick` (a blocking file dialog, so it
-    /// runs on the worker) chooses a file, which is read and loaded like
+    /// runs on a thread) chooses a file, which is read and loaded like
     /// [`Model::load_file`]; nothing happens when it chooses none.
-    #[cfg(not(target_arch = "wasm32"))]
     pub fn load_chosen_file(&mut self, pick: impl FnOnce() -> Option<std::path::PathBuf> + Send + 'static) {
-        let (choice, projection) = (self.jobs.layout, self.jobs.projection.clone());
-        self.jobs.spawn(JobKind::Choose, move |progress| match pick() {
-            None => JobResult::Cancelled,
-            Some(path) => {
-                let name = path.display().to_string();
-                JobResult::Probe(match std::fs::read(&path) {
-                    Ok(bytes) => jobs::load_projected(&name, &bytes, choice, &projection, progress),
-                    Err(e) => Err(LoadError::Read { path: name, reason: e.to_string() }),
-                })
-            }
-        });
+        self.jobs.choose(Box::new(pick));
     }
 
     /// Where probes opened from now on are projected (the host's device,

@@ -62,7 +62,7 @@ fn a_sweep_of_the_order_runs_one_job_at_a_time_and_ends_on_the_last_order() {
     for order in 3..=12 {
         model.apply(&Setting::Order(order));
         model.refresh();
-        model.poll_jobs();
+        model.poll_jobs(0.0);
         let running = model.jobs().progress().iter().filter(|(label, _)| label.contains("minimum")).count();
         assert!(running <= 1, "order {order}: {running} minimum jobs at once");
     }

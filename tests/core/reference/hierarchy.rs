@@ -267,7 +267,7 @@ fn the_model_exposes_the_exact_jobs_progress_until_the_map_arrives() {
         let p = model.exact_progress().expect("still computing");
         assert!((0.0..=1.0).contains(&p), "{p}");
         std::thread::sleep(std::time::Duration::from_millis(5));
-        model.poll_jobs();
+        model.poll_jobs(0.0);
     }
     assert_eq!(model.exact_progress(), None, "the map is there");
     assert_eq!((model.probe().exact.as_ref().map(|m| (m.width, m.height))), Some(shlab_core::model::state::EXACT_GRID));

@@ -164,7 +164,7 @@ fn settle(harness: &mut egui_kittest::Harness<'static, Shown>) {
         harness.step();
         // As the app's frame does: take finished jobs (the model's
         // certified minimum and error run as jobs).
-        harness.state_mut().model.poll_jobs();
+        harness.state_mut().model.poll_jobs(0.0);
         let measuring = harness.query_by_role(egui::accesskit::Role::ProgressIndicator).is_some()
             || harness.query_by_label_contains("Waiting for the app").is_some();
         if !measuring {

@@ -103,7 +103,7 @@ fn a_lesson_can_fix_its_exposure() {
     assert_eq!(app.model.scene().exposure, FIXED, "on opening");
     while app.model.probe().probe.name != "night.exr" {
         std::thread::sleep(std::time::Duration::from_millis(5));
-        app.model.poll_jobs();
+        app.model.poll_jobs(0.0);
     }
     assert_eq!(app.model.scene().exposure, FIXED, "after its probe arrived");
     app.lecture.go_to(1, &mut app.model);
