@@ -261,6 +261,42 @@ function wireProbeInputs(bundled) {
   }, true);
 }
 
+// Offline after one visit (web/sw.js): the service worker beside this
+// script caches this build and answers from it, so a reload in a lecture
+// hall without Wi-Fi still opens the app. Registered once the app has
+// started, so its downloads do not slow the first frame. A new build
+// waits while this page runs; the page then offers "reload to update",
+// and every open page of the old build reloads when the new one takes
+// over, so none runs a mix of two builds. ?nosw leaves it out.
+// window.shlabOffline says where it stands, for web/test/offline-test.mjs.
+window.shlabOffline = { state: "none" };
+function registerServiceWorker() {
+  if (!("serviceWorker" in navigator) || new URLSearchParams(location.search).has("nosw")) return;
+  const controlled = Boolean(navigator.serviceWorker.controller);
+  navigator.serviceWorker.addEventListener("controllerchange", () => { if (controlled) location.reload(); });
+  const button = document.getElementById("update_ready");
+  const offer = (waiting) => {
+    window.shlabOffline.state = "update waiting";
+    button.hidden = false;
+    button.onclick = () => waiting.postMessage("activate");
+  };
+  navigator.serviceWorker.register(new URL("./sw.js", import.meta.url)).then((registration) => {
+    window.shlabOffline.state = "registered";
+    const watch = (worker) => worker && worker.addEventListener("statechange", () => {
+      if (worker.state === "installed" && navigator.serviceWorker.controller) offer(worker);
+      // Redundant before it was installed: its precache failed (web/sw.js says why in its console).
+      if (worker.state === "redundant" && window.shlabOffline.state === "registered") window.shlabOffline.state = "install failed";
+    });
+    if (registration.waiting && navigator.serviceWorker.controller) offer(registration.waiting);
+    watch(registration.installing);
+    registration.addEventListener("updatefound", () => watch(registration.installing));
+    navigator.serviceWorker.ready.then(() => { if (window.shlabOffline.state === "registered") window.shlabOffline.state = "ready"; });
+  }).catch((e) => {
+    window.shlabOffline.state = "not registered";
+    console.warn("SH Lab works online only here: the service worker did not register (" + (e && e.message || e) + ")");
+  });
+}
+
 // index.html?bench: the tables of `shlab bench --web` for this browser's
 // wasm (src/bench.rs, one thread, in a Web Worker so the page stays live),
 // printed into the page and to the console; window.shlabBench holds the
@@ -348,6 +384,7 @@ try {
     // The bundled probes' names come from the wasm (assets.rs names each once).
     const bundled = wasm.bundled_probe_names().split("\n").filter((name) => name);
     wireProbeInputs(bundled);
+    registerServiceWorker();
     // #probe=forest.exr names a bundled probe to open.
     const linked = new URLSearchParams(location.hash.slice(1)).get("probe");
     if (linked) {

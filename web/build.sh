@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Builds the static web folder: web/dist/{index.html, shlab.js, shlab_bg.wasm}.
+# Builds the static web folder: web/dist/{index.html, app.js, worker.js, sw.js,
+# shlab.js, shlab_bg.wasm, probes/}. It works under any path of any static host.
 # Needs the wasm32 target and wasm-bindgen-cli at the Cargo.lock version
 # (installed here when missing); runs wasm-opt when it is on PATH.
 set -euo pipefail
@@ -36,4 +37,20 @@ cp web/index.html web/app.js web/worker.js "$out/"
 # Bundled probes are fetched on demand; only the default is in the wasm.
 mkdir -p "$out/probes"
 cp assets/probes/*.exr "$out/probes/"
+# The service worker (web/sw.js: offline after one visit) caches exactly
+# this build: every file of the folder with its SHA-256, and the build's
+# name, a hash of them all, are written into it. A rebuild with any file
+# changed is a new build, which replaces the cached one whole.
+files_json=$(cd "$out" && find . -type f ! -name sw.js | sed 's|^\./||' | LC_ALL=C sort | while read -r f; do
+  printf '"%s":"%s",' "$f" "$(sha256sum "$f" | cut -d' ' -f1)"
+done)
+files_json="{${files_json%,}}"
+build_id=$(printf '%s' "$files_json" | sha256sum | cut -c1-16)
+awk -v build="$build_id" -v files="$files_json" '
+  /^const BUILD = / { print "const BUILD = \"" build "\"; // written by web/build.sh"; n++; next }
+  /^const FILES = / { print "const FILES = " files "; // written by web/build.sh"; n++; next }
+  { print }
+  END { if (n != 2) { print "web/build.sh: web/sw.js lacks its BUILD or FILES line" > "/dev/stderr"; exit 1 } }' \
+  web/sw.js > "$out/sw.js"
+echo "service worker: build $build_id, $(grep -o '":"' "$out/sw.js" | wc -l) files"
 echo "built $out: $(du -h "$out/shlab_bg.wasm" | cut -f1) wasm, $(gzip -9c "$out/shlab_bg.wasm" | wc -c | awk '{printf "%.1f MB", $1/1e6}') gzipped"
