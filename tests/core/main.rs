@@ -16,9 +16,11 @@ mod noise;
 
 mod export;
 mod model;
+mod names;
 mod probe;
 mod project;
 mod reference;
 mod repository;
+mod represent;
 mod scene;
 mod sh;

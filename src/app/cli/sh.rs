@@ -168,17 +168,23 @@ pub fn run(args: Args) -> Result<(), CliError> {
     let coefficients =
         if args.irradiance { sh::irradiance_coefficients(&radiance, order, &w) } else { windowed.clone() };
     let matrices = sh::irradiance_matrices(&windowed);
-    print_sh(
-        &source,
+    let image = source.image.as_ref();
+    let report = ShReport {
+        probe: &source.name,
         order,
-        &w,
-        args.irradiance,
-        args.rotate.as_deref(),
-        &coefficients,
-        matrices.as_ref(),
+        window: w.name(),
+        kind: if args.irradiance { "irradiance" } else { "radiance" },
+        frame: "probe (z up); world (x, y, z) = (-y, z, x)",
+        coefficients: &coefficients,
         seconds,
-        args.format,
-    );
+        layout: image.map(|(layout, _, _)| layout.as_str()),
+        width: image.map(|&(_, w, _)| w),
+        height: image.map(|&(_, _, h)| h),
+        weights: image.map(|_| "exact texel solid angle"),
+        rotate: args.rotate.as_deref(),
+        matrices: matrices.as_ref(),
+    };
+    print_sh(&report, args.format);
     Ok(())
 }
 
@@ -243,45 +249,19 @@ struct ShReport<'a> {
     matrices: Option<&'a [[[f64; 4]; 4]; 3]>,
 }
 
-fn print_sh(
-    source: &Source,
-    order: usize,
-    window: &sh::Window,
-    irradiance: bool,
-    rotate: Option<&str>,
-    coefficients: &[[f64; 3]],
-    matrices: Option<&[[[f64; 4]; 4]; 3]>,
-    seconds: f64,
-    format: Format,
-) {
-    let kind = if irradiance { "irradiance" } else { "radiance" };
-    let path = &source.name;
+/// Prints what `shlab sh` computed: the report as JSON, as text, or as
+/// shader constants.
+fn print_sh(report: &ShReport, format: Format) {
+    let ShReport { probe: path, order, kind, coefficients, seconds, rotate, matrices, .. } = *report;
+    let window = &report.window;
     match format {
-        Format::Json => {
-            let image = source.image.as_ref();
-            let report = ShReport {
-                probe: path,
-                order,
-                window: window.name(),
-                kind,
-                frame: "probe (z up); world (x, y, z) = (-y, z, x)",
-                coefficients,
-                seconds,
-                layout: image.map(|(layout, _, _)| layout.as_str()),
-                width: image.map(|&(_, w, _)| w),
-                height: image.map(|&(_, _, h)| h),
-                weights: image.map(|_| "exact texel solid angle"),
-                rotate,
-                matrices,
-            };
-            println!("{}", serde_json::to_string_pretty(&report).unwrap_or_default());
-        }
+        Format::Json => println!("{}", serde_json::to_string_pretty(report).unwrap_or_default()),
         Format::Text => {
-            match &source.image {
-                Some((layout, w, h)) => {
-                    println!("probe {path}: {layout} {w}×{h}, order {order}, window {}", window.name())
+            match (report.layout, report.width, report.height) {
+                (Some(layout), Some(w), Some(h)) => {
+                    println!("probe {path}: {layout} {w}×{h}, order {order}, window {window}")
                 }
-                None => println!("{path}: order {order}, window {}", window.name()),
+                _ => println!("{path}: order {order}, window {window}"),
             }
             if let Some(r) = rotate {
                 println!("rotated by {r} (world axes, applied left to right)");
@@ -300,7 +280,7 @@ fn print_sh(
                     }
                 }
             }
-            if source.image.is_some() {
+            if report.layout.is_some() {
                 println!("projection: {:.3} ms", seconds * 1e3);
             }
         }
@@ -310,7 +290,7 @@ fn print_sh(
             } else {
                 shlab_core::export::Language::Glsl
             };
-            let header = format!("SH Lab: {kind} coefficients of {path}, order {order}, window {}", window.name());
+            let header = format!("SH Lab: {kind} coefficients of {path}, order {order}, window {window}");
             print!("{}", shlab_core::export::shader_constants(language, &header, kind, coefficients, matrices));
         }
     }

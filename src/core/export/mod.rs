@@ -100,8 +100,10 @@ pub const WORLD_TO_BABYLON: Matrix3 = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0
 /// in the skybox's frame (not checked with Unity's own code).
 pub const WORLD_TO_UNITY: Matrix3 = [[0.0, 0.0, -1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]];
 
-/// An engine's convention for SH lighting.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// An engine's convention for SH lighting; its name (`--format`, `--from`)
+/// is serde's, [`Engine::name`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum Engine {
     /// three.js `SphericalHarmonics3.fromArray`.
     Three,
@@ -119,18 +121,13 @@ impl Engine {
     pub const ALL: [Engine; 5] = [Engine::Three, Engine::Filament, Engine::Babylon, Engine::Unity, Engine::Physics];
 
     /// The name used by `--format` and `--from`.
+    /// "three", "filament", "babylon", "unity", "physics" (serde's names).
     pub fn name(self) -> &'static str {
-        match self {
-            Engine::Three => "three",
-            Engine::Filament => "filament",
-            Engine::Babylon => "babylon",
-            Engine::Unity => "unity",
-            Engine::Physics => "physics",
-        }
+        crate::names::name(&self)
     }
 
     pub fn from_name(name: &str) -> Option<Engine> {
-        Engine::ALL.into_iter().find(|e| e.name() == name)
+        crate::names::parse(name)
     }
 
     /// Maps probe-frame directions to this engine's coordinates: the frame

@@ -177,7 +177,7 @@ pub fn window_table(state: &ProbeState, order: usize) -> Vec<WindowRow> {
     let mean = sh::mean_value(&state.radiance);
     sh::WindowKind::ALL
         .iter()
-        .map(|&(kind, _, _)| {
+        .map(|&(kind, _)| {
             let window = kind.resolve(&state.radiance, order, None);
             let min = sh::min_irradiance(&state.radiance, order, &window).into_iter().fold(f64::INFINITY, f64::min);
             let relative_min = if mean > 0.0 { min / (std::f64::consts::PI * mean) } else { 0.0 };

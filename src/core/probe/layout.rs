@@ -34,7 +34,8 @@
 use std::f64::consts::PI;
 
 /// A probe image layout.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize)]
+/// Its name (CLI, lesson files, JSON) is serde's: [`Layout::name`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Layout {
     /// Latitude–longitude, 2:1.
@@ -54,18 +55,13 @@ impl Layout {
     pub const ALL: [Layout; 5] =
         [Layout::Equirect, Layout::Angular, Layout::MirrorBall, Layout::HCross, Layout::VCross];
 
+    /// "equirect", "angular", "mirrorball", "hcross", "vcross" (serde's names).
     pub fn name(self) -> &'static str {
-        match self {
-            Layout::Equirect => "equirect",
-            Layout::Angular => "angular",
-            Layout::MirrorBall => "mirrorball",
-            Layout::HCross => "hcross",
-            Layout::VCross => "vcross",
-        }
+        crate::names::name(&self)
     }
 
     pub fn from_name(name: &str) -> Option<Layout> {
-        Layout::ALL.into_iter().find(|l| l.name() == name)
+        crate::names::parse(name)
     }
 
     /// Guesses a layout from the aspect ratio alone.

@@ -5,7 +5,8 @@
 use super::teapot;
 use std::f32::consts::PI;
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum MeshKind {
     Sphere,
     Torus,
@@ -18,18 +19,13 @@ impl MeshKind {
     pub const ALL: [MeshKind; 5] =
         [MeshKind::Sphere, MeshKind::Torus, MeshKind::Plane, MeshKind::Teapot, MeshKind::Objects];
 
+    /// "sphere", "torus", "plane", "teapot", "objects" (serde's names).
     pub fn name(self) -> &'static str {
-        match self {
-            MeshKind::Sphere => "sphere",
-            MeshKind::Torus => "torus",
-            MeshKind::Plane => "plane",
-            MeshKind::Teapot => "teapot",
-            MeshKind::Objects => "objects",
-        }
+        crate::names::name(&self)
     }
 
     pub fn from_name(name: &str) -> Option<MeshKind> {
-        MeshKind::ALL.into_iter().find(|m| m.name() == name)
+        crate::names::parse(name)
     }
 
     /// Every name, for messages: "sphere, torus, …".

@@ -106,7 +106,8 @@ impl Window {
 /// turns it into a [`Window`] for an order (the cutoff follows the order
 /// unless given; `Auto`, `Sloan` and `Optimal` search the probe's own
 /// coefficients).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum WindowKind {
     None,
     Hann,
@@ -118,32 +119,34 @@ pub enum WindowKind {
 }
 
 impl WindowKind {
-    /// Each kind with its name (CLI, lesson files, deep links) and its label (UI).
-    pub const ALL: [(WindowKind, &'static str, &'static str); 7] = [
-        (WindowKind::None, "none", "none"),
-        (WindowKind::Hann, "hann", "Hann"),
-        (WindowKind::Lanczos, "lanczos", "Lanczos σ"),
-        (WindowKind::Sinc4, "sinc4", "sinc⁴"),
-        (WindowKind::Auto, "auto", "auto (non-negative)"),
-        (WindowKind::Sloan, "sloan", "Sloan 2017 (conservative)"),
-        (WindowKind::Optimal, "optimal", "optimal (least error, ≥ 0)"),
+    /// Each kind with its label (UI); its name (CLI, lesson files, deep
+    /// links) is serde's, [`WindowKind::name`].
+    pub const ALL: [(WindowKind, &'static str); 7] = [
+        (WindowKind::None, "none"),
+        (WindowKind::Hann, "Hann"),
+        (WindowKind::Lanczos, "Lanczos σ"),
+        (WindowKind::Sinc4, "sinc⁴"),
+        (WindowKind::Auto, "auto (non-negative)"),
+        (WindowKind::Sloan, "Sloan 2017 (conservative)"),
+        (WindowKind::Optimal, "optimal (least error, ≥ 0)"),
     ];
 
+    /// "none", "hann", "lanczos", "sinc4", "auto", "sloan", "optimal".
     pub fn name(self) -> &'static str {
-        WindowKind::ALL.iter().find(|(k, _, _)| *k == self).map_or("none", |(_, n, _)| n)
+        crate::names::name(&self)
     }
 
     pub fn label(self) -> &'static str {
-        WindowKind::ALL.iter().find(|(k, _, _)| *k == self).map_or("none", |(_, _, l)| l)
+        WindowKind::ALL.iter().find(|(k, _)| *k == self).map_or("none", |(_, l)| l)
     }
 
     pub fn from_name(name: &str) -> Option<WindowKind> {
-        WindowKind::ALL.iter().find(|(_, n, _)| *n == name).map(|(k, _, _)| *k)
+        crate::names::parse(name)
     }
 
     /// The names, for messages: "none, hann, lanczos, sinc4, auto, sloan, optimal".
     pub fn names() -> String {
-        WindowKind::ALL.map(|(_, n, _)| n).join(", ")
+        WindowKind::ALL.map(|(k, _)| k.name()).join(", ")
     }
 
     /// The window for `order`, with `cutoff` (bands) or the default one

@@ -283,9 +283,15 @@ fn the_heat_kernel_and_tabulated_windows_weigh_what_they_say() {
 #[test]
 fn every_window_kind_has_one_name_and_resolves() {
     let radiance: Vec<[f64; 3]> = (0..9).map(|k| if k == 0 { [3.0; 3] } else { [0.1; 3] }).collect();
-    for (kind, name, _) in sh::WindowKind::ALL {
+    let names: Vec<_> = sh::WindowKind::ALL.iter().map(|(k, _)| k.name()).collect();
+    assert_eq!(
+        names,
+        ["none", "hann", "lanczos", "sinc4", "auto", "sloan", "optimal"],
+        "serde's names, as files spell them"
+    );
+    for (kind, _) in sh::WindowKind::ALL {
+        let name = kind.name();
         assert_eq!(sh::WindowKind::from_name(name), Some(kind));
-        assert_eq!(kind.name(), name);
         let _ = kind.resolve(&radiance, 2, None).weight(2);
     }
     assert!(sh::WindowKind::names().contains("sloan") && sh::WindowKind::names().contains("optimal"));

@@ -88,7 +88,7 @@ fn line_colour(kind: shlab_core::sh::WindowKind) -> egui::Color32 {
         egui::Color32::from_rgb(213, 94, 0),
         egui::Color32::from_rgb(204, 121, 167),
     ];
-    let i = shlab_core::sh::WindowKind::ALL.iter().position(|(k, _, _)| *k == kind).unwrap_or(0);
+    let i = shlab_core::sh::WindowKind::ALL.iter().position(|(k, _)| *k == kind).unwrap_or(0);
     COLOURS[i % COLOURS.len()]
 }
 

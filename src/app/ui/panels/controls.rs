@@ -321,7 +321,7 @@ fn sh_ui(ui: &mut egui::Ui, model: &mut Model) {
     }
     let mut window = model.window_choice();
     menu(ui, "window", window.label(), |ui| {
-        for (w, _, label) in WindowKind::ALL {
+        for (w, label) in WindowKind::ALL {
             ui.selectable_value(&mut window, w, label);
         }
     });
@@ -342,11 +342,20 @@ fn sh_ui(ui: &mut egui::Ui, model: &mut Model) {
 /// order of effect: roll first), the spin, and a reset. They turn the
 /// lighting's coefficients; Shift+drag and Alt+drag in the viewport do too.
 fn probe_rotation_ui(ui: &mut egui::Ui, model: &mut Model) {
-    let pi = std::f32::consts::PI;
     let mut turn = model.scene().probe_rotation;
-    let mut moved = ui.add(egui::Slider::new(&mut turn.yaw, -pi..=pi).text("probe yaw")).changed();
-    moved |= ui.add(egui::Slider::new(&mut turn.pitch, -pi..=pi).text("probe pitch")).changed();
-    moved |= ui.add(egui::Slider::new(&mut turn.roll, -pi..=pi).text("probe roll")).changed();
+    // Shown and typed in degrees, as the lessons speak of them (a lesson's
+    // `rotation = 90` is the yaw in degrees); kept in radians.
+    let degrees = |ui: &mut egui::Ui, angle: &mut f32, name: &str| {
+        let mut d = angle.to_degrees();
+        let moved = ui.add(egui::Slider::new(&mut d, -180.0..=180.0).suffix("°").text(name)).changed();
+        if moved {
+            *angle = d.to_radians();
+        }
+        moved
+    };
+    let mut moved = degrees(ui, &mut turn.yaw, "probe yaw");
+    moved |= degrees(ui, &mut turn.pitch, "probe pitch");
+    moved |= degrees(ui, &mut turn.roll, "probe roll");
     ui.horizontal(|ui| {
         let mut spin = model.spin();
         if ui.checkbox(&mut spin, "turn the probe").changed() {
