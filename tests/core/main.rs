@@ -21,6 +21,5 @@ mod probe;
 mod project;
 mod reference;
 mod repository;
-mod represent;
 mod scene;
 mod sh;
