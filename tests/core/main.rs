@@ -21,5 +21,6 @@ mod probe;
 mod project;
 mod reference;
 mod repository;
+mod represent;
 mod scene;
 mod sh;
