@@ -10,7 +10,9 @@
 //! [`ShaderWatch`] says when the folder changed.
 
 use super::error::ShaderError;
-use super::shader::{self, IRRADIANCE_MAP_FILES, ShaderFile, ShaderSources};
+use super::shader::{
+    self, EXACT_FILES, EXACT_NORMALS_FILES, IRRADIANCE_MAP_FILES, PROJECT_FILES, ShaderFile, ShaderSources,
+};
 use super::{Renderer, pipelines};
 use shlab_core::scene::Effects;
 
@@ -21,18 +23,23 @@ pub struct Rebuild {
     pub scene: Vec<Effects>,
     /// The SH irradiance-map pass.
     pub irradiance_map: bool,
+    /// The compute modules (GPU projection, GPU exact map, the error
+    /// view's normal pass): validated now, built from the new texts the
+    /// next time each is needed.
+    pub compute: bool,
 }
 
 impl Rebuild {
     /// Nothing to rebuild.
     pub fn is_empty(&self) -> bool {
-        self.scene.is_empty() && !self.irradiance_map
+        self.scene.is_empty() && !self.irradiance_map && !self.compute
     }
 }
 
 /// Which of the `built` pipelines read one of the `changed` files: a scene
 /// variant reads `common`, `scene` and (when its key binds SH) `sh`; the
-/// irradiance map reads `common`, `sh` and `irradiance_map`.
+/// irradiance map reads `common`, `sh` and `irradiance_map`; the compute
+/// modules read `project`, `exact`, and `common` with `exact_normals`.
 pub fn affected(
     changed: &[ShaderFile],
     built: impl IntoIterator<Item = Effects>,
@@ -42,7 +49,18 @@ pub fn affected(
     let mut scene: Vec<Effects> = built.into_iter().filter(|&key| reads(&shader::scene_files(key))).collect();
     scene.sort();
     scene.dedup();
-    Rebuild { scene, irradiance_map: irradiance_map_built && reads(&IRRADIANCE_MAP_FILES) }
+    let compute = reads(&PROJECT_FILES) || reads(&EXACT_FILES) || reads(&EXACT_NORMALS_FILES);
+    Rebuild { scene, irradiance_map: irradiance_map_built && reads(&IRRADIANCE_MAP_FILES), compute }
+}
+
+/// Composes and validates every compute module from `sources` (the
+/// projection at order 2, the exact map of a small probe, the normal
+/// pass): a change that breaks one is reported at its file and line.
+pub fn validate_compute(sources: &ShaderSources) -> Result<(), ShaderError> {
+    shader::project_module_from(sources, &crate::compute::project_constants(2))?.validate()?;
+    shader::exact_module_from(sources, &crate::compute::exact_constants(64, 32))?.validate()?;
+    shader::exact_normals_module_from(sources)?.validate()?;
+    Ok(())
 }
 
 impl Renderer {
@@ -63,6 +81,9 @@ impl Renderer {
         }
         let irradiance_map =
             if rebuild.irradiance_map { Some(pipelines::build_irradiance_map(&self.device, &sources)?) } else { None };
+        if rebuild.compute {
+            validate_compute(&sources)?;
+        }
         // Every module composed and validated: swap them in.
         for variant in variants {
             // A new layout object: its bind group is made again on next use.
@@ -71,6 +92,9 @@ impl Renderer {
         }
         if irradiance_map.is_some() {
             self.irradiance_map = irradiance_map;
+        }
+        if rebuild.compute {
+            shader::set_compute_sources(sources.clone());
         }
         self.sources = sources;
         Ok(rebuild)

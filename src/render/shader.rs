@@ -88,10 +88,24 @@ pub enum ShaderFile {
     Scene,
     /// The SH irradiance-map pass (GPU vs CPU test, `sh_irradiance_map`).
     IrradianceMap,
+    /// The GPU projection onto SH (compute: partial and final sums).
+    Project,
+    /// The exact irradiance map on the GPU (compute: row arcs over prefix sums).
+    Exact,
+    /// The error view's exact E per pixel: each pixel's normal (a render pass).
+    ExactNormals,
 }
 
 impl ShaderFile {
-    pub const ALL: [ShaderFile; 4] = [ShaderFile::Common, ShaderFile::Sh, ShaderFile::Scene, ShaderFile::IrradianceMap];
+    pub const ALL: [ShaderFile; 7] = [
+        ShaderFile::Common,
+        ShaderFile::Sh,
+        ShaderFile::Scene,
+        ShaderFile::IrradianceMap,
+        ShaderFile::Project,
+        ShaderFile::Exact,
+        ShaderFile::ExactNormals,
+    ];
 
     /// Its path from the repository root, as errors name it.
     pub fn path(self) -> &'static str {
@@ -100,6 +114,9 @@ impl ShaderFile {
             ShaderFile::Sh => "shaders/sh.wgsl",
             ShaderFile::Scene => "shaders/scene.wgsl",
             ShaderFile::IrradianceMap => "shaders/irradiance_map.wgsl",
+            ShaderFile::Project => "shaders/project.wgsl",
+            ShaderFile::Exact => "shaders/exact.wgsl",
+            ShaderFile::ExactNormals => "shaders/exact_normals.wgsl",
         }
     }
 
@@ -110,6 +127,9 @@ impl ShaderFile {
             ShaderFile::Sh => include_str!("../../shaders/sh.wgsl"),
             ShaderFile::Scene => include_str!("../../shaders/scene.wgsl"),
             ShaderFile::IrradianceMap => include_str!("../../shaders/irradiance_map.wgsl"),
+            ShaderFile::Project => include_str!("../../shaders/project.wgsl"),
+            ShaderFile::Exact => include_str!("../../shaders/exact.wgsl"),
+            ShaderFile::ExactNormals => include_str!("../../shaders/exact_normals.wgsl"),
         }
     }
 }
@@ -118,7 +138,7 @@ impl ShaderFile {
 /// embedded one, or one read from disk (hot reload, tests).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct ShaderSources {
-    texts: [std::borrow::Cow<'static, str>; 4],
+    texts: [std::borrow::Cow<'static, str>; 7],
 }
 
 impl Default for ShaderSources {
@@ -297,6 +317,60 @@ pub fn irradiance_map_module_from(sources: &ShaderSources) -> Result<Composed, S
 /// The WGSL of the SH irradiance-map pass.
 pub fn irradiance_map_source() -> Result<String, ShaderError> {
     irradiance_map_module().map(|c| c.source)
+}
+
+/// The files of the GPU projection (compute), after its constants.
+pub const PROJECT_FILES: [ShaderFile; 1] = [ShaderFile::Project];
+/// The files of the GPU exact map (compute), after its constants.
+pub const EXACT_FILES: [ShaderFile; 1] = [ShaderFile::Exact];
+/// The files of the error view's normal pass, in order (after the prelude).
+pub const EXACT_NORMALS_FILES: [ShaderFile; 2] = [ShaderFile::Common, ShaderFile::ExactNormals];
+
+/// A compute module: the sizes it is specialised to (`constants`, WGSL
+/// `const` lines made by `by`, the Rust file that names them), then `files`.
+fn compute_module(
+    sources: &ShaderSources,
+    by: &'static str,
+    constants: &str,
+    files: &[ShaderFile],
+) -> Result<Composed, ShaderError> {
+    let mut parts = vec![(by, constants)];
+    parts.extend(files.iter().map(|&f| (f.path(), sources.get(f))));
+    compose(&parts, &[])
+}
+
+/// The GPU projection at `order` (its constants: ORDER, COEFFICIENTS, WORKGROUP).
+pub fn project_module_from(sources: &ShaderSources, constants: &str) -> Result<Composed, ShaderError> {
+    compute_module(sources, "constants (src/render/compute/project.rs)", constants, &PROJECT_FILES)
+}
+
+/// The GPU exact map of a probe (its constants: WIDTH, HEIGHT, WORKGROUP).
+pub fn exact_module_from(sources: &ShaderSources, constants: &str) -> Result<Composed, ShaderError> {
+    compute_module(sources, "constants (src/render/compute/exact.rs)", constants, &EXACT_FILES)
+}
+
+/// The error view's normal pass: the prelude, `common` as the exact view
+/// composes it, then `exact_normals`.
+pub fn exact_normals_module_from(sources: &ShaderSources) -> Result<Composed, ShaderError> {
+    compose_files(sources, &EXACT_NORMALS_FILES, &["EFFECT_EXACT".to_string()])
+}
+
+/// The texts compute modules are built from now: the embedded ones until a
+/// hot reload validates new ones ([`set_compute_sources`]), and a count
+/// that grows with each change (a cache built from older texts rebuilds).
+static COMPUTE_SOURCES: std::sync::Mutex<(u64, Option<ShaderSources>)> = std::sync::Mutex::new((0, None));
+
+/// The texts for compute modules and their generation.
+pub fn compute_sources() -> (u64, ShaderSources) {
+    let guard = COMPUTE_SOURCES.lock().unwrap_or_else(|e| e.into_inner());
+    (guard.0, guard.1.clone().unwrap_or_default())
+}
+
+/// New texts for the compute modules built from now on (a hot reload
+/// that validated them).
+pub fn set_compute_sources(sources: ShaderSources) {
+    let mut guard = COMPUTE_SOURCES.lock().unwrap_or_else(|e| e.into_inner());
+    *guard = (guard.0 + 1, Some(sources));
 }
 
 /// Composes `parts` (name, text) as the app does: for tests of the error

@@ -27,11 +27,32 @@ fn a_changed_file_rebuilds_exactly_the_pipelines_that_read_it() {
     assert!(!Bindings::of(diffuse).sh && Bindings::of(sh).sh, "the cases cover keys with and without SH");
     let case = |changed: &[ShaderFile], map: bool| affected(changed, built, map);
     assert_eq!(case(&[], true), Rebuild::default(), "nothing changed");
-    assert_eq!(case(&[ShaderFile::Sh], true), Rebuild { scene: vec![sh, sh_bump], irradiance_map: true });
-    assert_eq!(case(&[ShaderFile::Sh], false), Rebuild { scene: vec![sh, sh_bump], irradiance_map: false });
-    assert_eq!(case(&[ShaderFile::Scene], true), Rebuild { scene: vec![diffuse, sh, sh_bump], irradiance_map: false });
-    assert_eq!(case(&[ShaderFile::IrradianceMap], true), Rebuild { scene: vec![], irradiance_map: true });
-    assert_eq!(case(&[ShaderFile::Common], true), Rebuild { scene: vec![diffuse, sh, sh_bump], irradiance_map: true });
+    assert_eq!(
+        case(&[ShaderFile::Sh], true),
+        Rebuild { scene: vec![sh, sh_bump], irradiance_map: true, compute: false }
+    );
+    assert_eq!(
+        case(&[ShaderFile::Sh], false),
+        Rebuild { scene: vec![sh, sh_bump], irradiance_map: false, compute: false }
+    );
+    assert_eq!(
+        case(&[ShaderFile::Scene], true),
+        Rebuild { scene: vec![diffuse, sh, sh_bump], irradiance_map: false, compute: false }
+    );
+    assert_eq!(
+        case(&[ShaderFile::IrradianceMap], true),
+        Rebuild { scene: vec![], irradiance_map: true, compute: false }
+    );
+    assert_eq!(
+        case(&[ShaderFile::Common], true),
+        Rebuild { scene: vec![diffuse, sh, sh_bump], irradiance_map: true, compute: true }
+    );
+    // The compute modules read their own files, and common (the normal pass).
+    let compute = Rebuild { compute: true, ..Rebuild::default() };
+    assert_eq!(case(&[ShaderFile::Project], true), compute);
+    assert_eq!(case(&[ShaderFile::Exact], true), compute);
+    assert_eq!(case(&[ShaderFile::ExactNormals], false), compute);
+    assert!(case(&[ShaderFile::Common], true).compute, "the normal pass reads common.wgsl");
     // Each key's files are the ones its module is composed from.
     for key in built {
         let module = shlab_render::shader::scene_module(key).expect("composes");
@@ -112,7 +133,7 @@ fn on_lavapipe_a_modified_shader_rebuilds_and_a_broken_one_keeps_the_old_pipelin
     let mut doubled = ShaderSources::embedded();
     doubled.set(ShaderFile::Sh, ShaderFile::Sh.embedded().replace(SH_RETURN, "    return 2.0 * result;\n}\n"));
     let rebuilt = r.reload_shaders(doubled.clone()).expect("the edit validates");
-    assert_eq!(rebuilt, Rebuild { scene: vec![Effects::SH_IRRADIANCE], irradiance_map: true });
+    assert_eq!(rebuilt, Rebuild { scene: vec![Effects::SH_IRRADIANCE], irradiance_map: true, compute: false });
     let after = r.render_to_rgba8(&scene, SIZE, SIZE).expect("render");
     assert!(mean_red(&after) > mean_red(&before) + 1.0, "{} → {}", mean_red(&before), mean_red(&after));
     assert_eq!(r.render_to_rgba8(&plain, SIZE, SIZE).expect("render"), plain_before, "diffuse is untouched");

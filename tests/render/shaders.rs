@@ -1,6 +1,8 @@
-//! Every Effects key composes to WGSL that naga parses and validates, holds
-//! only its effects' code, and binds exactly what its bind group layout
-//! provides. No GPU needed.
+//! Every shader file goes through one composer: every Effects key composes
+//! to WGSL that naga parses and validates, holds only its effects' code,
+//! and binds exactly what its bind group layout provides; the compute
+//! modules (GPU projection, GPU exact map, the normal pass) compose and
+//! validate at every size they are built for. No GPU needed.
 
 use shlab_core::scene::Effects;
 use shlab_render::{binding_names, shader};
@@ -176,4 +178,54 @@ fn a_shader_error_points_at_the_original_file_and_line() {
     assert_eq!(module.origin(1).map(|(f, _)| f), Some("prelude (src/render/shader.rs)"));
     let last = module.source.lines().count();
     assert_eq!(module.origin(last).map(|(f, _)| f), Some("shaders/scene.wgsl"));
+}
+
+/// Every file of shaders/ is read by a module that composes and validates
+/// here, without a GPU: the scene keys (above), the irradiance map, the GPU
+/// projection at every order it is built for, the GPU exact map at the
+/// probe sizes' extremes, the error view's normal pass.
+#[test]
+fn every_shader_file_composes_and_validates_without_a_gpu() {
+    let sources = shader::ShaderSources::embedded();
+    let mut read = std::collections::BTreeSet::new();
+    let mut check = |name: String, composed: Result<shader::Composed, shlab_render::ShaderError>| {
+        let composed = composed.unwrap_or_else(|e| panic!("{name}: {e}"));
+        composed.validate().unwrap_or_else(|e| panic!("{name}:\n{e}"));
+        for line in 1..=composed.source.lines().count() {
+            read.extend(composed.origin(line).map(|(file, _)| file));
+        }
+    };
+    for key in [Effects::from_bits(0), Effects::from_bits(u32::MAX)] {
+        check(format!("scene {key}"), shader::scene_module(key));
+    }
+    check("irradiance map".into(), shader::irradiance_map_module());
+    for order in 0..=shlab_render::compute::MAX_GPU_ORDER {
+        let constants = shlab_render::compute::project_constants(order);
+        check(format!("projection at order {order}"), shader::project_module_from(&sources, &constants));
+    }
+    for (w, h) in [(2, 1), (64, 32), (8192, 4096)] {
+        let constants = shlab_render::compute::exact_constants(w, h);
+        check(format!("exact map of {w}×{h}"), shader::exact_module_from(&sources, &constants));
+    }
+    check("normal pass".into(), shader::exact_normals_module_from(&sources));
+    for file in shlab_render::ShaderFile::ALL {
+        assert!(read.contains(file.path()), "{} is read by no module checked here", file.path());
+    }
+}
+
+/// A compute shader's error names its file and line too (they go through
+/// the same composer as the scene's).
+#[test]
+fn a_compute_shader_error_points_at_its_file_and_line() {
+    let mut sources = shader::ShaderSources::embedded();
+    let file = shlab_render::ShaderFile::Project;
+    let text = sources.get(file).to_string();
+    let line = text.lines().position(|l| l.contains("fn final_sum")).expect("project.wgsl has final_sum") + 1;
+    sources.set(file, text.replacen("fn final_sum", "fn final_sum_(", 1));
+    let constants = shlab_render::compute::project_constants(2);
+    let error = shader::project_module_from(&sources, &constants)
+        .and_then(|c| c.validate().map(|_| ()))
+        .expect_err("a broken project.wgsl does not validate");
+    assert_eq!((error.file.as_deref(), error.line), (Some("shaders/project.wgsl"), Some(line)), "{error}");
+    assert!(shlab_render::reload::validate_compute(&sources).is_err(), "a reload with it is refused");
 }

@@ -116,9 +116,9 @@ impl GpuExactIrradiance {
             .collect();
         let (high, low) = prefix_sums(probe);
         let none = wgpu::BufferUsages::empty();
-        let constants =
-            format!("const WIDTH: u32 = {w}u;\nconst HEIGHT: u32 = {h}u;\nconst WORKGROUP: u32 = {WORKGROUP}u;");
-        let module = compile(&device, "shaders/exact.wgsl", &constants, include_str!("../../../shaders/exact.wgsl"))?;
+        let constants = exact_constants(w, h);
+        let (_, sources) = crate::shader::compute_sources();
+        let module = compile(&device, "shaders/exact.wgsl", crate::shader::exact_module_from(&sources, &constants))?;
         Ok(GpuExactIrradiance {
             rows: storage_buffer(&device, "exact rows", bytemuck::cast_slice(&rows), none),
             high: storage_buffer(&device, "exact prefix high", bytemuck::cast_slice(&high), none),
@@ -210,4 +210,10 @@ impl GpuExactIrradiance {
 
 fn buffer_entry(binding: u32, buffer: &wgpu::Buffer) -> wgpu::BindGroupEntry<'_> {
     wgpu::BindGroupEntry { binding, resource: buffer.as_entire_binding() }
+}
+
+/// The constants the exact map of a `w`×`h` probe is specialised to (WGSL
+/// `const` lines before shaders/exact.wgsl).
+pub fn exact_constants(w: usize, h: usize) -> String {
+    format!("const WIDTH: u32 = {w}u;\nconst HEIGHT: u32 = {h}u;\nconst WORKGROUP: u32 = {WORKGROUP}u;")
 }

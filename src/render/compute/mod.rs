@@ -21,13 +21,13 @@ mod project;
 
 #[cfg(not(target_arch = "wasm32"))]
 pub use app::app_projection;
-pub use exact::GpuExactIrradiance;
+pub use exact::{GpuExactIrradiance, exact_constants};
 #[cfg(not(target_arch = "wasm32"))]
 pub use pixels::PixelReadback;
 pub use pixels::{ExactPixels, PixelSource};
 #[cfg(not(target_arch = "wasm32"))]
 pub use project::bench_rows;
-pub use project::{GpuProjector, MAX_GPU_ORDER};
+pub use project::{GpuProjector, MAX_GPU_ORDER, project_constants};
 
 use std::fmt;
 
@@ -115,24 +115,19 @@ pub fn compute_device() -> Result<(wgpu::Device, wgpu::Queue, wgpu::AdapterInfo)
     Ok((device, queue, info))
 }
 
-/// A WGSL module from `text` with `constants` prepended, compiled inside an
-/// error scope so a bad shader is an error, not a panic.
+/// A composed WGSL module ([`crate::shader`]: origin-mapped, the same
+/// validation as the scene's), validated with naga first so a bad shader is
+/// an error naming its file and line, not a panic.
 fn compile(
     device: &wgpu::Device,
     label: &str,
-    constants: &str,
-    text: &str,
+    composed: Result<crate::shader::Composed, crate::ShaderError>,
 ) -> Result<wgpu::ShaderModule, ComputeError> {
-    let source = format!("{constants}\n{text}");
-    // Validate with naga first: its message names the line.
-    let module = naga::front::wgsl::parse_str(&source)
-        .map_err(|e| ComputeError::Device { reason: format!("{label}: {}", e.emit_to_string(&source)) })?;
-    naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
-        .validate(&module)
-        .map_err(|e| ComputeError::Device { reason: format!("{label}: {}", e.emit_to_string(&source)) })?;
+    let composed = composed.map_err(|e| ComputeError::Device { reason: format!("{label}: {e}") })?;
+    composed.validate().map_err(|e| ComputeError::Device { reason: format!("{label}: {e}") })?;
     Ok(device.create_shader_module(wgpu::ShaderModuleDescriptor {
         label: Some(label),
-        source: wgpu::ShaderSource::Wgsl(source.into()),
+        source: wgpu::ShaderSource::Wgsl(composed.source.into()),
     }))
 }
 

@@ -62,10 +62,8 @@ pub enum PixelSource {
 }
 
 fn normal_pipeline(device: &wgpu::Device) -> Result<wgpu::RenderPipeline, super::ComputeError> {
-    let common = shader::preprocess(crate::ShaderFile::Common.embedded(), &["EFFECT_EXACT".to_string()])
-        .map_err(|e| super::ComputeError::Device { reason: e.to_string() })?;
-    let text = format!("{common}\n{}", include_str!("../../../shaders/exact_normals.wgsl"));
-    let module = super::compile(device, "shaders/exact_normals.wgsl", &shader::prelude(), &text)?;
+    let (_, sources) = shader::compute_sources();
+    let module = super::compile(device, "shaders/exact_normals.wgsl", shader::exact_normals_module_from(&sources))?;
     let attributes = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3];
     Ok(device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
         label: Some("exact normals"),

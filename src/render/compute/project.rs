@@ -55,6 +55,18 @@ pub struct GpuProjector {
     device: wgpu::Device,
     queue: wgpu::Queue,
     pipelines: HashMap<usize, Pipelines>,
+    /// The generation of the shader texts the pipelines were built from
+    /// ([`crate::shader::compute_sources`]).
+    generation: u64,
+}
+
+/// The constants the projection at `order` is specialised to (WGSL
+/// `const` lines before shaders/project.wgsl).
+pub fn project_constants(order: usize) -> String {
+    format!(
+        "const ORDER: u32 = {order}u;\nconst COEFFICIENTS: u32 = {}u;\nconst WORKGROUP: u32 = {WORKGROUP}u;",
+        coefficient_count(order)
+    )
 }
 
 impl std::fmt::Debug for GpuProjector {
@@ -67,7 +79,7 @@ impl GpuProjector {
     /// On a device with compute (an error naming what is missing otherwise).
     pub fn new(device: wgpu::Device, queue: wgpu::Queue) -> Result<GpuProjector, ComputeError> {
         check_limits(&device.limits())?;
-        Ok(GpuProjector { device, queue, pipelines: HashMap::new() })
+        Ok(GpuProjector { device, queue, pipelines: HashMap::new(), generation: crate::shader::compute_sources().0 })
     }
 
     /// Builds the pipelines of `order` now (the first projection at an
@@ -77,13 +89,16 @@ impl GpuProjector {
     }
 
     fn pipelines(&mut self, order: usize) -> Result<&Pipelines, ComputeError> {
+        // Built from older texts than a hot reload's: built again.
+        let (generation, sources) = crate::shader::compute_sources();
+        if generation != self.generation {
+            self.pipelines.clear();
+            self.generation = generation;
+        }
         if !self.pipelines.contains_key(&order) {
-            let constants = format!(
-                "const ORDER: u32 = {order}u;\nconst COEFFICIENTS: u32 = {}u;\nconst WORKGROUP: u32 = {WORKGROUP}u;",
-                coefficient_count(order)
-            );
-            let text = include_str!("../../../shaders/project.wgsl");
-            let module = compile(&self.device, "shaders/project.wgsl", &constants, text)?;
+            let constants = project_constants(order);
+            let composed = crate::shader::project_module_from(&sources, &constants);
+            let module = compile(&self.device, "shaders/project.wgsl", composed)?;
             let built = Pipelines {
                 partial: compute_pipeline(&self.device, &module, "partial_sums"),
                 fin: compute_pipeline(&self.device, &module, "final_sum"),
