@@ -270,10 +270,6 @@ impl Renderer {
         self.bind_groups.clear();
     }
 
-    pub fn has_exact_irradiance(&self) -> bool {
-        self.exact.is_some()
-    }
-
     fn float_texture(&self, label: &str, width: usize, height: usize, pixels: &[[f32; 4]]) -> FloatTexture {
         let size = wgpu::Extent3d { width: width as u32, height: height as u32, depth_or_array_layers: 1 };
         let usage = wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST;

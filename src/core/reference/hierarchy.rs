@@ -164,11 +164,6 @@ impl TileHierarchy {
         self.x.len()
     }
 
-    /// Number of tiles, leaves included.
-    pub fn tile_count(&self) -> usize {
-        self.tiles.len()
-    }
-
     fn build(&mut self, probe: &Probe, r0: usize, r1: usize, c0: usize, c1: usize) -> Option<u32> {
         let (rows, cols) = (r1 - r0, c1 - c0);
         if rows * cols <= LEAF_TEXELS {

@@ -63,11 +63,6 @@ impl Bindings {
         Effects::ALL.iter().filter(|(e, _)| Bindings::of(*e).exact).fold(Effects::NONE, |a, (e, _)| a | *e)
     }
 
-    /// The effects whose key reads the environment texture.
-    pub fn environment_effects() -> Effects {
-        Effects::ALL.iter().filter(|(e, _)| Bindings::of(*e).environment).fold(Effects::NONE, |a, (e, _)| a | *e)
-    }
-
     /// `(slot, shader variable)` of every binding present, in slot order.
     pub fn slots(self) -> Vec<(u32, &'static str)> {
         let mut slots = vec![(GLOBALS_BINDING, "globals")];
