@@ -69,7 +69,7 @@ impl Plan {
     /// The browser's `?bench` page (one thread, smaller sizes), and
     /// `shlab bench --web` for the same rows natively: projection at
     /// 512×256 and 2048×1024 × orders 2, 8, 16; the app's exact map
-    /// ([`crate::model::state::EXACT_GRID`] normals) of a 1024×512 probe;
+    /// ([`crate::reference::EXACT_GRID`] normals) of a 1024×512 probe;
     /// decode of the bundled probe.
     pub fn web() -> Plan {
         Plan {
@@ -78,7 +78,7 @@ impl Plan {
             min_seconds: 0.2,
             generic_work_limit: 250_000_000,
             exact_probe: (1024, 512),
-            exact_grid: crate::model::state::EXACT_GRID,
+            exact_grid: crate::reference::EXACT_GRID,
             brute_normals: 64,
             frames: 0,
             decode_size: (0, 0),
@@ -344,6 +344,65 @@ pub fn exact(
             "hierarchy_build_seconds": build_seconds, "hierarchy_map_seconds": map_seconds,
             "speedup": brute_seconds / hierarchy_seconds, "max_relative_difference": worst,
             "ring_by_ring_map_seconds": rings_seconds, "ring_by_ring_vs_grid": rings_vs_grid,
+        }),
+    );
+    Ok(())
+}
+
+/// Fitting every representation ([`crate::represent::registry`]) to one
+/// probe against one exact map of it, same run: a 1024×512 probe (the
+/// quick plan's smaller one) on the app's grid. The fits read the exact map
+/// and an order-4 projection; both are timed apart, the projection with
+/// the fits.
+pub fn representations(
+    plan: &Plan,
+    md: &mut String,
+    json: &mut serde_json::Map<String, serde_json::Value>,
+) -> Result<(), String> {
+    let quick = plan.exact_grid.0 < crate::reference::EXACT_GRID.0;
+    let (pw, ph) = if quick { plan.exact_probe } else { (1024, 512) };
+    let (gw, gh) = if quick { plan.exact_grid } else { crate::reference::EXACT_GRID };
+    let probe = Probe::seeded_sky(pw, ph);
+    let exact_timer = Timer::start();
+    let exact = reference::exact_irradiance(&probe, gw, gh, &|_| {});
+    let exact_seconds = exact_timer.seconds();
+    let projection_timer = Timer::start();
+    let radiance = project::project(&probe, 4);
+    let projection_seconds = projection_timer.seconds();
+    let input = crate::represent::FitInput { probe: &probe, radiance: &radiance, exact: &exact };
+    let mut rows = Vec::new();
+    for rep in crate::represent::registry() {
+        let t = Timer::start();
+        let fit = rep.fit(&input);
+        let seconds = t.seconds();
+        std::hint::black_box(fit.evaluate([0.0, 0.0, 1.0]));
+        rows.push((rep.name(), seconds));
+    }
+    let fits: f64 = rows.iter().map(|r| r.1).sum::<f64>() + projection_seconds;
+    let _ = writeln!(
+        md,
+        "## Representations ({pw}×{ph} probe, {gw}×{gh} normals, {} thread(s))\n\n\
+         | what | ms |\n|---|---|\n| exact map (hierarchy build + map) | {} |\n| SH projection, order 4 | {} |",
+        threads(),
+        ms(exact_seconds),
+        ms(projection_seconds),
+    );
+    for (name, seconds) in &rows {
+        let _ = writeln!(md, "| fit {name} | {} |", ms(*seconds));
+    }
+    let _ = writeln!(
+        md,
+        "| **every fit and the projection** | **{}** ({:.2}× the exact map) |\n",
+        ms(fits),
+        fits / exact_seconds
+    );
+    json.insert(
+        "representations".into(),
+        serde_json::json!({
+            "probe": [pw, ph], "grid": [gw, gh], "exact_seconds": exact_seconds,
+            "projection_seconds": projection_seconds, "fits_seconds": fits,
+            "fits_over_exact": fits / exact_seconds,
+            "rows": rows.iter().map(|(n, s)| serde_json::json!({"representation": n, "fit_seconds": s})).collect::<Vec<_>>(),
         }),
     );
     Ok(())

@@ -16,11 +16,7 @@ use crate::sh::Window;
 use crate::sh::{self, Coefficients};
 use std::sync::Arc;
 
-/// Grid of normals of the exact irradiance map the renderer looks up and
-/// every error is measured on: 1.4° cells, what issue 12 asks for. On an
-/// equirect probe the row arcs ([`reference::RowArcs`]) fill it from a
-/// 2048×1024 probe in well under a second on 2 cores (`shlab bench`).
-pub const EXACT_GRID: (usize, usize) = (256, 128);
+pub use crate::reference::EXACT_GRID;
 /// Figures draw the probe area-averaged to at most this many texels
 /// ([`ProbeState::small`]); the exact irradiance always sums the full probe.
 pub const SMALL_MAX_TEXELS: usize = 512 * 256;

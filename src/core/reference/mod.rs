@@ -313,6 +313,12 @@ pub struct ErrorMetrics {
 /// infinite.
 pub const RELATIVE_FLOOR: f64 = 1e-3;
 
+/// Grid of normals of the exact irradiance map the renderer looks up and
+/// every error is measured on: 1.4° cells, what issue 12 asks for. On an
+/// equirect probe the row arcs ([`RowArcs`]) fill it from a
+/// 2048×1024 probe in well under a second on 2 cores (`shlab bench`).
+pub const EXACT_GRID: (usize, usize) = (256, 128);
+
 /// Compares an approximation with the exact map (same grid).
 pub fn error_metrics(approx: &IrradianceMap, exact: &IrradianceMap) -> ErrorMetrics {
     assert_eq!((approx.width, approx.height), (exact.width, exact.height), "grids differ");

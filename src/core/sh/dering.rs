@@ -466,3 +466,23 @@ fn least_squares(columns: &[&[f64]], b: &[f64]) -> Vec<f64> {
     }
     z
 }
+
+impl super::WindowKind {
+    /// The window for `order`, with `cutoff` (bands) or the default one
+    /// band past the order; the searching kinds ignore the cutoff. (Here,
+    /// above both: the fixed shapes are window.rs's, the searches this
+    /// file's.)
+    pub fn resolve(self, radiance: &[[f64; 3]], order: usize, cutoff: Option<f64>) -> Window {
+        use super::WindowKind;
+        let cutoff = cutoff.unwrap_or_else(|| Window::default_cutoff(order));
+        match self {
+            WindowKind::None => Window::None,
+            WindowKind::Hann => Window::Hann(cutoff),
+            WindowKind::Lanczos => Window::Lanczos(cutoff),
+            WindowKind::Sinc4 => Window::Sinc4(cutoff),
+            WindowKind::Auto => auto_window(radiance, order),
+            WindowKind::Sloan => sloan_window(radiance, order),
+            WindowKind::Optimal => optimal_window(radiance, order),
+        }
+    }
+}

@@ -126,7 +126,7 @@ impl WindowKind {
         (WindowKind::Hann, "Hann"),
         (WindowKind::Lanczos, "Lanczos σ"),
         (WindowKind::Sinc4, "sinc⁴"),
-        (WindowKind::Auto, "auto (non-negative)"),
+        (WindowKind::Auto, "auto (≥ 0; may worsen as L rises)"),
         (WindowKind::Sloan, "Sloan 2017 (conservative)"),
         (WindowKind::Optimal, "optimal (least error, ≥ 0)"),
     ];
@@ -147,21 +147,6 @@ impl WindowKind {
     /// The names, for messages: "none, hann, lanczos, sinc4, auto, sloan, optimal".
     pub fn names() -> String {
         WindowKind::ALL.map(|(k, _)| k.name()).join(", ")
-    }
-
-    /// The window for `order`, with `cutoff` (bands) or the default one
-    /// band past the order; the searching kinds ignore the cutoff.
-    pub fn resolve(self, radiance: &[[f64; 3]], order: usize, cutoff: Option<f64>) -> Window {
-        let cutoff = cutoff.unwrap_or_else(|| Window::default_cutoff(order));
-        match self {
-            WindowKind::None => Window::None,
-            WindowKind::Hann => Window::Hann(cutoff),
-            WindowKind::Lanczos => Window::Lanczos(cutoff),
-            WindowKind::Sinc4 => Window::Sinc4(cutoff),
-            WindowKind::Auto => auto_window(radiance, order),
-            WindowKind::Sloan => super::dering::sloan_window(radiance, order),
-            WindowKind::Optimal => super::dering::optimal_window(radiance, order),
-        }
     }
 }
 
