@@ -29,10 +29,16 @@ pub fn default_probe() -> crate::probe::Probe {
         .expect("the embedded default probe decodes (tested)")
 }
 
-/// The bytes of a bundled probe by file name (natively all are embedded).
-#[cfg(not(target_arch = "wasm32"))]
+/// The bytes of a bundled probe by file name: natively all are embedded;
+/// in the browser None (the page fetches them from probes/).
 pub fn bundled_probe(name: &str) -> Option<&'static [u8]> {
-    BUNDLED_PROBES.iter().find(|(n, _)| *n == name).map(|(_, bytes)| *bytes)
+    #[cfg(not(target_arch = "wasm32"))]
+    return BUNDLED_PROBES.iter().find(|(n, _)| *n == name).map(|(_, bytes)| *bytes);
+    #[cfg(target_arch = "wasm32")]
+    {
+        let _ = name;
+        None
+    }
 }
 
 /// The prefilter program's frame → SH Lab's probe frame, as a matrix

@@ -124,22 +124,10 @@ pub fn best_seconds(min_seconds: f64, mut f: impl FnMut()) -> f64 {
     }
 }
 
-/// Runs `f` on a pool of `threads` threads (rayon), or on the global pool
-/// (all threads, `RAYON_NUM_THREADS` honoured) when `threads` is None.
+/// Runs `f` on a pool of `threads` threads, or on all of them when None
+/// ([`crate::platform::on_threads`]).
 pub fn on_threads<T: Send>(threads: Option<usize>, f: impl FnOnce() -> T + Send) -> Result<T, String> {
-    #[cfg(target_arch = "wasm32")]
-    {
-        let _ = threads;
-        Ok(f())
-    }
-    #[cfg(not(target_arch = "wasm32"))]
-    match threads {
-        None => Ok(f()),
-        Some(n) => {
-            let pool = rayon::ThreadPoolBuilder::new().num_threads(n).build().map_err(|e| e.to_string())?;
-            Ok(pool.install(f))
-        }
-    }
+    crate::platform::on_threads(threads, f)
 }
 
 /// Largest |a − b| over all coefficients, relative to the largest |b|.
@@ -459,8 +447,5 @@ pub fn decode(
 /// Threads the parallel paths use: rayon's (`RAYON_NUM_THREADS` honoured)
 /// natively, 1 in wasm.
 pub fn threads() -> usize {
-    #[cfg(not(target_arch = "wasm32"))]
-    return rayon::current_num_threads();
-    #[cfg(target_arch = "wasm32")]
-    1
+    crate::platform::threads()
 }

@@ -1,4 +1,5 @@
-//! Deterministic data parallelism: rayon natively, a plain loop on wasm.
+//! Deterministic data parallelism on the platform's threads
+//! ([`crate::platform::par_map`]: rayon natively, a plain loop on wasm).
 //!
 //! Sums are split into a fixed number of chunks whatever the thread count,
 //! and the partial results are combined in chunk order, so every run gives
@@ -25,13 +26,7 @@ where
         }
         acc
     };
-    #[cfg(not(target_arch = "wasm32"))]
-    let parts: Vec<T> = {
-        use rayon::prelude::*;
-        ranges.par_iter().map(run).collect()
-    };
-    #[cfg(target_arch = "wasm32")]
-    let parts: Vec<T> = ranges.iter().map(run).collect();
+    let parts: Vec<T> = crate::platform::par_map(&ranges, run);
     let mut parts = parts.into_iter();
     let first = parts.next().unwrap_or_else(&identity);
     parts.fold(first, reduce)
@@ -43,13 +38,5 @@ where
     T: Send,
     F: Fn(usize) -> T + Sync + Send,
 {
-    #[cfg(not(target_arch = "wasm32"))]
-    {
-        use rayon::prelude::*;
-        (0..n).into_par_iter().map(f).collect()
-    }
-    #[cfg(target_arch = "wasm32")]
-    {
-        (0..n).map(f).collect()
-    }
+    crate::platform::par_map_range(n, f)
 }

@@ -177,7 +177,8 @@ impl Model {
         }
     }
 
-    #[cfg(not(target_arch = "wasm32"))]
+    /// A bundled probe's coefficients for the blend (none in the browser,
+    /// whose page fetches probes: there the blend menu offers none).
     fn load_blend_probe(&mut self, name: &str) -> Option<Coefficients> {
         let bytes = crate::assets::bundled_probe(name)?;
         match super::jobs::load(name, bytes, &|_| {}) {
@@ -191,11 +192,6 @@ impl Model {
                 None
             }
         }
-    }
-
-    #[cfg(target_arch = "wasm32")]
-    fn load_blend_probe(&mut self, _name: &str) -> Option<Coefficients> {
-        None
     }
 
     /// The blend's second probe, if one is chosen.

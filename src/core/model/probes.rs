@@ -63,7 +63,6 @@ impl Model {
             self.set_probe(ProbeState::from_coefficients(n, c));
             return;
         }
-        #[cfg(not(target_arch = "wasm32"))]
         if let Some(bytes) = crate::assets::bundled_probe(name) {
             self.jobs.load(name.to_string(), bytes.to_vec());
             return;
@@ -72,7 +71,7 @@ impl Model {
             self.set_probe(ProbeState::projected(sun_probe(), &self.jobs.projection));
         } else if name == crate::assets::DEFAULT_PROBE_NAME {
             self.set_probe(ProbeState::projected(crate::assets::default_probe(), &self.jobs.projection));
-        } else if cfg!(target_arch = "wasm32") && crate::assets::BUNDLED_PROBE_NAMES.contains(&name) {
+        } else if !crate::platform::NATIVE && crate::assets::BUNDLED_PROBE_NAMES.contains(&name) {
             // The page fetches it from probes/ (see `take_probe_request`).
             self.probe_request = Some(name.to_string());
         } else {
@@ -86,7 +85,7 @@ impl Model {
         let named = crate::assets::BUNDLED_PROBE_NAMES.contains(&name)
             || name == SUN_PROBE_NAME
             || crate::assets::PAPER_PRESETS.iter().any(|(n, _)| *n == name);
-        if cfg!(target_arch = "wasm32") || !named {
+        if !crate::platform::NATIVE || !named {
             return;
         }
         self.remembered.retain(|s| s.probe.name != name);

@@ -146,12 +146,9 @@ fn fallback_warning(probe: &str, gpu: &str, why: &str) -> String {
 
 /// The CPU path's name: its threads natively, the Web Worker in the browser.
 pub fn cpu_label() -> String {
-    #[cfg(not(target_arch = "wasm32"))]
-    {
-        format!("CPU ({} threads)", rayon::current_num_threads())
-    }
-    #[cfg(target_arch = "wasm32")]
-    {
+    if crate::platform::THREADS {
+        format!("CPU ({} threads)", crate::platform::threads())
+    } else {
         "CPU (WebAssembly)".to_string()
     }
 }

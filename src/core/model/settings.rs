@@ -107,16 +107,15 @@ impl Model {
         }
         let name = state.probe.name.clone();
         self.remembered.retain(|s| s.probe.name != name);
-        #[cfg(not(target_arch = "wasm32"))]
-        {
-            let bytes = crate::assets::bundled_probe(&name).map(<[u8]>::to_vec).or_else(|| std::fs::read(&name).ok());
-            match bytes {
-                Some(bytes) => self.jobs.load(name, bytes),
-                None => self.messages.push(format!("{name}: cannot read it again: open it with the layout chosen")),
-            }
+        if !crate::platform::NATIVE {
+            self.messages.push(format!("{name}: open the probe again to read it with the layout chosen"));
+            return;
         }
-        #[cfg(target_arch = "wasm32")]
-        self.messages.push(format!("{name}: open the probe again to read it with the layout chosen"));
+        let bytes = crate::assets::bundled_probe(&name).map(<[u8]>::to_vec).or_else(|| std::fs::read(&name).ok());
+        match bytes {
+            Some(bytes) => self.jobs.load(name, bytes),
+            None => self.messages.push(format!("{name}: cannot read it again: open it with the layout chosen")),
+        }
     }
 
     /// Performs one control move: the one path the panel and lesson steps share.
