@@ -22,11 +22,20 @@ use super::{Bytes, Fit, FitInput, Representation, Source, dot};
 const T: f64 = 0.618_033_988_749_894_9;
 
 /// The six axes, Probulator's `srbfNormalisedVertexPositions` (vertex 2i is
-/// +a_i, vertex 2i + 1 is −a_i).
+/// +a_i, vertex 2i + 1 is −a_i), (1, t, 0)/√(1 + t²) and so on in its
+/// frame, turned into the probe frame by [`super::from_probulator`]
+/// ((x, y, z) ↦ (z, −x, y)), so they sit where Probulator puts them on the
+/// same equirect image.
 pub const DICE_AXES: [[f64; 3]; 6] = {
-    // |(1, t, 0)| = √(1 + t²).
     const S: f64 = 0.850_650_808_352_039_9; // 1 / √(1 + t²)
-    [[S, T * S, 0.0], [-S, T * S, 0.0], [0.0, S, T * S], [0.0, -S, T * S], [T * S, 0.0, S], [T * S, 0.0, -S]]
+    [
+        [0.0, -S, T * S],  // (1, t, 0)
+        [0.0, S, T * S],   // (−1, t, 0)
+        [T * S, 0.0, S],   // (0, 1, t)
+        [T * S, 0.0, -S],  // (0, −1, t)
+        [S, -T * S, 0.0],  // (t, 0, 1)
+        [-S, -T * S, 0.0], // (t, 0, −1)
+    ]
 };
 
 /// The SRBF weight of one axis at cosine c.

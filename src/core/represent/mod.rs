@@ -12,7 +12,8 @@
 //! One file per row; adding one touches its file and one line of
 //! [`registry`]. SH math stays in [`crate::sh`] and is called from here.
 //!
-//! Room: uses `sh`, `probe`, `reference`, `parallel` (ARCHITECTURE.md).
+//! Room: uses `sh`, `probe`, `reference`, `parallel`, `platform` (its timer)
+//! (ARCHITECTURE.md).
 //!
 //! # Cost per pixel
 //!
@@ -28,6 +29,7 @@ mod ambient_cube;
 mod ambient_cube_nnls;
 mod ambient_dice;
 mod geomerics;
+mod quantity;
 mod sg;
 mod sh_rows;
 pub mod solve;
@@ -38,6 +40,7 @@ pub use ambient_cube::{AmbientCube, CUBE_AXES, CubeFit};
 pub use ambient_cube_nnls::AmbientCubeNnls;
 pub use ambient_dice::{AmbientDiceSrbf, DICE_AXES, srbf_weight};
 pub use geomerics::{Geomerics, GeomericsConstants, GeomericsFit, geomerics_irradiance, geomerics_ratio};
+pub use quantity::{Quantity, Row, RowQuantity};
 pub use sg::{SG_BRDF_LAMBDA, SG_LAMBDA, SG_LOBES, SgFit, SphericalGaussians, sg_inner, sg_integral, vogel_direction};
 pub use sh_rows::Sh;
 pub use zh3::{Zh3, ZonalFit, projected_zonal};
@@ -319,6 +322,17 @@ pub fn luminance_axis(radiance: &[[f64; 3]]) -> [f64; 3] {
         }
     }
     normalized(v).unwrap_or([0.0, 0.0, 1.0])
+}
+
+/// A direction in Probulator's frame turned into SH Lab's probe frame, so
+/// a basis placed as Probulator places it sits on the same part of the same
+/// equirect image. Probulator's `latLongTexcoordToCartesian` reads texel
+/// (u, v) as (sin πv sin θ, cos πv, −sin πv cos θ) with θ = π(2u − 1); SH
+/// Lab's probe frame reads it as (sin πv cos 2πu, sin πv sin 2πu, cos πv)
+/// ([`crate::sh::grid_direction`]). So Probulator's (x, y, z) is SH Lab's
+/// (−y, z, x), and SH Lab's direction is (z, −x, y) of Probulator's.
+pub fn from_probulator(p: [f64; 3]) -> [f64; 3] {
+    [p[2], -p[0], p[1]]
 }
 
 /// `v` / |v|, or None when |v| is 0.

@@ -4,7 +4,8 @@
 //! SG series, 2016), by least squares or non-negative least squares.
 //!
 //! Probulator's free choices, kept: 12 lobes on Vogel's spiral
-//! (`sampleVogelsSphere`), λ = 0.5 · 12 = 6 (`Experiments.cpp`), fitted to
+//! (`sampleVogelsSphere`, in its frame: [`super::from_probulator`]),
+//! λ = 0.5 · 12 = 6 (`Experiments.cpp`), fitted to
 //! the radiance (`sgFitLeastSquares`, `sgFitNNLeastSquares`; here every
 //! texel weighted by its solid angle, on the probe box-filtered to
 //! [`super::solve::RADIANCE_FIT_TEXELS`]). Irradiance, as Probulator's LS and
@@ -32,7 +33,8 @@ pub const SG_BRDF_LAMBDA: f64 = 3.0;
 
 /// Direction i of n on Vogel's spiral (Probulator's `sampleVogelsSphere`,
 /// after marmakoide.org): golden-angle steps in φ, z evenly from 1 − 1/n
-/// to 1/n − 1.
+/// to 1/n − 1, in Probulator's frame (turn it with
+/// [`super::from_probulator`]).
 pub fn vogel_direction(i: usize, n: usize) -> [f64; 3] {
     let golden = PI * (3.0 - 5f64.sqrt());
     let theta = golden * i as f64;
@@ -143,7 +145,9 @@ impl Representation for SphericalGaussians {
     }
 
     fn fit(&self, input: &FitInput) -> Box<dyn Fit> {
-        let directions: Vec<[f64; 3]> = (0..SG_LOBES).map(|i| vogel_direction(i, SG_LOBES)).collect();
+        // Where Probulator puts the lobes on the same image.
+        let directions: Vec<[f64; 3]> =
+            (0..SG_LOBES).map(|i| super::from_probulator(vogel_direction(i, SG_LOBES))).collect();
         let normal = fit_to_radiance(input.probe, SG_LOBES, |d, out| {
             for (o, p) in out.iter_mut().zip(&directions) {
                 *o = (SG_LAMBDA * (dot(*p, d) - 1.0)).exp();

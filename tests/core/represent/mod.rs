@@ -296,3 +296,36 @@ fn measured_rows_rank_as_the_orders_do_and_sh2_is_its_own_unit() {
     assert!(get("sg12-ls").certified_min.is_none());
     assert!(get("sh1").certified_min.unwrap() < 0.0);
 }
+
+#[test]
+fn probulators_frame_turns_onto_the_same_texels() {
+    // Probulator's latLongTexcoordToCartesian at texel centres, turned,
+    // is SH Lab's direction of the same texel.
+    const ROUND_OFF: f64 = 1e-12;
+    let (w, h) = (16, 8);
+    for row in 0..h {
+        for col in 0..w {
+            let (u, v) = ((col as f64 + 0.5) / w as f64, (row as f64 + 0.5) / h as f64);
+            let (theta, phi) = (PI * (2.0 * u - 1.0), PI * v);
+            let p = [phi.sin() * theta.sin(), phi.cos(), -phi.sin() * theta.cos()];
+            let s = represent::from_probulator(p);
+            let want = reference::grid_normal(w, h, row, col);
+            assert!((0..3).all(|i| (s[i] - want[i]).abs() <= ROUND_OFF), "texel ({row}, {col}): {s:?} vs {want:?}");
+        }
+    }
+}
+
+#[test]
+fn fitting_every_row_costs_less_than_one_exact_map() {
+    // The bar, on `shlab bench`'s own row: a 1024×512 probe, the
+    // app's 256×128 normals, same run. Measured 0.41× on 2 shared threads.
+    const FITS_OVER_EXACT: f64 = 1.0;
+    let mut md = String::new();
+    let mut json = serde_json::Map::new();
+    shlab_core::bench::representations(&shlab_core::bench::Plan::new(false), &mut md, &mut json).unwrap();
+    let row = &json["representations"];
+    assert_eq!(row["probe"], serde_json::json!([1024, 512]));
+    let ratio = row["fits_over_exact"].as_f64().unwrap();
+    assert!(ratio < FITS_OVER_EXACT, "every fit took {ratio:.2}× the exact map:\n{md}");
+    assert_eq!(row["rows"].as_array().unwrap().len(), represent::registry().len());
+}
