@@ -4,6 +4,7 @@
 
 use shlab::ui::figures::vocabulary;
 use shlab_core::lesson::{self, EMBEDDED};
+use shlab_core::model::measurements::Measurement;
 use shlab_core::scene::Effects;
 
 #[test]
@@ -194,22 +195,68 @@ fn steps_and_questions_parse_and_their_errors_name_file_and_step() {
     assert_eq!(l.steps[1].needs, vec![lesson::Control::Sh]);
     assert_eq!(l.steps[1].expect[0].claim, lesson::Claim::Compare(lesson::Op::About(0.005), 0.02));
     assert_eq!(l.steps[1].expect[1].claim, lesson::Claim::Relative(lesson::Trend::Changes));
-    assert_eq!((l.questions[0].answer.as_str(), l.questions[0].line), ("nrms", 17));
+    assert_eq!((l.questions[0].answer, l.questions[0].line), (Measurement::Nrms, 17));
+    assert_eq!(l.steps[1].expect[0].measurement, Measurement::Nrms);
     assert!(l.questions[0].accepts(0.06, 0.02) && !l.questions[0].accepts(0.08, 0.02));
 
     let cases = [
         ("order = 4, window", "order = 4, colour = 1, window", "step 2", 14, "colour"),
-        ("\"image changes\"", "\"glow changes\"", "step 2", 12, "unknown measurement 'glow'"),
-        ("\"order >= 4\"", "\"order >= four\"", "step 2", 12, "not a number"),
-        ("\"order >= 4\"", "\"order ~= 4\"", "step 2", 12, "tolerance"),
-        ("\"order >= 4\"", "\"order is 4\"", "step 2", 12, "expected NAME"),
-        ("\"image changes\"", "\"image > 3\"", "step 2", 12, "list"),
+        // A check's error names the line its text is on (the step's expect, line 15).
+        ("\"image changes\"", "\"glow changes\"", "step 2", 15, "unknown measurement 'glow'"),
+        ("\"nrms ~= 0.02 +- 0.005\"", "\"nmrs < 0.02\"", "step 2", 15, "unknown measurement 'nmrs'"),
+        ("\"order >= 4\"", "\"order >= four\"", "step 2", 15, "not a number"),
+        ("\"order >= 4\"", "\"order ~= 4\"", "step 2", 15, "tolerance"),
+        ("\"order >= 4\"", "\"order is 4\"", "step 2", 15, "expected NAME"),
+        ("\"image changes\"", "\"image > 3\"", "step 2", 15, "list"),
+        ("\"order >= 4\"]", "\"order >= 4\",\n  \"a_hat_99 > 0\"]", "step 2", 16, "unknown measurement 'a_hat_99'"),
         ("say = \"Look.\"", "say = \"Look.\"\nsoon = 1", "step 1", 11, "soon"),
-        ("answer = \"nrms\"", "answer = \"matrices\"", "question 1", 17, "matrices"),
+        ("answer = \"nrms\"", "answer = \"matrices\"", "question 1", 19, "matrices"),
+        ("answer = \"nrms\"", "answer = \"nrm\"", "question 1", 19, "'nrm'"),
+        ("controls = [\"sh\"]", "controls = [\"sh\", \"knobs\"]", "", 5, "knobs"),
     ];
     for (from, to, at, line, word) in cases {
         let e = error_of(&good.replace(from, to));
         assert_eq!(e.file, "broken.md", "{e}");
         assert!(e.message.contains(at) && e.message.contains(word) && e.line == line, "{from} → {to}: {e}");
     }
+}
+
+/// The lesson panel's live checks: a step done by hand (not by its button)
+/// turns its checks true, measured against the state when it was shown;
+/// a step done by its button out of order says which steps were skipped.
+#[test]
+fn checks_come_true_live_when_a_step_is_done_by_hand() {
+    use shlab_core::lesson::{Live, LiveCheck};
+    use shlab_core::model::{Model, ProbeState, Setting};
+    // The panel evaluates at most every EVALUATE_EVERY_SECONDS; wait past it.
+    let wait = || std::thread::sleep(std::time::Duration::from_secs_f64(1.5 * lesson::EVALUATE_EVERY_SECONDS));
+    let text = "+++\nid = \"x\"\ntitle = \"X\"\nslide = \"S\"\n[scene]\neffects = [\"sh\"]\norder = 2\n\n[[step]]\nsay = \"Order 4.\"\nset = { order = 4 }\nexpect = [\"coefficient_count increases by 10\", \"image changes\"]\n\n[[step]]\nsay = \"Order 6.\"\nset = { order = 6 }\nexpect = [\"coefficient_count ~= 49 +- 0\"]\n+++\nText.\n";
+    let l = lesson::parse("live.md", text, &vocabulary()).unwrap_or_else(|e| panic!("{e}"));
+    let state = ProbeState::from_coefficients("Grace Cathedral (paper)", &shlab_core::assets::PAPER_PRESETS[0].1);
+    let mut model = Model::new(
+        state,
+        shlab_core::scene::Scene::default(),
+        shlab_core::sh::WindowKind::None,
+        std::sync::Arc::new(|| {}),
+        shlab_core::scene::Effects::NONE,
+    );
+    l.open_settled(&mut model, Default::default()).unwrap_or_else(|e| panic!("{e}"));
+    let mut live = Live::new(&l);
+    live.update(&l, &mut model);
+    assert!(!live.done[0], "nothing done yet: {:?}", live.checks[0]);
+    assert!(matches!(live.checks[0][1], LiveCheck::InVerify(_)), "a picture check stays with --verify");
+    // By hand: the order slider, not the step's button.
+    model.apply(&Setting::Order(4));
+    wait();
+    live.update(&l, &mut model);
+    let LiveCheck::Measured(r) = &live.checks[0][0] else { panic!("measured: {:?}", live.checks[0]) };
+    assert!(r.pass && r.shown.contains("9 → 25"), "{r:?}");
+    assert!(live.done[0] && live.current == 1, "the next step is the one to watch");
+
+    // Out of order: step 2 by its button on a fresh visit, step 1 not done.
+    l.open_settled(&mut model, Default::default()).unwrap_or_else(|e| panic!("{e}"));
+    let mut live = Live::new(&l);
+    live.before_button(&l, 1, &mut model);
+    let note = live.notes[1].clone().unwrap_or_default();
+    assert!(note.contains("out of order") && note.contains("step 1"), "{note}");
 }

@@ -14,7 +14,7 @@ pub struct Args {
     /// The exact irradiance instead of SH.
     #[arg(long)]
     exact: bool,
-    /// How --exact sums: hierarchy (tile moments, exact to round-off, about
+    /// How --exact sums: hierarchy (row arcs on an equirect probe, tile moments on the others; exact to round-off, about
     /// O(T·√S)) or brute (every texel for every normal, O(S·T)).
     #[arg(long, default_value = "hierarchy", value_parser = ["hierarchy", "brute"], requires = "exact")]
     method: String,

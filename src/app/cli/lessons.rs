@@ -19,10 +19,15 @@ pub struct Args {
     /// this folder) headlessly and evaluate its checks: one line per step.
     #[arg(long, num_args = 0..=1, default_missing_value = "", value_name = "DIR")]
     verify: Option<String>,
+    /// With --verify: perform every step with its own `set` left out (the
+    /// steps before it done normally) and list the steps whose checks still
+    /// pass: those check nothing about what the step does.
+    #[arg(long, requires = "verify")]
+    skip_sets: bool,
 }
 
 pub fn run(args: Args) -> Result<(), super::CliError> {
-    let Args { check, verify } = args;
+    let Args { check, verify, skip_sets } = args;
     let known = shlab::ui::figures::vocabulary();
     let dir = verify.as_deref().filter(|d| !d.is_empty()).or(check.as_deref());
     let lessons = match dir {
@@ -30,6 +35,9 @@ pub fn run(args: Args) -> Result<(), super::CliError> {
         None => shlab_core::lesson::embedded(&known),
     };
     let lessons = lessons?;
+    if verify.is_some() && skip_sets {
+        return skip_sets_all(&lessons).map_err(super::CliError::Verify);
+    }
     if verify.is_some() {
         return verify_all(&lessons).map_err(super::CliError::Verify);
     }
@@ -66,17 +74,55 @@ impl Offscreen {
     }
 }
 
-fn verify_all(lessons: &[shlab_core::lesson::Lesson]) -> Result<(), String> {
-    let start = std::time::Instant::now();
+/// The model `--verify` starts from: the default probe, a default scene.
+fn verify_model() -> Model {
     let state = ProbeState::new(shlab_core::assets::default_probe());
     let waker = std::sync::Arc::new(|| {});
-    let mut model = Model::new(
+    Model::new(
         state,
         Scene::default(),
         shlab_core::sh::WindowKind::None,
         waker,
         shlab_render::Bindings::exact_effects(),
-    );
+    )
+}
+
+/// Most steps that may pass with their `set` left out: the look steps
+/// (each says why in a comment in its lesson).
+pub const SKIP_SET_PASSES_ALLOWED: usize = 3;
+
+/// `--verify --skip-sets`: every step with its own `set` left out; lists
+/// those whose checks still pass and ends with `N steps still pass`. Fails
+/// when more than [`SKIP_SET_PASSES_ALLOWED`] do.
+fn skip_sets_all(lessons: &[shlab_core::lesson::Lesson]) -> Result<(), String> {
+    let mut model = verify_model();
+    let mut offscreen = Offscreen { renderer: None, uploaded: Uploaded::default() };
+    let mut pixels = |scene: &Scene, state: &ProbeState, id: ProbeId, turned: &[[f64; 3]]| {
+        offscreen.pixels(scene, state, id, turned)
+    };
+    let mut passing = 0;
+    for lesson in lessons {
+        let steps = lesson.steps.len();
+        let results = verify::run_lesson_as(lesson, &mut model, &mut pixels, verify::Mode::SkipSets);
+        for (r, step) in results.iter().take(steps).zip(&lesson.steps) {
+            if r.passed() {
+                passing += 1;
+                let why = if step.set.is_empty() { " (it sets nothing: a look step)" } else { "" };
+                println!("still passes without its set{why}: {r}");
+            }
+        }
+    }
+    println!("{passing} steps still pass");
+    if passing > SKIP_SET_PASSES_ALLOWED {
+        Err(format!("{passing} steps pass with their set left out (at most {SKIP_SET_PASSES_ALLOWED} may)"))
+    } else {
+        Ok(())
+    }
+}
+
+fn verify_all(lessons: &[shlab_core::lesson::Lesson]) -> Result<(), String> {
+    let start = std::time::Instant::now();
+    let mut model = verify_model();
     let mut offscreen = Offscreen { renderer: None, uploaded: Uploaded::default() };
     let mut pixels = |scene: &Scene, state: &ProbeState, id: ProbeId, turned: &[[f64; 3]]| {
         offscreen.pixels(scene, state, id, turned)

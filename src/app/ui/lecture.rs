@@ -51,6 +51,8 @@ pub struct Lecture {
     watched: Option<Watched>,
     /// The student's answers to the shown lesson's questions.
     answers: Vec<Answer>,
+    /// The shown lesson's checks, live (reset when a lesson is shown).
+    live: Option<shlab_core::lesson::Live>,
 }
 
 /// What was typed for a question and the verdict of its check.
@@ -83,6 +85,7 @@ impl Lecture {
             #[cfg(not(target_arch = "wasm32"))]
             watched: None,
             answers: Vec::new(),
+            live: None,
         };
         #[cfg(not(target_arch = "wasm32"))]
         if let Some(dir) = dir {
@@ -135,12 +138,39 @@ impl Lecture {
         }
         self.current = Some(i);
         self.answers.clear();
+        self.live = Some(shlab_core::lesson::Live::new(&self.lessons[i]));
         let lesson = &self.lessons[i];
         if let Some((scene, window)) = self.states.get(&i) {
             model.apply(&Setting::Scene(Box::new(scene.clone()), *window));
             lesson.enter(model);
         } else {
             lesson.open(model);
+        }
+    }
+
+    /// One frame of the shown lesson's live checks ([`shlab_core::lesson::Live::update`]).
+    pub fn update_live(&mut self, model: &mut Model) {
+        let Some(i) = self.current else { return };
+        if let (Some(live), Some(lesson)) = (self.live.as_mut(), self.lessons.get(i)) {
+            live.update(lesson, model);
+        }
+    }
+
+    /// The shown lesson's live checks.
+    pub fn live(&self) -> Option<&shlab_core::lesson::Live> {
+        self.live.as_ref()
+    }
+
+    /// Step `step` of the shown lesson, as its button does it: measured
+    /// against the state before it, then its controls moved.
+    pub fn do_step(&mut self, step: usize, model: &mut Model) {
+        let Some(lesson) = self.current.and_then(|i| self.lessons.get(i)) else { return };
+        let Some(s) = lesson.steps.get(step) else { return };
+        if let Some(live) = self.live.as_mut() {
+            live.before_button(lesson, step, model);
+        }
+        for setting in &s.set {
+            model.apply(setting);
         }
     }
 
@@ -161,15 +191,20 @@ impl Lecture {
     /// The keys a presentation clicker sends: Right/PgDn, Left/PgUp; F
     /// toggles presenter mode and Escape leaves it.
     pub fn keys(&mut self, ctx: &egui::Context, model: &mut Model) {
-        if ctx.egui_wants_keyboard_input() || self.lessons.is_empty() {
+        if self.lessons.is_empty() {
             return;
         }
+        // PgUp/PgDn (what a clicker sends) always; the arrows only while no
+        // control has focus (with one, they move between controls or a
+        // slider); F and Escape unless a text field takes the keys.
+        let typing = ctx.egui_wants_keyboard_input();
+        let free = ctx.memory(|m| m.focused().is_none());
         let (next, previous, presenter, escape) = ctx.input(|i| {
             (
-                i.key_pressed(egui::Key::ArrowRight) || i.key_pressed(egui::Key::PageDown),
-                i.key_pressed(egui::Key::ArrowLeft) || i.key_pressed(egui::Key::PageUp),
-                i.key_pressed(egui::Key::F),
-                i.key_pressed(egui::Key::Escape),
+                i.key_pressed(egui::Key::PageDown) || (free && i.key_pressed(egui::Key::ArrowRight)),
+                i.key_pressed(egui::Key::PageUp) || (free && i.key_pressed(egui::Key::ArrowLeft)),
+                !typing && i.key_pressed(egui::Key::F),
+                !typing && i.key_pressed(egui::Key::Escape),
             )
         });
         let n = self.lessons.len();
@@ -296,6 +331,7 @@ impl Lecture {
                 self.lessons = lessons;
                 self.current = current.and_then(|id| self.lessons.iter().position(|l| l.id == id));
                 self.states.clear();
+                self.live = self.current().map(shlab_core::lesson::Live::new);
             }
             Err(errors) => {
                 model.errors.extend(errors.iter().map(|e| format!("{e} (kept the previous lessons)")));
@@ -309,6 +345,7 @@ impl Lecture {
         self.lessons = lessons;
         self.current = None;
         self.states.clear();
+        self.live = None;
     }
 }
 

@@ -14,22 +14,26 @@
 //! Figure ids are checked against the figures the app has (its registry
 //! hands them in as a [`Vocabulary`]).
 
+mod live;
 mod open;
 mod step;
+pub use live::{EVALUATE_EVERY_SECONDS, Live, LiveCheck};
 pub use open::SETTLE_SECONDS;
 pub mod verify;
 
 use step::settings;
-pub use step::{Check, Claim, Op, Question, Step, Trend};
+pub use step::{Check, Claim, Least, Op, Question, Step, Trend};
 
-use crate::model::measurements;
+use crate::model::measurements::Measurement;
 use crate::scene::{Effects, MAX_ORDER, MeshKind};
 use crate::sh::WindowKind;
 use serde::Deserialize;
 use std::fmt;
 
-/// A control section a lesson may show.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+/// A control section a lesson may show; a lesson names it in lower case
+/// (serde's names: `controls = ["sh", "probe"]`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum Control {
     Probe,
     Mesh,
@@ -65,8 +69,11 @@ impl Control {
         }
     }
 
+    /// Reads a lesson's name for it (serde's names, as the file parses).
     pub fn from_name(name: &str) -> Option<Control> {
-        Control::ALL.into_iter().find(|c| c.name() == name)
+        use serde::de::IntoDeserializer;
+        let name: serde::de::value::StrDeserializer<'_, serde::de::value::Error> = name.into_deserializer();
+        Control::deserialize(name).ok()
     }
 }
 
@@ -155,7 +162,7 @@ struct FrontMatter {
     #[serde(default)]
     scene: SceneFile,
     #[serde(default)]
-    controls: Vec<String>,
+    controls: Vec<Control>,
     figure: Option<String>,
     #[serde(default)]
     step: Vec<StepFile>,
@@ -216,7 +223,7 @@ struct CoefficientFile {
     l: usize,
     m: i32,
     value: f64,
-    channel: Option<String>,
+    channel: Option<crate::model::edit::Channel>,
 }
 
 /// `light = { … }` in a step: index counts from 1 as the panel does.
@@ -290,6 +297,12 @@ fn line_of_key(text: &str, key: &str) -> usize {
         .map_or(1, |i| i + 1)
 }
 
+/// Line of the first occurrence of `needle` at or after line `from` (that
+/// line itself when it does not occur).
+fn line_in(text: &str, from: usize, needle: &str) -> usize {
+    text.lines().enumerate().skip(from.saturating_sub(1)).find(|(_, l)| l.contains(needle)).map_or(from, |(i, _)| i + 1)
+}
+
 /// "step N: " or "question N: " when `line` lies in that table, else "".
 fn table_at(text: &str, line: usize) -> String {
     let mut at = String::new();
@@ -344,16 +357,7 @@ pub fn parse(file: &str, text: &str, known: &Vocabulary) -> Result<Lesson, Lesso
     if let Some(p) = s.probe.as_deref().filter(|p| !known.probes.contains(p)) {
         return Err(field("probe", format!("scene.probe: unknown probe '{p}' ({})", known.probes.join(", "))));
     }
-    let controls = matter
-        .controls
-        .iter()
-        .map(|c| {
-            Control::from_name(c).ok_or_else(|| {
-                let names: Vec<&str> = Control::ALL.iter().map(|c| c.name()).collect();
-                field("controls", format!("controls: unknown panel '{c}' ({})", names.join(", ")))
-            })
-        })
-        .collect::<Result<Vec<_>, _>>()?;
+    let controls = matter.controls;
     if let Some(m) = &s.material {
         let unit = [("ka", m.ka), ("kd", m.kd), ("ks", m.ks)];
         if let Some((name, v)) = unit.iter().find(|(_, v)| v.is_some_and(|v| !(0.0..=1.0).contains(&v))) {
@@ -384,7 +388,13 @@ pub fn parse(file: &str, text: &str, known: &Vocabulary) -> Result<Lesson, Lesso
         let line = step_lines.get(i).copied().unwrap_or(1);
         let at = |m: String| err(line, format!("step {}: {m}", i + 1));
         let (set, needs) = settings(&step.set, known).map_err(at)?;
-        let expect = step.expect.iter().map(|c| Check::parse(c)).collect::<Result<Vec<_>, _>>().map_err(at)?;
+        let mut expect = Vec::new();
+        for c in &step.expect {
+            // A check's error names the line its text is on.
+            let check = Check::parse(c)
+                .map_err(|m| err(line_in(text, line, &format!("\"{c}\"")), format!("step {}: {m}", i + 1)))?;
+            expect.push(check);
+        }
         if step.say.trim().is_empty() {
             return Err(at("say is empty".into()));
         }
@@ -394,21 +404,24 @@ pub fn parse(file: &str, text: &str, known: &Vocabulary) -> Result<Lesson, Lesso
     let mut questions = Vec::new();
     for (i, q) in matter.question.iter().enumerate() {
         let line = question_lines.get(i).copied().unwrap_or(1);
-        if measurements::kind(&q.answer) != Some(false) {
-            return Err(err(
-                line,
-                format!(
-                    "question {}: answer '{}' is not a number measurement ({})",
-                    i + 1,
-                    q.answer,
-                    measurements::names()
-                ),
-            ));
-        }
+        let answer = match Measurement::from_name(&q.answer) {
+            Some(m) if !m.is_list() => m,
+            _ => {
+                return Err(err(
+                    line_in(text, line, &format!("\"{}\"", q.answer)),
+                    format!(
+                        "question {}: answer '{}' is not a number measurement ({})",
+                        i + 1,
+                        q.answer,
+                        Measurement::names()
+                    ),
+                ));
+            }
+        };
         if q.tolerance.is_nan() || q.tolerance < 0.0 {
             return Err(err(line, format!("question {}: tolerance {} must be ≥ 0", i + 1, q.tolerance)));
         }
-        questions.push(Question { ask: q.ask.clone(), answer: q.answer.clone(), tolerance: q.tolerance, line });
+        questions.push(Question { ask: q.ask.clone(), answer, tolerance: q.tolerance, line });
     }
     if body.trim().is_empty() {
         return Err(err(line_of(text, text.len()), "the lesson has no text below the front matter".into()));
@@ -449,13 +462,10 @@ impl Lesson {
         if let Some(o) = s.order {
             scene.order = o;
         }
-        let mut camera = crate::scene::Camera::default();
-        if let Some([yaw, pitch, distance]) = s.camera {
-            camera.yaw = yaw.to_radians();
-            camera.orbit(0.0, pitch.to_radians());
-            camera.zoom(distance / camera.distance);
-        }
-        scene.camera = camera;
+        scene.camera = match s.camera {
+            Some([yaw, pitch, distance]) => crate::scene::Camera::from_degrees(yaw, pitch, distance),
+            None => crate::scene::Camera::default(),
+        };
         if let Some(m) = s.material {
             let target = &mut scene.material;
             target.ka = m.ka.unwrap_or(target.ka);

@@ -4,7 +4,8 @@
 
 use super::{Control, SetFile, Vocabulary};
 use crate::model::edit::Channel;
-use crate::model::{LightChange, Setting, measurements};
+use crate::model::measurements::Measurement;
+use crate::model::{LightChange, Setting};
 use crate::scene::{Effects, LightKind, MAX_ORDER, MeshKind};
 use crate::sh::WindowKind;
 
@@ -19,13 +20,43 @@ pub enum Op {
     About(f64),
 }
 
-/// How a check compares a measurement with the step before.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// How a check compares a measurement with the step before. A rise or a
+/// fall states its least size: 0.01% is not "decreases".
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Trend {
     Changes,
     Unchanged,
-    Increases,
-    Decreases,
+    Increases(Least),
+    Decreases(Least),
+}
+
+/// The least size of a rise or fall: `by 0.01` (in the measurement's own
+/// units) or `by 20%` (of the value before).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Least {
+    By(f64),
+    Percent(f64),
+}
+
+impl Least {
+    /// The least |after − before| this asks for, given the value before.
+    pub fn of(self, before: f64) -> f64 {
+        match self {
+            Least::By(x) => x,
+            Least::Percent(p) => p / 100.0 * before.abs(),
+        }
+    }
+
+    fn parse(text: &str, word: &str) -> Result<Least, String> {
+        let (number, percent) = match word.strip_suffix('%') {
+            Some(n) => (n, true),
+            None => (word, false),
+        };
+        let v = parse_number(number)
+            .filter(|v| *v > 0.0)
+            .ok_or_else(|| format!("'{text}': the least change '{word}' is not a number > 0"))?;
+        Ok(if percent { Least::Percent(v) } else { Least::By(v) })
+    }
 }
 
 /// What a check asks of its measurement.
@@ -40,22 +71,27 @@ pub enum Claim {
 pub struct Check {
     /// As written (for the report).
     pub text: String,
-    pub name: String,
+    pub measurement: Measurement,
     pub claim: Claim,
 }
 
 impl Check {
-    /// Parses `NAME OP NUMBER [+- TOL]` or `NAME changes|unchanged|increases|decreases`.
+    /// Parses `NAME OP NUMBER [+- TOL]`, `NAME changes|unchanged` or
+    /// `NAME increases|decreases by LEAST` (LEAST a number or a percentage).
     pub fn parse(text: &str) -> Result<Check, String> {
         let words: Vec<&str> = text.split_whitespace().collect();
         let name = words.first().copied().unwrap_or_default();
-        let list = measurements::kind(name)
-            .ok_or_else(|| format!("'{text}': unknown measurement '{name}' ({})", measurements::names()))?;
+        let measurement = Measurement::from_name(name)
+            .ok_or_else(|| format!("'{text}': unknown measurement '{name}' ({})", Measurement::names()))?;
+        let list = measurement.is_list();
         let claim = match words.as_slice() {
             [_, "changes"] => Claim::Relative(Trend::Changes),
             [_, "unchanged"] => Claim::Relative(Trend::Unchanged),
-            [_, "increases"] => Claim::Relative(Trend::Increases),
-            [_, "decreases"] => Claim::Relative(Trend::Decreases),
+            [_, "increases", "by", least] => Claim::Relative(Trend::Increases(Least::parse(text, least)?)),
+            [_, "decreases", "by", least] => Claim::Relative(Trend::Decreases(Least::parse(text, least)?)),
+            [_, "increases" | "decreases"] => {
+                return Err(format!("'{text}': say by how much at least: '{text} by 0.01' or '{text} by 10%'"));
+            }
             [_, op, number, rest @ ..] => {
                 let value = parse_number(number).ok_or_else(|| format!("'{text}': '{number}' is not a number"))?;
                 let op = match (*op, rest) {
@@ -72,21 +108,23 @@ impl Check {
                     ("~=", _) => return Err(format!("'{text}': ~= needs a tolerance: '{name} ~= {number} +- TOL'")),
                     _ => {
                         return Err(format!(
-                            "'{text}': expected NAME <|<=|>|>= NUMBER, NAME ~= NUMBER +- TOL or NAME changes|unchanged|increases|decreases"
+                            "'{text}': expected NAME <|<=|>|>= NUMBER, NAME ~= NUMBER +- TOL, NAME changes|unchanged or NAME increases|decreases by LEAST"
                         ));
                     }
                 };
                 Claim::Compare(op, value)
             }
             _ => {
-                return Err(format!("'{text}': expected NAME OP NUMBER or NAME changes|unchanged|increases|decreases"));
+                return Err(format!(
+                    "'{text}': expected NAME OP NUMBER, NAME changes|unchanged or NAME increases|decreases by LEAST"
+                ));
             }
         };
-        let ordered = matches!(claim, Claim::Compare(..) | Claim::Relative(Trend::Increases | Trend::Decreases));
+        let ordered = matches!(claim, Claim::Compare(..) | Claim::Relative(Trend::Increases(_) | Trend::Decreases(_)));
         if list && ordered {
             return Err(format!("'{text}': {name} is a list: only 'changes' or 'unchanged' apply to it"));
         }
-        Ok(Check { text: text.to_string(), name: name.to_string(), claim })
+        Ok(Check { text: text.to_string(), measurement, claim })
     }
 }
 
@@ -133,8 +171,8 @@ impl Step {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Question {
     pub ask: String,
-    /// A number measurement's name.
-    pub answer: String,
+    /// A number measurement.
+    pub answer: Measurement,
     /// Largest accepted |typed − measured|.
     pub tolerance: f64,
     pub line: usize,
@@ -194,20 +232,23 @@ pub(super) fn settings(s: &SetFile, known: &Vocabulary) -> Result<(Vec<Setting>,
         set.push(Setting::Window(kind));
         need(Control::Sh, &mut needs);
     }
-    for (value, make) in
-        [(s.rotation, Setting::Rotation as fn(f32) -> Setting), (s.exposure, Setting::Exposure as fn(f32) -> Setting)]
-    {
+    // The probe's yaw slider and 'turn the probe' are in the Probe section;
+    // the exposure slider is in the SH one.
+    for (value, make, control) in [
+        (s.rotation, Setting::Rotation as fn(f32) -> Setting, Control::Probe),
+        (s.exposure, Setting::Exposure as fn(f32) -> Setting, Control::Sh),
+    ] {
         if let Some(v) = value {
             if !v.is_finite() {
                 return Err(format!("set: {v} is not a finite number"));
             }
             set.push(make(v));
-            need(Control::Sh, &mut needs);
+            need(control, &mut needs);
         }
     }
     if let Some(on) = s.spin {
         set.push(Setting::Spin(on));
-        need(Control::Sh, &mut needs);
+        need(Control::Probe, &mut needs);
     }
     if let Some(m) = &s.material {
         set.push(Setting::Material { ka: m.ka, kd: m.kd, ks: m.ks, m: m.m });
@@ -265,11 +306,7 @@ pub(super) fn settings(s: &SetFile, known: &Vocabulary) -> Result<(Vec<Setting>,
                 c.l, c.m, c.value
             ));
         }
-        let channel = match &c.channel {
-            None => Channel::All,
-            Some(name) => Channel::from_name(name)
-                .ok_or_else(|| format!("set.coefficient.channel: unknown channel '{name}' ({})", Channel::names()))?,
-        };
+        let channel = c.channel.unwrap_or(Channel::All);
         set.push(Setting::Coefficient { l: c.l, m: c.m, channel, value: c.value });
         need(Control::Probe, &mut needs);
     }

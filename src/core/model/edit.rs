@@ -13,12 +13,16 @@ pub const EDITABLE_ORDER: usize = 2;
 /// Which colour channels a coefficient slider moves: all three together
 /// (the slider is the luminance, the channel mean, and the colour is kept)
 /// or one of R, G, B alone (the slider is that channel's L_lm).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, serde::Deserialize)]
 pub enum Channel {
     #[default]
+    #[serde(rename = "all", alias = "All", alias = "ALL")]
     All,
+    #[serde(alias = "r")]
     R,
+    #[serde(alias = "g")]
     G,
+    #[serde(alias = "b")]
     B,
 }
 
@@ -36,9 +40,13 @@ impl Channel {
         }
     }
 
-    /// Reads a name (case-insensitive): all, r, g, b.
+    /// Reads a name as a lesson file does (serde's names: all, R, G, B,
+    /// either case).
     pub fn from_name(name: &str) -> Option<Channel> {
-        Channel::ALL.into_iter().find(|c| c.name().eq_ignore_ascii_case(name.trim()))
+        use serde::Deserialize;
+        use serde::de::IntoDeserializer;
+        let name: serde::de::value::StrDeserializer<'_, serde::de::value::Error> = name.trim().into_deserializer();
+        Channel::deserialize(name).ok()
     }
 
     /// The names, for messages.

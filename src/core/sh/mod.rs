@@ -290,6 +290,47 @@ pub fn clamped_cosine(l: usize) -> f64 {
     }
 }
 
+/// Legendre P_l(x) by the three-term recurrence.
+pub fn legendre(l: usize, x: f64) -> f64 {
+    let (mut p0, mut p1) = (1.0, x);
+    if l == 0 {
+        return p0;
+    }
+    for k in 1..l {
+        let p2 = ((2 * k + 1) as f64 * x * p1 - k as f64 * p0) / (k + 1) as f64;
+        (p0, p1) = (p1, p2);
+    }
+    p1
+}
+
+/// Steps of the midpoint rule [`phong_lobe`] integrates θ ∈ [0, π/2] with.
+pub const PHONG_LOBE_STEPS: usize = 4096;
+
+/// Λ_l of a Phong lobe max(0, cos θ)^s about the reflected direction:
+/// its band-l response normalised to band 0,
+/// Λ_l = ∫ cos^s θ P_l(cos θ) dω / ∫ cos^s θ dω (by quadrature). The
+/// clamped cosine is s = 1 (and then Λ_l = Â_l / π). A glossy lobe (large
+/// s) keeps many bands where the diffuse one keeps three.
+pub fn phong_lobe(l: usize, s: f64) -> f64 {
+    let h = std::f64::consts::FRAC_PI_2 / PHONG_LOBE_STEPS as f64;
+    let (mut top, mut bottom) = (0.0, 0.0);
+    for i in 0..PHONG_LOBE_STEPS {
+        let t = (i as f64 + 0.5) * h;
+        let w = t.cos().powf(s) * t.sin();
+        top += w * legendre(l, t.cos());
+        bottom += w;
+    }
+    top / bottom
+}
+
+/// Ramamoorthi & Hanrahan 2002's approximation of [`phong_lobe`] for
+/// large s: Λ_l ≈ exp(−l²/2s). Derivation: cos^s θ ≈ exp(−sθ²/2) and
+/// P_l(cos θ) ≈ J_0(lθ) near θ = 0, and the Hankel transform of a Gaussian,
+/// ∫ e^{−sθ²/2} J_0(lθ) θ dθ / ∫ e^{−sθ²/2} θ dθ = e^{−l²/2s}.
+pub fn phong_lobe_approx(l: usize, s: f64) -> f64 {
+    (-((l * l) as f64) / (2.0 * s)).exp()
+}
+
 /// RGB SH coefficients in k order.
 pub type Coefficients = Vec<[f64; 3]>;
 

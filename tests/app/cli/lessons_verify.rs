@@ -99,3 +99,25 @@ expect = ["image changes"]"#;
     assert!(!ok, "{out}");
     assert!(out.starts_with("FAIL hidden step 1") && out.contains("hidden control(s) mesh"), "{out}");
 }
+
+/// Most steps `--skip-sets` may find passing without their own `set`
+/// (the look steps, each explained in its lesson).
+const SKIP_SET_PASSES: usize = 3;
+/// Lessons other issues are rewriting, not yet held to it: the engines'
+/// conventions (issue 25) and the representations (issue 27).
+const SKIP_SET_NOT_YET: &[&str] = &["conventions", "beyond-nine-numbers"];
+
+#[test]
+fn few_steps_pass_with_their_own_set_left_out() {
+    let (_, out, err) = shlab(&["lessons", "--verify", "--skip-sets"]);
+    let last = out.lines().last().unwrap_or_default();
+    let all: usize = last
+        .strip_suffix(" steps still pass")
+        .and_then(|n| n.parse().ok())
+        .unwrap_or_else(|| panic!("last line '{last}':\n{out}\n{err}"));
+    let passing: Vec<&str> = out.lines().filter(|l| l.starts_with("still passes")).collect();
+    assert_eq!(passing.len(), all, "{out}");
+    let held: Vec<&&str> =
+        passing.iter().filter(|l| !SKIP_SET_NOT_YET.iter().any(|id| l.contains(&format!("PASS {id} step")))).collect();
+    assert!(held.len() <= SKIP_SET_PASSES, "{} steps pass without their set:\n{out}", held.len());
+}

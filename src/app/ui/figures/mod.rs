@@ -15,18 +15,24 @@
 
 mod bands;
 mod brute_force;
+mod bump_profile;
 pub mod conventions;
 mod gallery;
 mod hard_cases;
 mod lambert;
 mod layouts;
+mod lecture_map;
+mod lighting;
+mod lobe_bands;
 mod lobes;
 mod maps;
 pub mod matrices;
 mod nine_terms;
 mod order_cost;
 mod plot;
+mod probe_blend;
 mod projection;
+mod reflection;
 mod results;
 
 use eframe::egui;
@@ -81,7 +87,13 @@ pub trait Figure {
 /// Every figure the app draws, in lecture order.
 pub fn registry() -> Vec<Box<dyn Figure>> {
     vec![
+        Box::new(lecture_map::LectureMap),
+        Box::new(lighting::LightingLine(lighting::Split::Terms)),
+        Box::new(lighting::LightingLine(lighting::Split::Lights)),
+        Box::new(reflection::Reflection),
+        Box::new(lobe_bands::LobeBands::default()),
         Box::new(layouts::Layouts::default()),
+        Box::new(bump_profile::BumpProfile),
         Box::new(maps::Maps::directional()),
         Box::new(maps::Maps::precomputed()),
         Box::new(brute_force::BruteForceCost::default()),
@@ -95,6 +107,7 @@ pub fn registry() -> Vec<Box<dyn Figure>> {
         Box::new(projection::Projection::default()),
         Box::new(matrices::Matrices),
         Box::new(results::Results::default()),
+        Box::new(probe_blend::ProbeBlend),
         Box::new(conventions::Conventions::default()),
     ]
 }

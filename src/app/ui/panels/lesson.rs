@@ -37,7 +37,9 @@ pub fn panel_ui(ui: &mut egui::Ui, lecture: &mut Lecture, model: &mut Model, pre
                     pick = Some(i);
                 }
             }
-        });
+        })
+        .response
+        .on_hover_text("the lessons, in order");
     if let Some(i) = pick {
         lecture.go_to(i, model);
     }
@@ -46,10 +48,23 @@ pub fn panel_ui(ui: &mut egui::Ui, lecture: &mut Lecture, model: &mut Model, pre
         ui.label("Step through the lecture with the Left and Right arrow keys (or PgUp/PgDn); F for presenter mode.");
         return;
     };
+    lecture.update_live(model);
+    let live = lecture.live().map(|l| (l.current, l.checks.clone(), l.done.clone(), l.notes.clone()));
+    let (current, checks, done, notes) = live.unwrap_or_default();
     ui.heading(&lesson.title);
     ui.label(egui::RichText::new(format!("slide: {}", lesson.slide)).italics());
     let caption = lecture.caption().map(str::to_string);
     let (steps, questions) = (&lesson.steps, &lesson.questions);
+    let mut pressed = None;
+    // In presenter mode the step being worked on and its checks stay on
+    // screen above the text, which scrolls below them.
+    if presenter && let Some(step) = steps.get(current) {
+        ui.add_space(4.0);
+        egui::Frame::group(ui.style()).show(ui, |ui| {
+            ui.strong(format!("Now: step {} of {}", current + 1, steps.len()));
+            step_ui(ui, current, step, &checks, &done, &notes, &mut pressed);
+        });
+    }
     egui::ScrollArea::vertical().auto_shrink([false, true]).show(ui, |ui| {
         let (_, markdown) = lecture.current_with_markdown();
         egui_commonmark::CommonMarkViewer::new().show(ui, markdown, &lesson.text);
@@ -57,17 +72,7 @@ pub fn panel_ui(ui: &mut egui::Ui, lecture: &mut Lecture, model: &mut Model, pre
             ui.add_space(8.0);
             ui.strong("Try this");
             for (i, step) in steps.iter().enumerate() {
-                ui.horizontal_wrapped(|ui| {
-                    // A step that moves nothing is something to look at.
-                    if !step.set.is_empty() && ui.small_button(format!("{}", i + 1)).on_hover_text("do it").clicked() {
-                        for setting in &step.set {
-                            model.apply(setting);
-                        }
-                    } else if step.set.is_empty() {
-                        ui.label(format!("{}.", i + 1));
-                    }
-                    ui.label(&step.say);
-                });
+                step_ui(ui, i, step, &checks, &done, &notes, &mut pressed);
             }
         }
         for (i, q) in questions.iter().enumerate() {
@@ -81,6 +86,53 @@ pub fn panel_ui(ui: &mut egui::Ui, lecture: &mut Lecture, model: &mut Model, pre
             ui.strong("The figure");
             let (_, markdown) = lecture.current_with_markdown();
             egui_commonmark::CommonMarkViewer::new().show(ui, markdown, caption);
+        }
+    });
+    if let Some(i) = pressed {
+        lecture.do_step(i, model);
+    }
+}
+
+/// Green for a check that holds.
+const PASS: egui::Color32 = egui::Color32::from_rgb(40, 170, 70);
+
+/// One step: its button (or number), what it says, and under it its checks
+/// with their live values; a note when it was done out of order.
+fn step_ui(
+    ui: &mut egui::Ui,
+    i: usize,
+    step: &shlab_core::lesson::Step,
+    checks: &[Vec<shlab_core::lesson::LiveCheck>],
+    done: &[bool],
+    notes: &[Option<String>],
+    pressed: &mut Option<usize>,
+) {
+    ui.horizontal_wrapped(|ui| {
+        // A step that moves nothing is something to look at.
+        if !step.set.is_empty() && ui.small_button(format!("{}", i + 1)).on_hover_text("do it").clicked() {
+            *pressed = Some(i);
+        } else if step.set.is_empty() {
+            ui.label(format!("{}.", i + 1));
+        }
+        let say = egui::RichText::new(&step.say);
+        ui.label(if done.get(i) == Some(&true) { say.color(PASS) } else { say });
+    });
+    ui.indent(("checks", i), |ui| {
+        for (k, check) in checks.get(i).map(Vec::as_slice).unwrap_or_default().iter().enumerate() {
+            use shlab_core::lesson::LiveCheck;
+            let (text, color) = match check {
+                LiveCheck::Waiting(t) => (format!("… {t}"), ui.visuals().weak_text_color()),
+                LiveCheck::InVerify(t) => {
+                    (format!("▣ {t} (a check of the picture: lessons --verify)"), ui.visuals().weak_text_color())
+                }
+                LiveCheck::Measured(r) if r.pass => (format!("✓ {}", r.shown), PASS),
+                LiveCheck::Measured(r) => (format!("○ {}", r.shown), ui.visuals().text_color()),
+            };
+            ui.label(egui::RichText::new(&text).small().color(color));
+            super::marks::text(ui, &format!("step {} check {}", i + 1, k + 1), &text);
+        }
+        if let Some(Some(note)) = notes.get(i) {
+            ui.label(egui::RichText::new(note).small().italics());
         }
     });
 }
@@ -114,7 +166,7 @@ fn question_ui(
 fn verdict(typed: &str, q: &shlab_core::lesson::Question, model: &mut Model) -> String {
     let number = typed.trim().trim_end_matches('%').parse::<f64>();
     let percent = typed.trim().ends_with('%');
-    match (number, model.measure(&q.answer, &mut |_, _, _, _| Err("no pixels here".into()))) {
+    match (number, model.measure(q.answer, &mut |_, _, _, _| Err("no pixels here".into()))) {
         (Err(_), _) => "type a number".to_string(),
         (_, Err(e)) => e,
         (Ok(t), Ok(shlab_core::model::Value::Number(v))) => {
