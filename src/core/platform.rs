@@ -102,3 +102,131 @@ pub fn mark(step: &str) {
         hook(step);
     }
 }
+
+/// The numbers a real FFT works on: realfft's natively; in wasm (no FFT,
+/// the rows take the direct DFT) the arithmetic the DFT needs.
+#[cfg(not(target_arch = "wasm32"))]
+pub trait FftNum: realfft::FftNum {}
+#[cfg(not(target_arch = "wasm32"))]
+impl<T: realfft::FftNum> FftNum for T {}
+/// The numbers a real FFT works on: realfft's natively; in wasm (no FFT,
+/// the rows take the direct DFT) the arithmetic the DFT needs.
+#[cfg(target_arch = "wasm32")]
+pub trait FftNum:
+    Copy
+    + Send
+    + Sync
+    + std::fmt::Debug
+    + std::ops::Add<Output = Self>
+    + std::ops::Sub<Output = Self>
+    + std::ops::Mul<Output = Self>
+    + 'static
+{
+}
+#[cfg(target_arch = "wasm32")]
+impl<T> FftNum for T where
+    T: Copy
+        + Send
+        + Sync
+        + std::fmt::Debug
+        + std::ops::Add<Output = T>
+        + std::ops::Sub<Output = T>
+        + std::ops::Mul<Output = T>
+        + 'static
+{
+}
+
+/// Whether [`RealFft`] exists here (natively, realfft with its AVX code
+/// chosen at run time; the browser's wasm has none).
+pub const HAS_FFT: bool = cfg!(not(target_arch = "wasm32"));
+
+/// A forward real FFT of one length, planned once.
+pub struct RealFft<T: FftNum> {
+    #[cfg(not(target_arch = "wasm32"))]
+    plan: std::sync::Arc<dyn realfft::RealToComplex<T>>,
+    #[cfg(target_arch = "wasm32")]
+    _never: std::marker::PhantomData<T>,
+}
+
+impl<T: FftNum> std::fmt::Debug for RealFft<T> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("RealFft")
+    }
+}
+
+/// A [`RealFft`]'s input, output and scratch, one set per thread.
+pub struct FftBuffers<T: FftNum> {
+    #[cfg(not(target_arch = "wasm32"))]
+    input: Vec<T>,
+    #[cfg(not(target_arch = "wasm32"))]
+    output: Vec<realfft::num_complex::Complex<T>>,
+    #[cfg(not(target_arch = "wasm32"))]
+    scratch: Vec<realfft::num_complex::Complex<T>>,
+    #[cfg(target_arch = "wasm32")]
+    _never: std::marker::PhantomData<T>,
+}
+
+impl<T: FftNum> std::fmt::Debug for FftBuffers<T> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("FftBuffers")
+    }
+}
+
+impl<T: FftNum> RealFft<T> {
+    /// The plan for rows of `width` samples; None where there is no FFT ([`HAS_FFT`]).
+    pub fn new(width: usize) -> Option<RealFft<T>> {
+        #[cfg(not(target_arch = "wasm32"))]
+        return Some(RealFft { plan: realfft::RealFftPlanner::<T>::new().plan_fft_forward(width) });
+        #[cfg(target_arch = "wasm32")]
+        {
+            let _ = width;
+            None
+        }
+    }
+
+    /// Buffers of the plan's sizes.
+    pub fn buffers(&self) -> FftBuffers<T> {
+        #[cfg(not(target_arch = "wasm32"))]
+        return FftBuffers {
+            input: self.plan.make_input_vec(),
+            output: self.plan.make_output_vec(),
+            scratch: self.plan.make_scratch_vec(),
+        };
+        #[cfg(target_arch = "wasm32")]
+        FftBuffers { _never: std::marker::PhantomData }
+    }
+
+    /// Transforms the row `fill` writes into the input and hands
+    /// `each(m, re, im)` the bins 0..=`bins` of X_m = Σ_j x_j e^{−2πijm/W}.
+    pub fn forward(
+        &self,
+        buffers: &mut FftBuffers<T>,
+        fill: impl FnOnce(&mut [T]),
+        bins: usize,
+        mut each: impl FnMut(usize, T, T),
+    ) {
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            fill(&mut buffers.input);
+            // The lengths come from the plan's own make_*_vec, so this
+            // cannot fail.
+            self.plan
+                .process_with_scratch(&mut buffers.input, &mut buffers.output, &mut buffers.scratch)
+                .expect("buffers made by the plan");
+            for (m, x) in buffers.output.iter().take(bins + 1).enumerate() {
+                each(m, x.re, x.im);
+            }
+        }
+        #[cfg(target_arch = "wasm32")]
+        {
+            let _ = (buffers, fill, bins, &mut each);
+        }
+    }
+}
+
+/// Lets pulp's wasm path use simd128 where the module was built with it
+/// (.cargo/config.toml gives every wasm32 build `+simd128`); nothing natively.
+pub fn enable_simd() {
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    pulp::wasm::enable_simd128();
+}

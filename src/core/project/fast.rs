@@ -36,30 +36,7 @@ use crate::sh::{Coefficients, ShBasis, coefficient_count, grid_phi, grid_theta, 
 
 /// The element type of the folded rows and tables: f32 (twice the SIMD
 /// width) or f64 (the reference accuracy).
-#[cfg(not(target_arch = "wasm32"))]
-pub trait Sample: realfft::FftNum + Default + std::ops::AddAssign {
-    fn of_f32(v: f32) -> Self;
-    fn of_f64(v: f64) -> Self;
-    fn widened(self) -> f64;
-    /// The six dot products of [`dot6`] in this type's SIMD vectors.
-    fn dot6<S: pulp::Simd>(simd: S, cos: &[Self], sin: &[Self], a: [&[Self]; 3], b: [&[Self]; 3]) -> [f64; 6];
-}
-
-/// The element type of the folded rows and tables: f32 (twice the SIMD
-/// width) or f64 (the reference accuracy).
-#[cfg(target_arch = "wasm32")]
-pub trait Sample:
-    Copy
-    + Default
-    + Send
-    + Sync
-    + std::fmt::Debug
-    + std::ops::Add<Output = Self>
-    + std::ops::Sub<Output = Self>
-    + std::ops::Mul<Output = Self>
-    + std::ops::AddAssign
-    + 'static
-{
+pub trait Sample: crate::platform::FftNum + Default + std::ops::AddAssign {
     fn of_f32(v: f32) -> Self;
     fn of_f64(v: f64) -> Self;
     fn widened(self) -> f64;
@@ -145,7 +122,7 @@ pub enum RowTransform {
 /// The transform [`project_separable_f32`] picks for `order` on rows of
 /// `width` texels.
 pub fn row_transform_for(order: usize, width: usize) -> RowTransform {
-    if order >= FFT_FROM_ORDER && order < width / 2 && cfg!(not(target_arch = "wasm32")) {
+    if order >= FFT_FROM_ORDER && order < width / 2 && crate::platform::HAS_FFT {
         RowTransform::Fft
     } else {
         RowTransform::Dft
@@ -178,10 +155,9 @@ pub(super) fn project_folded<T: Sample>(probe: &Probe, order: usize, transform: 
     let basis = ShBasis::<f64>::new(order);
     let n = coefficient_count(order);
     let pairs = h.div_ceil(2);
-    // The web build compiles this crate with simd128 (web/build.sh), so
-    // the module already requires it: let pulp's wasm path use it too.
-    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-    pulp::wasm::enable_simd128();
+    // The web build compiles this crate with simd128 (.cargo/config.toml),
+    // so the module already requires it: let pulp's wasm path use it too.
+    crate::platform::enable_simd();
     let arch = pulp::Arch::new();
     parallel::map_reduce(
         pairs,
@@ -295,10 +271,8 @@ struct RowPlan<T: Sample> {
     quarter: usize,
     cos: Vec<T>,
     sin: Vec<T>,
-    #[cfg(not(target_arch = "wasm32"))]
-    fft: Option<std::sync::Arc<dyn realfft::RealToComplex<T>>>,
+    fft: Option<crate::platform::RealFft<T>>,
     /// e^{−iπm/W} (the half-texel shift of φ_j), for the FFT path.
-    #[cfg(not(target_arch = "wasm32"))]
     shift: Vec<(f64, f64)>,
 }
 
@@ -306,12 +280,7 @@ struct RowPlan<T: Sample> {
 /// R, G, B), and the FFT's buffers.
 struct RowBuffers<T: Sample> {
     folded: Vec<T>,
-    #[cfg(not(target_arch = "wasm32"))]
-    fft_in: Vec<T>,
-    #[cfg(not(target_arch = "wasm32"))]
-    fft_out: Vec<realfft::num_complex::Complex<T>>,
-    #[cfg(not(target_arch = "wasm32"))]
-    fft_scratch: Vec<realfft::num_complex::Complex<T>>,
+    fft: Option<crate::platform::FftBuffers<T>>,
 }
 
 impl<T: Sample> RowPlan<T> {
@@ -329,51 +298,25 @@ impl<T: Sample> RowPlan<T> {
                 }
             }
         }
-        #[cfg(not(target_arch = "wasm32"))]
         let shift = (0..=order)
             .map(|m| {
                 let (s, c) = (-std::f64::consts::PI * m as f64 / width as f64).sin_cos();
                 (c, s)
             })
             .collect();
-        #[cfg(not(target_arch = "wasm32"))]
-        let fft = use_fft.then(|| realfft::RealFftPlanner::<T>::new().plan_fft_forward(width));
-        RowPlan {
-            width,
-            order,
-            quarter,
-            cos,
-            sin,
-            #[cfg(not(target_arch = "wasm32"))]
-            fft,
-            #[cfg(not(target_arch = "wasm32"))]
-            shift,
-        }
+        let fft = if use_fft { crate::platform::RealFft::new(width) } else { None };
+        RowPlan { width, order, quarter, cos, sin, fft, shift }
     }
 
     fn buffers(&self) -> RowBuffers<T> {
-        #[cfg(not(target_arch = "wasm32"))]
-        let (fft_in, fft_out, fft_scratch) = match &self.fft {
-            Some(f) => (f.make_input_vec(), f.make_output_vec(), f.make_scratch_vec()),
-            None => (Vec::new(), Vec::new(), Vec::new()),
-        };
-        RowBuffers {
-            folded: vec![T::default(); 12 * self.quarter],
-            #[cfg(not(target_arch = "wasm32"))]
-            fft_in,
-            #[cfg(not(target_arch = "wasm32"))]
-            fft_out,
-            #[cfg(not(target_arch = "wasm32"))]
-            fft_scratch,
-        }
+        RowBuffers { folded: vec![T::default(); 12 * self.quarter], fft: self.fft.as_ref().map(|f| f.buffers()) }
     }
 
     /// A_m, B_m (m ≤ L, per channel) of one row of interleaved RGB pixels.
     #[inline(always)]
     fn fourier<S: pulp::Simd>(&self, simd: S, pixels: &[[f32; 3]], buffers: &mut RowBuffers<T>, out: &mut [[f64; 3]]) {
-        #[cfg(not(target_arch = "wasm32"))]
-        if let Some(fft) = &self.fft {
-            self.fourier_fft(fft.as_ref(), pixels, buffers, out);
+        if let (Some(fft), Some(fft_buffers)) = (&self.fft, &mut buffers.fft) {
+            self.fourier_fft(fft, pixels, fft_buffers, out);
             return;
         }
         self.fold(pixels, &mut buffers.folded);
@@ -443,30 +386,26 @@ impl<T: Sample> RowPlan<T> {
     }
 
     /// One real FFT per channel; A_m − iB_m = e^{−iπm/W}·X_m.
-    #[cfg(not(target_arch = "wasm32"))]
     fn fourier_fft(
         &self,
-        fft: &dyn realfft::RealToComplex<T>,
+        fft: &crate::platform::RealFft<T>,
         pixels: &[[f32; 3]],
-        buffers: &mut RowBuffers<T>,
+        buffers: &mut crate::platform::FftBuffers<T>,
         out: &mut [[f64; 3]],
     ) {
         for ch in 0..3 {
-            for (dst, p) in buffers.fft_in.iter_mut().zip(pixels) {
-                *dst = T::of_f32(p[ch]);
-            }
-            // The lengths come from the plan's own make_*_vec, so this
-            // cannot fail.
-            fft.process_with_scratch(&mut buffers.fft_in, &mut buffers.fft_out, &mut buffers.fft_scratch)
-                .expect("buffers made by the plan");
-            for m in 0..=self.order {
-                let x = buffers.fft_out[m];
+            let fill = |input: &mut [T]| {
+                for (dst, p) in input.iter_mut().zip(pixels) {
+                    *dst = T::of_f32(p[ch]);
+                }
+            };
+            fft.forward(buffers, fill, self.order, |m, xr, xi| {
                 let (c, s) = self.shift[m];
-                let (xr, xi) = (x.re.widened(), x.im.widened());
+                let (xr, xi) = (xr.widened(), xi.widened());
                 let (re, im) = (xr * c - xi * s, xr * s + xi * c);
                 out[2 * m][ch] = re;
                 out[2 * m + 1][ch] = -im;
-            }
+            });
         }
     }
 }
