@@ -28,4 +28,5 @@ mod cli;
 mod gpu;
 mod input;
 mod lessons;
+mod publish;
 mod stress;
