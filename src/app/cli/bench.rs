@@ -34,14 +34,14 @@ pub struct Args {
     /// Print JSON instead of Markdown.
     #[arg(long)]
     json: bool,
-    /// Only these tables, comma-separated: projection, transforms, exact,
+    /// Only these tables, comma-separated: projection, transforms, exact, represent,
     /// frames, decode (default: all).
     #[arg(long, value_delimiter = ',')]
     only: Vec<String>,
 }
 
 /// The tables `--only` may name, in the order they print.
-const TOPICS: [&str; 5] = ["projection", "transforms", "exact", "frames", "decode"];
+const TOPICS: [&str; 6] = ["projection", "transforms", "exact", "represent", "frames", "decode"];
 
 pub fn run(args: Args) -> Result<(), String> {
     let plan = if args.web { Plan::web() } else { Plan::new(args.quick) };
@@ -75,6 +75,9 @@ pub fn run(args: Args) -> Result<(), String> {
     }
     if wanted("exact") {
         bench::exact(&plan, &mut md, &mut json)?;
+    }
+    if wanted("represent") {
+        bench::representations(&plan, &mut md, &mut json)?;
     }
     if wanted("frames") {
         frames(&plan, &mut md, &mut json);

@@ -30,6 +30,8 @@ pub enum CliError {
     UnknownEngine { name: String },
     /// `--preset` with an id that is not one.
     UnknownPreset { id: String },
+    /// `shlab compare --rows` with a name that is no representation.
+    UnknownRepresentation { name: String },
     /// An order above [`super::CLI_MAX_ORDER`].
     OrderTooHigh { order: usize },
     /// `--cutoff` not a positive finite number.
@@ -71,6 +73,9 @@ impl fmt::Display for CliError {
             CliError::UnknownPreset { id } => {
                 let ids: Vec<&str> = shlab_core::assets::presets().iter().map(|p| p.id).collect();
                 write!(f, "unknown preset '{id}' ({})", ids.join(", "))
+            }
+            CliError::UnknownRepresentation { name } => {
+                write!(f, "unknown representation '{name}' ({}, or shN)", shlab_core::represent::names().join(", "))
             }
             CliError::OrderTooHigh { order } => {
                 write!(f, "order {order} is above the supported maximum of {}", super::CLI_MAX_ORDER)

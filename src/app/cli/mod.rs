@@ -4,6 +4,7 @@
 //! (probe, window, sizes) and their clap value parsers live here.
 
 mod bench;
+mod compare;
 mod convert;
 mod error;
 mod failure;
@@ -99,6 +100,8 @@ enum Command {
     Convert(convert::Args),
     /// Time projection, exact irradiance, frames and decoding on this machine (Markdown or --json).
     Bench(bench::Args),
+    /// Every irradiance representation (SH, non-linear L1, ZH3, ambient cube, Ambient Dice, SGs) against the exact map.
+    Compare(compare::Args),
 }
 
 /// Largest order the CLI accepts: the basis is stable well beyond, but the
@@ -214,6 +217,7 @@ fn execute(command: Command) -> Result<(), CliError> {
         Command::Lessons(args) => lessons::run(args),
         Command::Convert(args) => convert::run(args),
         Command::Bench(args) => bench::run(args).map_err(CliError::Bench),
+        Command::Compare(args) => compare::run(args),
     }
 }
 

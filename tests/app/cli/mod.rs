@@ -1,6 +1,7 @@
 //! The `shlab` command line, run as a user runs it.
 
 mod bench;
+mod compare;
 mod conventions;
 mod dering;
 mod lessons_verify;
