@@ -230,3 +230,29 @@ pub fn enable_simd() {
     #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
     pulp::wasm::enable_simd128();
 }
+
+/// The SIMD instruction set the projection's loops run with on this CPU
+/// (chosen at run time natively, at build time in wasm): what pulp's
+/// dispatch runs, for the benchmarks' tables.
+pub fn simd_level() -> &'static str {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
+            "AVX2+FMA (x86-64-v3, chosen at run time)"
+        } else {
+            "SSE2 (x86-64 baseline)"
+        }
+    }
+    #[cfg(target_arch = "aarch64")]
+    {
+        "NEON"
+    }
+    #[cfg(target_arch = "wasm32")]
+    {
+        if cfg!(target_feature = "simd128") { "wasm simd128" } else { "wasm scalar (no simd128)" }
+    }
+    #[cfg(not(any(target_arch = "x86_64", target_arch = "aarch64", target_arch = "wasm32")))]
+    {
+        "scalar"
+    }
+}

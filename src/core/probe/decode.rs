@@ -147,7 +147,6 @@ pub(super) fn sanitize(pixels: &mut [[f32; 3]]) -> LoadReport {
     report
 }
 
-#[cfg(not(target_arch = "wasm32"))]
 pub(super) fn read_file(path: &str) -> Result<Vec<u8>, ProbeError> {
     std::fs::read(path).map_err(|e| ProbeError::Io { file: path.into(), reason: e.to_string() })
 }
@@ -225,8 +224,8 @@ fn decode_exr(name: &str, bytes: &[u8]) -> Result<Image, ProbeError> {
         .all_channels()
         .first_valid_layer()
         .all_attributes();
-    #[cfg(target_arch = "wasm32")]
-    let reader = reader.non_parallel();
+    // In parallel where the platform has threads (exr's own rayon).
+    let reader = if crate::platform::THREADS { reader } else { reader.non_parallel() };
     let image = reader.from_buffered(Cursor::new(bytes)).map_err(|e| decode_err(name, e))?;
     let layer = &image.layer_data;
     let (width, height) = (layer.size.width(), layer.size.height());
@@ -329,7 +328,6 @@ pub fn linear_to_srgb(v: f32) -> f32 {
 
 /// Writes linear RGB pixels to `.exr` (float), `.hdr` (RGBE) or `.png`
 /// (multiplied by `png_scale`, clamped, sRGB-encoded), chosen by extension.
-#[cfg(not(target_arch = "wasm32"))]
 pub fn write_image(
     path: &str,
     width: usize,

@@ -45,9 +45,7 @@ mod layout;
 
 pub use layout::{FACE_CELLS_IN_HCROSS, FACE_NAMES, Geometry, Layout, PixelPosition, probe_to_world, world_to_probe};
 
-#[cfg(not(target_arch = "wasm32"))]
 use decode::read_file;
-#[cfg(not(target_arch = "wasm32"))]
 pub use decode::write_image;
 pub use decode::{MAX_BLOCK_BYTES, MAX_DECODE_BYTES, MAX_TEXELS, decode_image, linear_to_srgb, srgb_to_linear};
 use decode::{check_dimensions, sanitize};
@@ -185,8 +183,8 @@ impl Probe {
     }
 
     /// Reads a probe from disk. A path containing `{face}` names six face
-    /// files, `{face}` standing for px, nx, py, ny, pz, nz in turn.
-    #[cfg(not(target_arch = "wasm32"))]
+    /// files, `{face}` standing for px, nx, py, ny, pz, nz in turn. (In
+    /// the browser there are no files to read: an error says so.)
     pub fn load(path: &str, choice: LayoutChoice) -> Result<Probe, ProbeError> {
         if path.contains("{face}") {
             let mut faces = Vec::with_capacity(6);

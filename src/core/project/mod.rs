@@ -50,28 +50,9 @@ pub fn project_fast(probe: &Probe, order: usize) -> Coefficients {
 }
 
 /// The SIMD instruction set the projection's loops run with on this CPU
-/// (chosen at run time natively, at build time in wasm).
+/// ([`crate::platform::simd_level`]).
 pub fn simd_level() -> &'static str {
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
-            "AVX2+FMA (x86-64-v3, chosen at run time)"
-        } else {
-            "SSE2 (x86-64 baseline)"
-        }
-    }
-    #[cfg(target_arch = "aarch64")]
-    {
-        "NEON"
-    }
-    #[cfg(target_arch = "wasm32")]
-    {
-        if cfg!(target_feature = "simd128") { "wasm simd128" } else { "wasm scalar (no simd128)" }
-    }
-    #[cfg(not(any(target_arch = "x86_64", target_arch = "aarch64", target_arch = "wasm32")))]
-    {
-        "scalar"
-    }
+    crate::platform::simd_level()
 }
 
 fn add_into(mut a: Vec<[f64; 3]>, b: Vec<[f64; 3]>) -> Vec<[f64; 3]> {

@@ -38,8 +38,7 @@ impl RowArcs {
         let done = AtomicUsize::new(0);
         // The loops over a ring's normals are compiled for the CPU's widest
         // vectors (AVX2 where present), chosen at run time.
-        #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-        pulp::wasm::enable_simd128();
+        crate::platform::enable_simd();
         let arch = pulp::Arch::new();
         let chunks = parallel::map(GRID_CHUNKS, |c| {
             let mut sums = GridSums::new(width, height);
