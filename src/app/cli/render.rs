@@ -33,7 +33,7 @@ pub struct Args {
     /// sphere, torus, plane, teapot or objects.
     #[arg(long, default_value = "sphere", value_parser = MeshKind::parse)]
     mesh: MeshKind,
-    /// Comma-separated: ambient,diffuse,specular,blinn,sh,exact,error,reflection,bump,background.
+    /// Comma-separated: ambient,diffuse,specular,blinn,sh,exact,error,reflection,bump,background,radiance,split.
     #[arg(long, default_value = "ambient,diffuse,specular", value_parser = Effects::parse)]
     effects: Effects,
     #[arg(long, default_value_t = 2)]
