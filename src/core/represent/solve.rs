@@ -94,7 +94,8 @@ fn solve_subset(g: &[f64], k: usize, b: &[f64], subset: &[usize]) -> Vec<f64> {
     let scale = (0..k).map(|i| g[i * k + i].abs()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
     let mut pivot_ok = vec![true; n];
     for col in 0..n {
-        let p = (col..n).max_by(|&x, &y| a[x * (n + 1) + col].abs().total_cmp(&a[y * (n + 1) + col].abs())).unwrap();
+        let p =
+            (col..n).max_by(|&x, &y| a[x * (n + 1) + col].abs().total_cmp(&a[y * (n + 1) + col].abs())).unwrap_or(col);
         if a[p * (n + 1) + col].abs() < 1e-14 * scale {
             pivot_ok[col] = false;
             continue;
