@@ -106,6 +106,9 @@ pub enum Measurement {
     NrmsAt(usize),
     /// c1..c5, `cN`.
     Constant(usize),
+    /// A representation's number on the loaded probe (issue 27):
+    /// `nrms_ROW`, `negative_ROW`, `bytes_ROW`, `cost_ROW` ([`crate::represent::RowQuantity`]).
+    Representation(crate::represent::RowQuantity),
 }
 
 impl Measurement {
@@ -152,11 +155,12 @@ impl Measurement {
     ];
 
     /// The patterns, one example each (N = 0), for the reference.
-    pub const PATTERNS: [Measurement; 4] = [
+    pub const PATTERNS: [Measurement; 5] = [
         Measurement::AHat(0),
         Measurement::CosineLobe(0),
         Measurement::NrmsAt(0),
         Measurement::Constant(0),
+        Measurement::Representation(crate::represent::RowQuantity::EXAMPLE),
     ];
 
     /// Whether it reads the rendered viewport (those are checked by
@@ -179,7 +183,7 @@ impl Measurement {
                 | M::ExactBrightestElevation
                 | M::ExactContrast
                 | M::MaxErrorOfTotal
-        )
+        ) || matches!(self, M::Representation(q) if q.quantity.reads_exact())
     }
 
     /// Name (with `N` where a pattern takes a number), unit and what it
@@ -377,6 +381,24 @@ impl Measurement {
                 Plain,
                 "the polynomial constant c1..c5 of the 9-term formula",
             ),
+            M::Representation(q) => match q.quantity {
+                crate::represent::Quantity::Nrms => (
+                    "nrms_ROW",
+                    Fraction,
+                    "nrms of a representation (shlab compare's ROW, - as _) on the probe",
+                ),
+                crate::represent::Quantity::Negative => (
+                    "negative_ROW",
+                    Fraction,
+                    "share of the sphere where a representation's E is < 0",
+                ),
+                crate::represent::Quantity::Bytes => {
+                    ("bytes_ROW", Count, "f32 bytes per probe of a representation")
+                }
+                crate::represent::Quantity::Cost => {
+                    ("cost_ROW", Count, "multiply-adds per pixel of a representation")
+                }
+            },
         }
     }
 
@@ -388,6 +410,7 @@ impl Measurement {
             | Measurement::CosineLobe(n)
             | Measurement::NrmsAt(n)
             | Measurement::Constant(n) => name.replace('N', &n.to_string()),
+            Measurement::Representation(q) => q.name(),
             _ => name.to_string(),
         }
     }
@@ -419,6 +442,9 @@ impl Measurement {
         }
         if let Some(rest) = name.strip_prefix("nrms_order_") {
             return number(rest).map(Measurement::NrmsAt);
+        }
+        if let Some(q) = crate::represent::RowQuantity::from_name(name) {
+            return Some(Measurement::Representation(q));
         }
         let c = name.strip_prefix('c')?.parse::<usize>().ok()?;
         (1..=5).contains(&c).then_some(Measurement::Constant(c))
@@ -679,6 +705,20 @@ impl Model {
                 )
             }
             M::Constant(c) => Number(sh::polynomial_constants()[c - 1]),
+            M::Representation(q) => {
+                if q.quantity.reads_exact() {
+                    self.settle_exact()?;
+                }
+                let empty = crate::reference::IrradianceMap { width: 0, height: 0, values: Vec::new() };
+                let state = &self.state;
+                let exact = state.exact.as_ref().unwrap_or(&empty);
+                let input = crate::represent::FitInput {
+                    probe: &state.probe,
+                    radiance: &state.radiance,
+                    exact,
+                };
+                Number(q.measure(&input))
+            }
             M::Nrms | M::MaxRel => {
                 self.settle_exact()?;
                 let e = self.error().ok_or("no exact irradiance for this probe")?;
