@@ -221,6 +221,10 @@ fn steps_and_questions_parse_and_their_errors_name_file_and_step() {
     }
 }
 
+/// How long the live checks may take to see a step done by hand (the
+/// minimum certificate of order 4 on sunrise takes well under a second).
+const LIVE_LIMIT_SECONDS: f64 = 30.0;
+
 /// The lesson panel's live checks: a step done by hand (not by its button)
 /// turns its checks true, measured against the state when it was shown;
 /// a step done by its button out of order says which steps were skipped.
@@ -232,7 +236,8 @@ fn checks_come_true_live_when_a_step_is_done_by_hand() {
     let wait = || std::thread::sleep(std::time::Duration::from_secs_f64(1.5 * lesson::EVALUATE_EVERY_SECONDS));
     let text = "+++\nid = \"x\"\ntitle = \"X\"\nslide = \"S\"\n[scene]\neffects = [\"sh\"]\norder = 2\n\n[[step]]\nsay = \"Order 4.\"\nset = { order = 4 }\nexpect = [\"coefficient_count increases by 10\", \"image changes\"]\n\n[[step]]\nsay = \"Order 6.\"\nset = { order = 6 }\nexpect = [\"coefficient_count ~= 49 +- 0\"]\n+++\nText.\n";
     let l = lesson::parse("live.md", text, &vocabulary()).unwrap_or_else(|e| panic!("{e}"));
-    let state = ProbeState::from_coefficients("Grace Cathedral (paper)", &shlab_core::assets::PAPER_PRESETS[0].1);
+    // A probe with an image: a 9-number table cannot go above order 2.
+    let state = ProbeState::new(shlab_core::assets::default_probe());
     let mut model = Model::new(
         state,
         shlab_core::scene::Scene::default(),
@@ -247,8 +252,13 @@ fn checks_come_true_live_when_a_step_is_done_by_hand() {
     assert!(matches!(live.checks[0][1], LiveCheck::InVerify(_)), "a picture check stays with --verify");
     // By hand: the order slider, not the step's button.
     model.apply(&Setting::Order(4));
-    wait();
-    live.update(&l, &mut model);
+    // Frames go on as the app's do, until the model's work is done.
+    let start = std::time::Instant::now();
+    while !live.done[0] && start.elapsed().as_secs_f64() < LIVE_LIMIT_SECONDS {
+        model.advance(Default::default(), 0.01);
+        wait();
+        live.update(&l, &mut model);
+    }
     let LiveCheck::Measured(r) = &live.checks[0][0] else { panic!("measured: {:?}", live.checks[0]) };
     assert!(r.pass && r.shown.contains("9 → 25"), "{r:?}");
     assert!(live.done[0] && live.current == 1, "the next step is the one to watch");

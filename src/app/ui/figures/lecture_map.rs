@@ -20,7 +20,7 @@ const STAGES: [(&str, &[&str]); 4] = [
             "9 numbers: 25% / 8% / 1%",
             "cost, hard cases",
             "projection as sums",
-            "E = nᵀMn",
+            "E = n^T M n",
             "results, games",
         ],
     ),
@@ -69,8 +69,10 @@ impl Figure for LectureMap {
                 let y = column.center().y;
                 let (from, to) = (egui::pos2(column.right() + 2.0, y), egui::pos2(column.right() + gap - 2.0, y));
                 painter.arrow(from, to - from, egui::Stroke::new(2.0, visuals.text_color()));
-                let label = painter.layout(link.to_string(), font.clone(), visuals.weak_text_color(), gap * 2.5);
-                painter.galley(egui::pos2(from.x - gap * 0.75, y + 6.0), label, visuals.weak_text_color());
+                // What leads on, at the foot of the stage it leaves.
+                let label = painter.layout(format!("→ {link}"), font.clone(), visuals.weak_text_color(), width - 10.0);
+                let at = egui::pos2(column.left() + 5.0, column.bottom() - 5.0 - label.size().y);
+                painter.galley(at, label, visuals.weak_text_color());
             }
         }
         crate::ui::panels::marks::place(ui, "lecture-map", response.rect);

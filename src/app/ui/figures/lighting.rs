@@ -33,18 +33,35 @@ fn mean(v: [f32; 3]) -> f64 {
 }
 
 /// Surface point of the unit sphere at `s` (−1..1) across the camera's
-/// view, on the great circle through the camera's eye and the sphere's
-/// horizontal right: left limb to right limb.
+/// view, limb to limb, on the great circle through the point facing the
+/// eye and the first light's highlight (the half vector of the light and
+/// the eye), so the line crosses the highlight; horizontal without lights.
 fn point(scene: &Scene, s: f64) -> Hit {
     let unit = |v: [f32; 3]| {
         let len = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt().max(1e-12);
         v.map(|x| x / len)
     };
+    let dot = |a: [f32; 3], b: [f32; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
     let eye = unit(scene.camera.eye());
     // +Y × eye: the camera's right, horizontal.
     let right = if eye[0].abs() + eye[2].abs() > 1e-6 { unit([eye[2], 0.0, -eye[0]]) } else { [1.0, 0.0, 0.0] };
+    let side = scene
+        .lights
+        .iter()
+        .find(|l| l.enabled)
+        .map(|l| {
+            let h = unit([0, 1, 2].map(|k| unit(l.position)[k] + eye[k]));
+            [0, 1, 2].map(|k| h[k] - dot(h, eye) * eye[k])
+        })
+        .filter(|v| dot(*v, *v) > 1e-6)
+        .map(|v| {
+            let v = unit(v);
+            // Left to right as seen: the side's right-hand half first.
+            if dot(v, right) < 0.0 { v.map(|x| -x) } else { v }
+        })
+        .unwrap_or(right);
     let angle = (s * std::f64::consts::FRAC_PI_2) as f32;
-    let n = unit([0, 1, 2].map(|k| eye[k] * angle.cos() + right[k] * angle.sin()));
+    let n = unit([0, 1, 2].map(|k| eye[k] * angle.cos() + side[k] * angle.sin()));
     Hit { position: n, normal: n }
 }
 
@@ -78,7 +95,7 @@ impl Figure for LightingLine {
         let plot = Plot::new(self.id().as_str())
             .height(height)
             .legend(super::plot::legend())
-            .x_axis_label("across the sphere, left limb (−1) to right limb (+1), as seen now")
+            .x_axis_label("across the sphere through the highlight, limb (−1) to limb (+1), as seen now")
             .show(ui, |p| match self.0 {
                 Split::Terms => {
                     p.line(Line::new("ambient I_a k_a", curve(&|t| mean(t.ambient))).color(colours[3]));
