@@ -150,7 +150,6 @@ pub struct Renderer {
     /// The shader texts the pipelines are built from ([`reload`]).
     sources: ShaderSources,
     /// Natively: the `shaders/` folder reread when it changes (debug builds).
-    #[cfg(not(target_arch = "wasm32"))]
     watch: Option<reload::ShaderWatch>,
 }
 
@@ -222,11 +221,13 @@ impl Renderer {
             depth: None,
             multisampled: None,
             sources: ShaderSources::embedded(),
-            // Debug builds edit shaders live; release keeps the embedded texts.
-            #[cfg(all(not(target_arch = "wasm32"), debug_assertions))]
-            watch: reload::ShaderWatch::repository(),
-            #[cfg(all(not(target_arch = "wasm32"), not(debug_assertions)))]
-            watch: None,
+            // Native debug builds edit shaders live; release builds and the
+            // browser keep the embedded texts.
+            watch: if cfg!(debug_assertions) && shlab_core::platform::NATIVE {
+                reload::ShaderWatch::repository()
+            } else {
+                None
+            },
         }
     }
 

@@ -102,28 +102,20 @@ impl Renderer {
 
     /// Watches `dir` (a `shaders/` folder) from now on: each
     /// [`Renderer::render`] rereads it when a file changed, at most about
-    /// once a second. Debug builds watch the repository's own folder.
-    #[cfg(not(target_arch = "wasm32"))]
+    /// once a second. Debug builds watch the repository's own folder
+    /// natively (the browser has no folder: a watch there never finds one).
     pub fn watch_shaders(&mut self, dir: std::path::PathBuf) {
         self.watch = Some(ShaderWatch::new(dir));
     }
 
     /// Whether a shader folder is watched (the app then repaints about once a second).
     pub fn watching_shaders(&self) -> bool {
-        #[cfg(not(target_arch = "wasm32"))]
-        {
-            self.watch.is_some()
-        }
-        #[cfg(target_arch = "wasm32")]
-        {
-            false
-        }
+        self.watch.is_some()
     }
 
     /// Rereads the watched folder if it changed and rebuilds what it
     /// affects; Ok(None) when nothing was reread.
     pub fn poll_shader_files(&mut self) -> Result<Option<Rebuild>, ShaderError> {
-        #[cfg(not(target_arch = "wasm32"))]
         if let Some(sources) = self.watch.as_mut().map(ShaderWatch::poll).transpose()?.flatten() {
             return self.reload_shaders(sources).map(Some);
         }
@@ -131,21 +123,18 @@ impl Renderer {
     }
 }
 
-/// How often the watched folder's file times are read.
-#[cfg(not(target_arch = "wasm32"))]
-const POLL_INTERVAL: std::time::Duration = std::time::Duration::from_secs(1);
+/// How often the watched folder's file times are read, in seconds.
+const POLL_INTERVAL_SECONDS: f64 = 1.0;
 
 /// A `shaders/` folder and the newest file time seen in it.
-#[cfg(not(target_arch = "wasm32"))]
 #[derive(Debug)]
 pub struct ShaderWatch {
     dir: std::path::PathBuf,
     /// Newest modification time of the files, when last read.
     seen: Option<std::time::SystemTime>,
-    checked: Option<std::time::Instant>,
+    checked: Option<shlab_core::platform::Timer>,
 }
 
-#[cfg(not(target_arch = "wasm32"))]
 impl ShaderWatch {
     /// Watches `dir`; the first [`ShaderWatch::poll`] reads it.
     pub fn new(dir: std::path::PathBuf) -> ShaderWatch {
@@ -160,10 +149,10 @@ impl ShaderWatch {
     }
 
     /// New texts when a file changed since the last read (checked at most
-    /// once per [`POLL_INTERVAL`]); an unreadable file is an error, and is
+    /// once per [`POLL_INTERVAL_SECONDS`]); an unreadable file is an error, and is
     /// not retried until a file changes again.
     pub fn poll(&mut self) -> Result<Option<ShaderSources>, ShaderError> {
-        if self.checked.is_some_and(|t| t.elapsed() < POLL_INTERVAL) {
+        if self.checked.is_some_and(|t| t.seconds() < POLL_INTERVAL_SECONDS) {
             return Ok(None);
         }
         self.poll_now()
@@ -171,7 +160,7 @@ impl ShaderWatch {
 
     /// [`ShaderWatch::poll`] without the interval (tests).
     pub fn poll_now(&mut self) -> Result<Option<ShaderSources>, ShaderError> {
-        self.checked = Some(std::time::Instant::now());
+        self.checked = Some(shlab_core::platform::Timer::start());
         let newest = ShaderFile::ALL
             .iter()
             .filter_map(|f| std::fs::metadata(self.dir.join(f.path().trim_start_matches("shaders/"))).ok())

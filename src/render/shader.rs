@@ -170,7 +170,6 @@ impl ShaderSources {
 
     /// Reads every file from `dir` (the `shaders/` folder); an unreadable
     /// file is an error naming it.
-    #[cfg(not(target_arch = "wasm32"))]
     pub fn read_dir(dir: &std::path::Path) -> Result<ShaderSources, ShaderError> {
         let mut sources = ShaderSources::embedded();
         for file in ShaderFile::ALL {
