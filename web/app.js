@@ -411,6 +411,22 @@ try {
       }
     }, 200);
     setInterval(postRequests, 50);
+    // A picture for slides (P, or "save PNG" in the status line): the app
+    // makes the PNG, the page downloads it. window.shlabPictures lists them.
+    window.shlabPictures = [];
+    setInterval(() => {
+      if (restarting || current().has_panicked()) return;
+      const picture = current().take_picture();
+      if (!picture) return;
+      const name = picture.name(), png = picture.take_png();
+      picture.free();
+      window.shlabPictures.push({ name, bytes: png.length });
+      const link = document.createElement("a");
+      link.href = URL.createObjectURL(new Blob([png], { type: "image/png" }));
+      link.download = name;
+      link.click();
+      setTimeout(() => URL.revokeObjectURL(link.href), 60_000);
+    }, 250);
     // A panic stops the app: say so instead of leaving a frozen canvas.
     // A lost GPUDevice is seen by the app (wgpu's device-lost callback).
     const watch = setInterval(() => {

@@ -16,6 +16,7 @@ pub mod headless;
 pub mod lecture;
 pub mod panels;
 pub mod recovery;
+pub mod slides;
 pub mod style;
 #[cfg(test)]
 mod tests;
@@ -99,6 +100,8 @@ pub struct ShLabApp {
     /// Why the previous device was lost, once the app has recovered from it.
     recovered_from: Option<String>,
     layout: Layout,
+    /// Pictures for slides and the blank screen (B).
+    slides: slides::Slides,
 }
 
 impl std::fmt::Debug for ShLabApp {
@@ -227,6 +230,7 @@ impl ShLabApp {
             wake,
             recovered_from: None,
             layout: Layout::default(),
+            slides: Default::default(),
         }
     }
 
@@ -318,6 +322,12 @@ impl ShLabApp {
         self.layout
     }
 
+    /// The last picture for slides made (P, "save PNG"), (file name, PNG),
+    /// taken once: the browser's page downloads it.
+    pub fn take_picture(&mut self) -> Option<(String, Vec<u8>)> {
+        self.slides.take_picture()
+    }
+
     /// Takes finished jobs, starts what the scene and figure need, and
     /// resolves what depends on the probe, order and window.
     fn update_model(&mut self, ctx: &egui::Context) {
@@ -333,6 +343,7 @@ impl ShLabApp {
         }
         // The browser's stepped exact map: about 8 ms of rows per frame.
         model.advance(self.lecture.needs(), 0.008);
+        self.slides.keys(ctx);
         self.lecture.keys(ctx, model);
         #[cfg(not(target_arch = "wasm32"))]
         self.lecture.poll_folder(model);
@@ -377,10 +388,15 @@ impl eframe::App for ShLabApp {
         };
         self.update_model(&ctx);
         mark("model updated");
-        let ShLabApp { model, lecture, prefs, viewport, address_bar, layout, .. } = self;
+        let ShLabApp { model, lecture, prefs, viewport, address_bar, layout, slides, .. } = self;
         if prefs.styled != Some((prefs.dark, lecture.presenter)) {
             style::apply(&ctx, prefs.dark, lecture.presenter);
             prefs.styled = Some((prefs.dark, lecture.presenter));
+        }
+        if slides.blank {
+            *layout = Layout::default();
+            slides::blank_ui(ui);
+            return;
         }
         let window = ui.max_rect();
         let presenter = lecture.presenter;
@@ -420,14 +436,17 @@ impl eframe::App for ShLabApp {
                 let mut child = ui.new_child(egui::UiBuilder::new().max_rect(rect));
                 child.set_clip_rect(rect.intersect(ui.clip_rect()));
                 action = lecture.figure_ui(&mut child, model);
+                slides::name_figure(&child, lecture);
                 ui.advance_cursor_after_rect(rect);
             });
         layout.lesson = Some(lesson.response.rect);
         mark("lesson drawn");
         address_bar.follow(&link_of(model, lecture));
         if !presenter {
-            let status = egui::Panel::bottom("status")
-                .show(ui, |ui| panels::status::panel_ui(ui, model, lecture, prefs, viewport));
+            let status = egui::Panel::bottom("status").show(ui, |ui| {
+                panels::status::panel_ui(ui, model, lecture, prefs, viewport);
+                slides.ui(ui, figure);
+            });
             layout.status = Some(status.response.rect);
             mark("status drawn");
         }
@@ -439,6 +458,9 @@ impl eframe::App for ShLabApp {
         if let Some(action) = action {
             self.apply(action);
         }
+        let figure_rect = self.layout.figure;
+        self.slides.frame(&ctx, frame, &mut self.model, &mut self.lecture, &mut self.viewport, figure_rect);
+        slides::focus_ring(&ctx);
         self.spin(&ctx);
         if self.model.busy() {
             ctx.request_repaint_after(std::time::Duration::from_millis(50));

@@ -290,6 +290,37 @@ impl WebHandle {
     }
 }
 
+/// A picture for slides the app made (P, or "save PNG" in the status
+/// line): the page downloads it under its name ([`WebHandle::take_picture`]).
+#[wasm_bindgen]
+#[derive(Debug)]
+pub struct PictureFile {
+    name: String,
+    png: Vec<u8>,
+}
+
+#[wasm_bindgen]
+impl PictureFile {
+    /// Its file name, after the lesson and the order.
+    pub fn name(&self) -> String {
+        self.name.clone()
+    }
+
+    /// The PNG's bytes (taken: a second call is empty).
+    pub fn take_png(&mut self) -> Vec<u8> {
+        std::mem::take(&mut self.png)
+    }
+}
+
+#[wasm_bindgen]
+impl WebHandle {
+    /// The picture for slides made since the last call, or undefined (the page polls this).
+    pub fn take_picture(&self) -> Option<PictureFile> {
+        let (name, png) = self.app()?.take_picture()?;
+        Some(PictureFile { name, png })
+    }
+}
+
 /// The worker's whole part ([`serve`]): reads a job's bytes, does it with
 /// the native thread's function, and returns the answer's bytes. Progress
 /// goes to the worker's `shlabJobProgress`.

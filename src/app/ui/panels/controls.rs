@@ -94,12 +94,15 @@ fn menu<R>(
     contents: impl FnOnce(&mut egui::Ui) -> R,
 ) {
     ui.horizontal(|ui| {
-        ui.label(label);
+        let name = ui.label(label);
+        // Named by its label, as a screen reader reads it.
         egui::ComboBox::from_id_salt(label)
             .width(ui.available_width())
             .truncate()
             .selected_text(selected)
-            .show_ui(ui, contents);
+            .show_ui(ui, contents)
+            .response
+            .labelled_by(name.id);
     });
 }
 

@@ -70,6 +70,12 @@ impl Viewport {
         }
     }
 
+    /// The renderer on the app's device, with what the viewport uploaded
+    /// (a picture for slides is drawn with it).
+    pub fn renderer_mut(&mut self) -> Option<&mut Renderer> {
+        self.renderer.as_mut()
+    }
+
     /// The key's shader size and bindings, and how many pipelines exist.
     pub fn shader_ui(&mut self, ui: &mut egui::Ui, key: Effects, projection: &str) {
         let Some(renderer) = self.renderer.as_mut() else { return };

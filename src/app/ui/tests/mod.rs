@@ -514,6 +514,7 @@ fn no_figure_draws_outside_its_rect() {
 }
 
 mod driven;
+mod keyboard;
 mod pictures;
 
 #[test]
