@@ -56,9 +56,10 @@ pub fn panel_ui(ui: &mut egui::Ui, lecture: &mut Lecture, model: &mut Model, pre
     let caption = lecture.caption().map(str::to_string);
     let (steps, questions) = (&lesson.steps, &lesson.questions);
     let mut pressed = None;
-    // In presenter mode the step being worked on and its checks stay on
-    // screen above the text, which scrolls below them.
-    if presenter && let Some(step) = steps.get(current) {
+    // The step being worked on and its checks stay on screen above the
+    // text, which scrolls below them (in presenter mode too, at 1280×720,
+    // where the text alone fills the column).
+    if let Some(step) = steps.get(current) {
         ui.add_space(4.0);
         egui::Frame::group(ui.style()).show(ui, |ui| {
             ui.strong(format!("Now: step {} of {}", current + 1, steps.len()));
