@@ -533,6 +533,7 @@ pub const EMBEDDED: &[(&str, &str)] = &[
     ("20-results.md", include_str!("../../../lessons/20-results.md")),
     ("21-sh-in-games.md", include_str!("../../../lessons/21-sh-in-games.md")),
     ("22-conventions.md", include_str!("../../../lessons/22-conventions.md")),
+    ("23-beyond-nine-numbers.md", include_str!("../../../lessons/23-beyond-nine-numbers.md")),
 ];
 
 /// Probe names lessons may use: bundled probes, paper presets and the

@@ -30,6 +30,7 @@ pub mod matrices;
 mod nine_terms;
 mod order_cost;
 mod plot;
+mod probe_cost;
 mod probe_blend;
 mod projection;
 mod reflection;
@@ -109,6 +110,7 @@ pub fn registry() -> Vec<Box<dyn Figure>> {
         Box::new(results::Results::default()),
         Box::new(probe_blend::ProbeBlend),
         Box::new(conventions::Conventions::default()),
+        Box::new(probe_cost::ProbeCost::default()),
     ]
 }
 
