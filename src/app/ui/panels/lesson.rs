@@ -124,9 +124,9 @@ fn step_ui(
             let (text, color) = match check {
                 LiveCheck::Waiting(t) => (format!("… {t}"), ui.visuals().weak_text_color()),
                 LiveCheck::InVerify(t) => {
-                    (format!("▣ {t} (a check of the picture: lessons --verify)"), ui.visuals().weak_text_color())
+                    (format!("(picture) {t}: held by lessons --verify"), ui.visuals().weak_text_color())
                 }
-                LiveCheck::Measured(r) if r.pass => (format!("✓ {}", r.shown), PASS),
+                LiveCheck::Measured(r) if r.pass => (format!("✔ {}", r.shown), PASS),
                 LiveCheck::Measured(r) => (format!("○ {}", r.shown), ui.visuals().text_color()),
             };
             ui.label(egui::RichText::new(&text).small().color(color));
