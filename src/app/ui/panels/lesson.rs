@@ -126,7 +126,7 @@ fn step_ui(
                 LiveCheck::InVerify(t) => {
                     (format!("(picture) {t}: held by lessons --verify"), ui.visuals().weak_text_color())
                 }
-                LiveCheck::Measured(r) if r.pass => (format!("✔ {}", r.shown), PASS),
+                LiveCheck::Measured(r) if r.pass => (format!("● {}", r.shown), PASS),
                 LiveCheck::Measured(r) => (format!("○ {}", r.shown), ui.visuals().text_color()),
             };
             ui.label(egui::RichText::new(&text).small().color(color));
