@@ -104,8 +104,13 @@ impl Figure for ProbeCost {
             return action;
         }
         let height = ui.available_height().max(super::MIN_PLOT);
+        // Room either side for the labels of the smallest and largest rows.
+        let xs = rows.iter().map(|r| at(r)[0]);
+        let (x_min, x_max) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)));
         Plot::new("probe cost")
             .height(height)
+            .include_x(x_min - 0.12)
+            .include_x(x_max + 0.12)
             .legend(super::plot::legend())
             .x_axis_label("log10 bytes per probe (f32)")
             .y_axis_label("log10 nrms %")
