@@ -413,9 +413,12 @@ try {
     setInterval(postRequests, 50);
     // A picture for slides (P, or "save PNG" in the status line): the app
     // makes the PNG, the page downloads it. window.shlabPictures lists them.
+    // B blanks the app's canvas; the page's own controls go dark with it.
     window.shlabPictures = [];
+    const probeBar = document.getElementById("probe_bar");
     setInterval(() => {
       if (restarting || current().has_panicked()) return;
+      probeBar.style.visibility = current().blank() ? "hidden" : "";
       const picture = current().take_picture();
       if (!picture) return;
       const name = picture.name(), png = picture.take_png();

@@ -197,7 +197,7 @@ impl Lecture {
         // PgUp/PgDn (what a clicker sends) always; the arrows only while no
         // control has focus (with one, they move between controls or a
         // slider); F and Escape unless a text field takes the keys.
-        let typing = ctx.egui_wants_keyboard_input();
+        let typing = ctx.text_edit_focused();
         let free = ctx.memory(|m| m.focused().is_none());
         let (next, previous, presenter, escape) = ctx.input(|i| {
             (

@@ -328,6 +328,11 @@ impl ShLabApp {
         self.slides.take_picture()
     }
 
+    /// Whether the screen is blanked (B): the page hides its own controls too.
+    pub fn blank(&self) -> bool {
+        self.slides.blank
+    }
+
     /// Takes finished jobs, starts what the scene and figure need, and
     /// resolves what depends on the probe, order and window.
     fn update_model(&mut self, ctx: &egui::Context) {

@@ -9,8 +9,8 @@
 //!   ([`Slides::take_picture`], web/app.js). The viewport is drawn again at
 //!   that size by its own renderer, with what it uploaded (the same probe,
 //!   order, window and view); the figure is drawn by egui in a context of
-//!   its own, laid out as on screen and scaled up to the size, and painted
-//!   by egui-wgpu on the app's device. Both are read back without blocking
+//!   its own, laid out at least as large as on screen and scaled up to the
+//!   size, and painted by egui-wgpu on the app's device. Both are read back without blocking
 //!   (a mapped buffer looked at each frame), which the browser needs.
 //! - **The blank screen.** B blanks the window to black and brings it back,
 //!   as presentation software does; Escape brings it back too.
@@ -129,7 +129,8 @@ impl Slides {
     /// lecture's keys, so the Escape that ends a blank does not also leave
     /// presenter mode.
     pub fn keys(&mut self, ctx: &egui::Context) {
-        if ctx.egui_wants_keyboard_input() {
+        // (egui_wants_keyboard_input is any focused control, a button too.)
+        if ctx.text_edit_focused() {
             return;
         }
         let (b, p) = ctx.input(|i| (i.key_pressed(egui::Key::B), i.key_pressed(egui::Key::P)));
@@ -346,8 +347,10 @@ fn draw_figure(
     let ctx = egui::Context::default();
     ctx.set_fonts(super::app_fonts());
     super::style::apply(&ctx, app.global_style().visuals.dark_mode, lecture.presenter);
-    // As wide as on screen (so laid out the same), sharper by the scale.
-    let scale = on_screen.map_or(1.0, |r| size[0] as f32 / r.width().max(1.0)).clamp(1.0, MAX_FIGURE_SCALE);
+    // At least as large as on screen in both directions (so nothing is
+    // squeezed when the picture's shape differs), sharper by the scale.
+    let fit = |r: egui::Rect| (size[0] as f32 / r.width().max(1.0)).min(size[1] as f32 / r.height().max(1.0));
+    let scale = on_screen.map_or(1.0, fit).clamp(1.0, MAX_FIGURE_SCALE);
     let points = egui::vec2(size[0] as f32, size[1] as f32) / scale;
     let mut textures = egui::TexturesDelta::default();
     let mut shapes = Vec::new();

@@ -319,6 +319,11 @@ impl WebHandle {
         let (name, png) = self.app()?.take_picture()?;
         Some(PictureFile { name, png })
     }
+
+    /// Whether the screen is blanked (B): the page hides its probe bar too.
+    pub fn blank(&self) -> bool {
+        self.app().is_some_and(|app| app.blank())
+    }
 }
 
 /// The worker's whole part ([`serve`]): reads a job's bytes, does it with

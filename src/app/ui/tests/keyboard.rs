@@ -179,7 +179,11 @@ fn b_blanks_the_screen_and_brings_it_back() {
     assert_ne!(app.lesson_id(), Some("overview"), "PgDn moved on behind the blank screen");
     let back = frame(&ctx, &mut app, key(egui::Key::B));
     assert!(!app.slides.blank && back.len() > 10, "B again brings it back");
+    // With a control focused (Tab) B still blanks: only a text field takes the keys.
+    frame(&ctx, &mut app, key(egui::Key::Tab));
+    assert!(ctx.memory(|m| m.focused().is_some()), "Tab focused a control");
     frame(&ctx, &mut app, key(egui::Key::B));
+    assert!(app.slides.blank, "B with a control focused");
     app.lecture.set_presenter(true);
     frame(&ctx, &mut app, key(egui::Key::Escape));
     assert!(!app.slides.blank, "Escape brings it back");
