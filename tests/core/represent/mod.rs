@@ -320,12 +320,26 @@ fn fitting_every_row_costs_less_than_one_exact_map() {
     // The bar, on `shlab bench`'s own row: a 1024×512 probe, the
     // app's 256×128 normals, same run. Measured 0.41× on 2 shared threads.
     const FITS_OVER_EXACT: f64 = 1.0;
+    // Other tests share the cores and can land on either timing: both run
+    // on one thread (cost, not parallel speed-up), and the best of a few
+    // runs of each is the cost without them (measured 0.39× on one thread).
+    const RUNS: usize = 5;
+    let (mut exact, mut fits) = (f64::INFINITY, f64::INFINITY);
     let mut md = String::new();
-    let mut json = serde_json::Map::new();
-    shlab_core::bench::representations(&shlab_core::bench::Plan::new(false), &mut md, &mut json).unwrap();
-    let row = &json["representations"];
-    assert_eq!(row["probe"], serde_json::json!([1024, 512]));
-    let ratio = row["fits_over_exact"].as_f64().unwrap();
-    assert!(ratio < FITS_OVER_EXACT, "every fit took {ratio:.2}× the exact map:\n{md}");
-    assert_eq!(row["rows"].as_array().unwrap().len(), represent::registry().len());
+    for _ in 0..RUNS {
+        md.clear();
+        let mut json = serde_json::Map::new();
+        shlab_core::bench::on_threads(Some(1), || {
+            shlab_core::bench::representations(&shlab_core::bench::Plan::new(false), &mut md, &mut json)
+        })
+        .unwrap()
+        .unwrap();
+        let row = &json["representations"];
+        assert_eq!(row["probe"], serde_json::json!([1024, 512]));
+        assert_eq!(row["rows"].as_array().unwrap().len(), represent::registry().len());
+        exact = exact.min(row["exact_seconds"].as_f64().unwrap());
+        fits = fits.min(row["fits_seconds"].as_f64().unwrap());
+    }
+    let ratio = fits / exact;
+    assert!(ratio < FITS_OVER_EXACT, "every fit took {ratio:.2}× the exact map (best of {RUNS}):\n{md}");
 }
