@@ -242,7 +242,7 @@ pub fn evaluate(
                 Op::LessOrEqual => format!("≤ {}", unit.show(target)),
                 Op::Greater => format!("> {}", unit.show(target)),
                 Op::GreaterOrEqual => format!("≥ {}", unit.show(target)),
-                Op::About(tol) if tol == 0.0 => format!("= {}", unit.show(target)),
+                Op::About(0.0) => format!("= {}", unit.show(target)),
                 Op::About(_) => format!("≈ {}", unit.show(target)),
             };
             (format!("{v:.6}"), format!("{name} {} (want {goal})", unit.show(v)), pass)

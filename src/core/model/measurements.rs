@@ -17,8 +17,7 @@ pub enum Value {
 }
 
 /// Renders the scene as the viewport shows it and returns RGBA8 pixels.
-pub type Pixels<'a> =
-    dyn FnMut(&Scene, &ProbeState, ProbeId, &[[f64; 3]]) -> Result<Vec<u8>, String> + 'a;
+pub type Pixels<'a> = dyn FnMut(&Scene, &ProbeState, ProbeId, &[[f64; 3]]) -> Result<Vec<u8>, String> + 'a;
 
 /// Texels of the copy the projection figure sums row by row (128×64).
 pub const COPY_TEXELS: usize = 128 * 64;
@@ -166,10 +165,7 @@ impl Measurement {
     /// Whether it reads the rendered viewport (those are checked by
     /// `lessons --verify`, which renders; the lesson panel does not).
     pub fn reads_pixels(self) -> bool {
-        matches!(
-            self,
-            Measurement::Image | Measurement::ImageMean | Measurement::Coverage
-        )
+        matches!(self, Measurement::Image | Measurement::ImageMean | Measurement::Coverage)
     }
 
     /// Whether it reads the exact (brute-force) irradiance map.
@@ -177,12 +173,7 @@ impl Measurement {
         use Measurement as M;
         matches!(
             self,
-            M::Nrms
-                | M::MaxRel
-                | M::NrmsAt(_)
-                | M::ExactBrightestElevation
-                | M::ExactContrast
-                | M::MaxErrorOfTotal
+            M::Nrms | M::MaxRel | M::NrmsAt(_) | M::ExactBrightestElevation | M::ExactContrast | M::MaxErrorOfTotal
         ) || matches!(self, M::Representation(q) if q.quantity.reads_exact())
     }
 
@@ -192,74 +183,48 @@ impl Measurement {
         use Measurement as M;
         use Unit::*;
         match self {
-            M::Nrms => (
-                "nrms",
-                Fraction,
-                "RMS error of E_L against the brute force, relative to the RMS of E (channel mean)",
-            ),
-            M::MaxRel => (
-                "max_rel",
-                Fraction,
-                "largest relative error |E_L − E|/E against the brute force (channel mean)",
-            ),
+            M::Nrms => {
+                ("nrms", Fraction, "RMS error of E_L against the brute force, relative to the RMS of E (channel mean)")
+            }
+            M::MaxRel => {
+                ("max_rel", Fraction, "largest relative error |E_L − E|/E against the brute force (channel mean)")
+            }
             M::MinIrradiance => (
                 "min_irradiance",
                 Fraction,
                 "certified most negative E_L over the sphere (worst channel), as a fraction of the largest channel-mean E_L",
             ),
             M::Order => ("order", Count, "the SH order L shown"),
-            M::CoefficientCount => (
-                "coefficient_count",
-                Count,
-                "(L+1)² coefficients per channel",
-            ),
-            M::WindowCutoff => (
-                "window_cutoff",
-                Plain,
-                "the window's width as used (its cutoff band; infinity for none)",
-            ),
-            M::BandEnergy2 => (
-                "band_energy_2",
-                Fraction,
-                "share of the irradiance's energy Σ|E_lm|² in bands 0–2 (up to order 16)",
-            ),
-            M::RadianceBandEnergy2 => (
-                "radiance_band_energy_2",
-                Fraction,
-                "share of the radiance's energy Σ|L_lm|² in bands 0–2",
-            ),
-            M::BrightestElevation => (
-                "brightest_elevation",
-                Degrees,
-                "elevation in degrees above the world horizon of the brightest E_L",
-            ),
-            M::ExactBrightestElevation => (
-                "exact_brightest_elevation",
-                Degrees,
-                "elevation in degrees of the brightest exact irradiance",
-            ),
-            M::ExactContrast => (
-                "exact_contrast",
-                Plain,
-                "brightest over darkest exact irradiance (channel mean, brute force)",
-            ),
+            M::CoefficientCount => ("coefficient_count", Count, "(L+1)² coefficients per channel"),
+            M::WindowCutoff => {
+                ("window_cutoff", Plain, "the window's width as used (its cutoff band; infinity for none)")
+            }
+            M::BandEnergy2 => {
+                ("band_energy_2", Fraction, "share of the irradiance's energy Σ|E_lm|² in bands 0–2 (up to order 16)")
+            }
+            M::RadianceBandEnergy2 => {
+                ("radiance_band_energy_2", Fraction, "share of the radiance's energy Σ|L_lm|² in bands 0–2")
+            }
+            M::BrightestElevation => {
+                ("brightest_elevation", Degrees, "elevation in degrees above the world horizon of the brightest E_L")
+            }
+            M::ExactBrightestElevation => {
+                ("exact_brightest_elevation", Degrees, "elevation in degrees of the brightest exact irradiance")
+            }
+            M::ExactContrast => {
+                ("exact_contrast", Plain, "brightest over darkest exact irradiance (channel mean, brute force)")
+            }
             M::DeltaFarSide => (
                 "delta_far_side",
                 Plain,
                 "E_L(−s)/Φ for one directional light of power Φ along s (this order and window)",
             ),
-            M::Rotation => (
-                "rotation",
-                Degrees,
-                "probe yaw: the probe's turn about world +Y, degrees",
-            ),
+            M::Rotation => ("rotation", Degrees, "probe yaw: the probe's turn about world +Y, degrees"),
             M::Lights => ("lights", Count, "number of lights switched on"),
             M::ProbeTexels => ("probe_texels", Count, "texels of the loaded probe"),
-            M::CoefficientsOnly => (
-                "coefficients_only",
-                Count,
-                "1 for a coefficient-only preset (no image, no exact view), else 0",
-            ),
+            M::CoefficientsOnly => {
+                ("coefficients_only", Count, "1 for a coefficient-only preset (no image, no exact view), else 0")
+            }
             M::KernelError => (
                 "kernel_error",
                 Plain,
@@ -275,52 +240,18 @@ impl Measurement {
                 Fraction,
                 "RMS error of the radiance rebuilt to order L, Σ_{l≤L} L_lm Y_lm, against the probe, relative (channel mean, Parseval)",
             ),
-            M::IrradianceUp => (
-                "irradiance_up",
-                Plain,
-                "E_L toward world up (+Y), channel mean, at this order and window",
-            ),
-            M::Blend => (
-                "blend",
-                Fraction,
-                "the blend factor t toward the second probe (0 without one)",
-            ),
-            M::Split => (
-                "split",
-                Fraction,
-                "the split view's divider, as a fraction of the viewport's width",
-            ),
-            M::ImageMean => (
-                "image_mean",
-                Plain,
-                "mean of the viewport's RGB pixels, 0..1",
-            ),
+            M::IrradianceUp => {
+                ("irradiance_up", Plain, "E_L toward world up (+Y), channel mean, at this order and window")
+            }
+            M::Blend => ("blend", Fraction, "the blend factor t toward the second probe (0 without one)"),
+            M::Split => ("split", Fraction, "the split view's divider, as a fraction of the viewport's width"),
+            M::ImageMean => ("image_mean", Plain, "mean of the viewport's RGB pixels, 0..1"),
             M::Image => ("image", List, "the viewport's pixels"),
-            M::Matrices => (
-                "matrices",
-                List,
-                "the three 4×4 irradiance matrices M (E = nᵀMn) at the window as used",
-            ),
-            M::IrradianceCoefficients => (
-                "irradiance_coefficients",
-                List,
-                "E_lm = Â_l w_l L_lm at the order shown",
-            ),
-            M::IrradianceRed => (
-                "irradiance_coefficients_r",
-                List,
-                "the red channel's E_lm at the order shown",
-            ),
-            M::IrradianceGreen => (
-                "irradiance_coefficients_g",
-                List,
-                "the green channel's E_lm at the order shown",
-            ),
-            M::IrradianceBlue => (
-                "irradiance_coefficients_b",
-                List,
-                "the blue channel's E_lm at the order shown",
-            ),
+            M::Matrices => ("matrices", List, "the three 4×4 irradiance matrices M (E = nᵀMn) at the window as used"),
+            M::IrradianceCoefficients => ("irradiance_coefficients", List, "E_lm = Â_l w_l L_lm at the order shown"),
+            M::IrradianceRed => ("irradiance_coefficients_r", List, "the red channel's E_lm at the order shown"),
+            M::IrradianceGreen => ("irradiance_coefficients_g", List, "the green channel's E_lm at the order shown"),
+            M::IrradianceBlue => ("irradiance_coefficients_b", List, "the blue channel's E_lm at the order shown"),
             M::Coverage => (
                 "coverage",
                 Fraction,
@@ -351,53 +282,27 @@ impl Measurement {
                 Plain,
                 "lowest E_L/Φ over the sphere for one directional light of power Φ (this order and window)",
             ),
-            M::DeltaMinAngle => (
-                "delta_min_angle",
-                Degrees,
-                "angle from the light's direction s at which that lowest E_L lies",
-            ),
+            M::DeltaMinAngle => {
+                ("delta_min_angle", Degrees, "angle from the light's direction s at which that lowest E_L lies")
+            }
             M::MaxErrorOfTotal => (
                 "max_error_of_total",
                 Fraction,
                 "largest |E_L − E| over the normals, over the total light ∫L dω (the paper's 9% bound is of this kind; channel mean)",
             ),
-            M::AHat(_) => (
-                "a_hat_N",
-                Plain,
-                "Â_N, the clamped cosine's convolution factor (Â_0 = π)",
-            ),
-            M::CosineLobe(_) => (
-                "cosine_lobe_N",
-                Plain,
-                "A_N, the SH coefficient of max(0, cos θ) (A_0 = √π/2)",
-            ),
-            M::NrmsAt(_) => (
-                "nrms_order_N",
-                Fraction,
-                "nrms at order N with the window kind chosen",
-            ),
-            M::Constant(_) => (
-                "cN",
-                Plain,
-                "the polynomial constant c1..c5 of the 9-term formula",
-            ),
+            M::AHat(_) => ("a_hat_N", Plain, "Â_N, the clamped cosine's convolution factor (Â_0 = π)"),
+            M::CosineLobe(_) => ("cosine_lobe_N", Plain, "A_N, the SH coefficient of max(0, cos θ) (A_0 = √π/2)"),
+            M::NrmsAt(_) => ("nrms_order_N", Fraction, "nrms at order N with the window kind chosen"),
+            M::Constant(_) => ("cN", Plain, "the polynomial constant c1..c5 of the 9-term formula"),
             M::Representation(q) => match q.quantity {
-                crate::represent::Quantity::Nrms => (
-                    "nrms_ROW",
-                    Fraction,
-                    "nrms of a representation (shlab compare's ROW, - as _) on the probe",
-                ),
-                crate::represent::Quantity::Negative => (
-                    "negative_ROW",
-                    Fraction,
-                    "share of the sphere where a representation's E is < 0",
-                ),
-                crate::represent::Quantity::Bytes => {
-                    ("bytes_ROW", Count, "f32 bytes per probe of a representation")
+                crate::represent::Quantity::Nrms => {
+                    ("nrms_ROW", Fraction, "nrms of a representation (shlab compare's ROW, - as _) on the probe")
                 }
-                crate::represent::Quantity::Cost => {
-                    ("cost_ROW", Count, "multiply-adds per pixel of a representation")
+                crate::represent::Quantity::Negative => {
+                    ("negative_ROW", Fraction, "share of the sphere where a representation's E is < 0")
                 }
+                crate::represent::Quantity::Bytes => ("bytes_ROW", Count, "f32 bytes per probe of a representation"),
+                crate::represent::Quantity::Cost => ("cost_ROW", Count, "multiply-adds per pixel of a representation"),
             },
         }
     }
@@ -406,10 +311,9 @@ impl Measurement {
     pub fn name(self) -> String {
         let (name, ..) = self.spec();
         match self {
-            Measurement::AHat(n)
-            | Measurement::CosineLobe(n)
-            | Measurement::NrmsAt(n)
-            | Measurement::Constant(n) => name.replace('N', &n.to_string()),
+            Measurement::AHat(n) | Measurement::CosineLobe(n) | Measurement::NrmsAt(n) | Measurement::Constant(n) => {
+                name.replace('N', &n.to_string())
+            }
             Measurement::Representation(q) => q.name(),
             _ => name.to_string(),
         }
@@ -477,8 +381,7 @@ impl Measurable for Measurement {
 
 impl Measurable for &str {
     fn measurement(&self) -> Result<Measurement, String> {
-        Measurement::from_name(self)
-            .ok_or_else(|| format!("unknown measurement '{self}' ({})", Measurement::names()))
+        Measurement::from_name(self).ok_or_else(|| format!("unknown measurement '{self}' ({})", Measurement::names()))
     }
 }
 
@@ -499,17 +402,10 @@ pub const COVERAGE_LEVELS: i32 = 2;
 
 /// Share of RGBA8 pixels that differ from the top-left one.
 fn coverage(rgba: &[u8]) -> f64 {
-    let Some(corner) = rgba.get(..3) else {
-        return 0.0;
-    };
+    let Some(corner) = rgba.get(..3) else { return 0.0 };
     let covered = rgba
         .chunks_exact(4)
-        .filter(|p| {
-            p[..3]
-                .iter()
-                .zip(corner)
-                .any(|(a, b)| (i32::from(*a) - i32::from(*b)).abs() > COVERAGE_LEVELS)
-        })
+        .filter(|p| p[..3].iter().zip(corner).any(|(a, b)| (i32::from(*a) - i32::from(*b)).abs() > COVERAGE_LEVELS))
         .count();
     covered as f64 / (rgba.len() / 4).max(1) as f64
 }
@@ -524,10 +420,7 @@ fn delta_minimum(order: usize, window: &sh::Window) -> (f64, f64) {
     (0..=DELTA_SAMPLES)
         .map(|i| std::f64::consts::PI * i as f64 / DELTA_SAMPLES as f64)
         .map(|t| (sh::evaluate(&e, sh::direction(t, 0.0))[0], t))
-        .fold(
-            (f64::INFINITY, 0.0),
-            |best, x| if x.0 < best.0 { x } else { best },
-        )
+        .fold((f64::INFINITY, 0.0), |best, x| if x.0 < best.0 { x } else { best })
 }
 
 /// Largest |E_L − E| over the exact map's normals (channel mean), over
@@ -546,27 +439,19 @@ pub fn max_error_of_total(
     let geometry = map.geometry();
     let mut worst = 0.0f64;
     for (k, v) in map.values.iter().enumerate() {
-        let Some(d) = geometry.texel_direction(k / map.width, k % map.width) else {
-            continue;
-        };
+        let Some(d) = geometry.texel_direction(k / map.width, k % map.width) else { continue };
         let approx = channel_mean(sh::evaluate_with(&basis, &e, d, &mut scratch));
         worst = worst.max((approx - channel_mean(*v)).abs());
     }
-    let total =
-        (4.0 * std::f64::consts::PI).sqrt() * radiance.first().map_or(0.0, |c| channel_mean(*c));
-    if total > 0.0 {
-        worst / total
-    } else {
-        f64::INFINITY
-    }
+    let total = (4.0 * std::f64::consts::PI).sqrt() * radiance.first().map_or(0.0, |c| channel_mean(*c));
+    if total > 0.0 { worst / total } else { f64::INFINITY }
 }
 
 /// Distance along the ray to the first front or back face of `mesh`.
 fn first_hit(mesh: &crate::scene::Mesh, origin: glam::Vec3, direction: glam::Vec3) -> Option<f32> {
     let mut best: Option<f32> = None;
     for tri in mesh.indices.chunks_exact(3) {
-        let [a, b, c] =
-            [0, 1, 2].map(|i| glam::Vec3::from(mesh.vertices[tri[i] as usize].position));
+        let [a, b, c] = [0, 1, 2].map(|i| glam::Vec3::from(mesh.vertices[tri[i] as usize].position));
         let (e1, e2) = (b - a, c - a);
         let p = direction.cross(e2);
         let det = e1.dot(p);
@@ -595,13 +480,8 @@ fn self_reflection(scene: &Scene) -> f64 {
     let (mut seen, mut occluded) = (0usize, 0usize);
     for row in 0..n {
         for col in 0..n {
-            let ndc = [
-                (col as f32 + 0.5) / n as f32 * 2.0 - 1.0,
-                1.0 - (row as f32 + 0.5) / n as f32 * 2.0,
-            ];
-            let Some(hit) = crate::scene::pick(scene, &mesh, 1.0, ndc) else {
-                continue;
-            };
+            let ndc = [(col as f32 + 0.5) / n as f32 * 2.0 - 1.0, 1.0 - (row as f32 + 0.5) / n as f32 * 2.0];
+            let Some(hit) = crate::scene::pick(scene, &mesh, 1.0, ndc) else { continue };
             let (p, normal) = (glam::Vec3::from(hit.position), glam::Vec3::from(hit.normal));
             let v = (eye - p).normalize();
             let r = 2.0 * normal.dot(v) * normal - v;
@@ -611,11 +491,7 @@ fn self_reflection(scene: &Scene) -> f64 {
             }
         }
     }
-    if seen == 0 {
-        0.0
-    } else {
-        occluded as f64 / seen as f64
-    }
+    if seen == 0 { 0.0 } else { occluded as f64 / seen as f64 }
 }
 
 /// Angles from 0 to π at which the kernel's reconstruction is compared.
@@ -631,9 +507,7 @@ pub fn cosine_lobe(l: usize) -> f64 {
 /// the window: K_L(θ) = Σ_l w_l A_l Y_l0(θ), the kernel SH irradiance uses.
 pub fn cosine_kernel(order: usize, window: &sh::Window, theta: f64) -> f64 {
     let d = sh::direction(theta, 0.0);
-    (0..=order)
-        .map(|l| window.weight(l) * cosine_lobe(l) * sh::y_lm(l, 0, d))
-        .sum()
+    (0..=order).map(|l| window.weight(l) * cosine_lobe(l) * sh::y_lm(l, 0, d)).sum()
 }
 
 fn channel_mean(v: [f64; 3]) -> f64 {
@@ -677,11 +551,7 @@ impl Model {
     /// Measures `name` now, after [`Model::settle`] (with the exact map
     /// when the measurement reads it): every number it reads is final.
     /// For checks and a question's verdict, not for frames.
-    pub fn measure(
-        &mut self,
-        measurement: impl Measurable,
-        pixels: &mut Pixels<'_>,
-    ) -> Result<Value, String> {
+    pub fn measure(&mut self, measurement: impl Measurable, pixels: &mut Pixels<'_>) -> Result<Value, String> {
         use Measurement as M;
         use Value::Number;
         let measurement = measurement.measurement()?;
@@ -697,12 +567,7 @@ impl Model {
             M::NrmsAt(l) => {
                 let w = self.window_choice.resolve(&radiance, l, None);
                 self.settle_exact()?;
-                Number(
-                    self.state
-                        .error(l, &w)
-                        .map(|e| e.nrms[3])
-                        .ok_or("no exact irradiance for this probe")?,
-                )
+                Number(self.state.error(l, &w).map(|e| e.nrms[3]).ok_or("no exact irradiance for this probe")?)
             }
             M::Constant(c) => Number(sh::polynomial_constants()[c - 1]),
             M::Representation(q) => {
@@ -712,56 +577,34 @@ impl Model {
                 let empty = crate::reference::IrradianceMap { width: 0, height: 0, values: Vec::new() };
                 let state = &self.state;
                 let exact = state.exact.as_ref().unwrap_or(&empty);
-                let input = crate::represent::FitInput {
-                    probe: &state.probe,
-                    radiance: &state.radiance,
-                    exact,
-                };
+                let input = crate::represent::FitInput { probe: &state.probe, radiance: &state.radiance, exact };
                 Number(q.measure(&input))
             }
             M::Nrms | M::MaxRel => {
                 self.settle_exact()?;
                 let e = self.error().ok_or("no exact irradiance for this probe")?;
-                Number(if measurement == M::Nrms {
-                    e.nrms[3]
-                } else {
-                    e.max_rel[3]
-                })
+                Number(if measurement == M::Nrms { e.nrms[3] } else { e.max_rel[3] })
             }
             M::MinIrradiance => {
                 let (max, _) = brightest(&irradiance());
-                let min = self
-                    .min_irradiance()
-                    .ok_or("the certified minimum is not computed")?;
+                let min = self.min_irradiance().ok_or("the certified minimum is not computed")?;
                 Number(if max > 0.0 { min / max } else { min })
             }
             M::Order => Number(order as f64),
             M::CoefficientCount => Number(sh::coefficient_count(order) as f64),
             M::WindowCutoff => Number(match window {
                 sh::Window::None => f64::INFINITY,
-                sh::Window::Hann(c)
-                | sh::Window::Lanczos(c)
-                | sh::Window::Sinc4(c)
-                | sh::Window::Gauss(c) => c,
-                sh::Window::Tabulated(w) => w
-                    .iter()
-                    .rposition(|&x| x > 0.0)
-                    .map_or(0.0, |l| (l + 1) as f64),
+                sh::Window::Hann(c) | sh::Window::Lanczos(c) | sh::Window::Sinc4(c) | sh::Window::Gauss(c) => c,
+                sh::Window::Tabulated(w) => w.iter().rposition(|&x| x > 0.0).map_or(0.0, |l| (l + 1) as f64),
             }),
-            M::BandEnergy2 => Number(low_band_share(&sh::irradiance_coefficients(
-                &radiance,
-                MAX_ORDER,
-                &sh::Window::None,
-            ))),
+            M::BandEnergy2 => {
+                Number(low_band_share(&sh::irradiance_coefficients(&radiance, MAX_ORDER, &sh::Window::None)))
+            }
             M::RadianceBandEnergy2 => Number(low_band_share(&radiance)),
             M::BrightestElevation => Number(elevation(brightest(&irradiance()).1)),
             M::ExactBrightestElevation | M::ExactContrast => {
                 self.settle_exact()?;
-                let map = self
-                    .state
-                    .exact
-                    .as_ref()
-                    .ok_or("no exact irradiance for this probe")?;
+                let map = self.state.exact.as_ref().ok_or("no exact irradiance for this probe")?;
                 let geometry = map.geometry();
                 let mut best = (f64::NEG_INFINITY, [0.0, 0.0, 1.0]);
                 let mut darkest = f64::INFINITY;
@@ -769,19 +612,10 @@ impl Model {
                     let e = channel_mean(*v);
                     darkest = darkest.min(e);
                     if e > best.0 {
-                        best = (
-                            e,
-                            geometry
-                                .texel_direction(k / map.width, k % map.width)
-                                .unwrap_or([0.0, 0.0, 1.0]),
-                        );
+                        best = (e, geometry.texel_direction(k / map.width, k % map.width).unwrap_or([0.0, 0.0, 1.0]));
                     }
                 }
-                Number(if measurement == M::ExactContrast {
-                    best.0 / darkest.max(1e-300)
-                } else {
-                    elevation(best.1)
-                })
+                Number(if measurement == M::ExactContrast { best.0 / darkest.max(1e-300) } else { elevation(best.1) })
             }
             M::DeltaFarSide => {
                 // L_lm = Y_lm(s) for a unit-power light along s; E_L(−s).
@@ -802,48 +636,30 @@ impl Model {
                 let from_copy = crate::project::project(&copy, 2);
                 let mean = |c: &[f64; 3]| channel_mean(*c);
                 let l00 = mean(&radiance[0]).abs().max(1e-300);
-                let gap = from_copy
-                    .iter()
-                    .zip(&radiance)
-                    .map(|(a, b)| (mean(a) - mean(b)).abs())
-                    .fold(0.0, f64::max);
+                let gap = from_copy.iter().zip(&radiance).map(|(a, b)| (mean(a) - mean(b)).abs()).fold(0.0, f64::max);
                 Number(gap / l00)
             }
             M::RadianceNrms => {
                 // The probe's own radiance (blended, if a blend is chosen):
                 // truncation error by Parseval, rotation-invariant.
-                let mean: Vec<f64> = self
-                    .blended_radiance()
-                    .iter()
-                    .map(|c| channel_mean(*c))
-                    .collect();
+                let mean: Vec<f64> = self.blended_radiance().iter().map(|c| channel_mean(*c)).collect();
                 let energy = self.radiance_energy();
                 Number(sh::truncation_nrms(&mean, energy, order))
             }
             M::IrradianceUp => Number(channel_mean(sh::evaluate(&irradiance(), [0.0, 0.0, 1.0]))),
-            M::Blend => Number(if self.blend_probe().is_some() {
-                f64::from(self.blend_t)
-            } else {
-                0.0
-            }),
+            M::Blend => Number(if self.blend_probe().is_some() { f64::from(self.blend_t) } else { 0.0 }),
             M::Split => Number(f64::from(self.scene.split)),
             M::Rotation => Number(f64::from(self.scene.probe_rotation.yaw).to_degrees()),
             M::Lights => Number(self.scene.lights.iter().filter(|l| l.enabled).count() as f64),
             M::ProbeTexels => Number((self.state.probe.width() * self.state.probe.height()) as f64),
-            M::CoefficientsOnly => Number(if self.state.coefficients_only {
-                1.0
-            } else {
-                0.0
-            }),
+            M::CoefficientsOnly => Number(if self.state.coefficients_only { 1.0 } else { 0.0 }),
             M::Image | M::ImageMean => {
                 let rgba = pixels(&self.scene, &self.state, self.probe_id, self.radiance())?;
                 if measurement == M::Image {
                     Value::List(rgba.iter().map(|&b| f64::from(b)).collect())
                 } else {
-                    let rgb: Vec<f64> = rgba
-                        .chunks_exact(4)
-                        .flat_map(|p| p[..3].iter().map(|&b| f64::from(b) / 255.0))
-                        .collect();
+                    let rgb: Vec<f64> =
+                        rgba.chunks_exact(4).flat_map(|p| p[..3].iter().map(|&b| f64::from(b) / 255.0)).collect();
                     Number(rgb.iter().sum::<f64>() / rgb.len().max(1) as f64)
                 }
             }
@@ -852,13 +668,10 @@ impl Model {
                 let m = sh::irradiance_matrices(&windowed).ok_or("no matrices below order 2")?;
                 Value::List(m.iter().flatten().flatten().copied().collect())
             }
-            M::IrradianceCoefficients => {
-                Value::List(irradiance().iter().flatten().copied().collect())
-            }
+            M::IrradianceCoefficients => Value::List(irradiance().iter().flatten().copied().collect()),
             M::IrradianceRed | M::IrradianceGreen | M::IrradianceBlue => {
-                let k = [M::IrradianceRed, M::IrradianceGreen, M::IrradianceBlue]
-                    .iter()
-                    .position(|m| *m == measurement);
+                let k =
+                    [M::IrradianceRed, M::IrradianceGreen, M::IrradianceBlue].iter().position(|m| *m == measurement);
                 Value::List(irradiance().iter().map(|c| c[k.unwrap_or(0)]).collect())
             }
             M::Coverage => {
@@ -867,25 +680,13 @@ impl Model {
             }
             M::DiffuseAtPoint | M::SpecularAtPoint => {
                 let mesh = crate::scene::Mesh::build(self.scene.mesh);
-                let seen_from = Scene {
-                    camera: crate::scene::Camera::default(),
-                    ..self.scene.clone()
-                };
-                let hit = crate::scene::pick(&seen_from, &mesh, 1.0, POINT_NDC)
-                    .ok_or("no surface at the point")?;
+                let seen_from = Scene { camera: crate::scene::Camera::default(), ..self.scene.clone() };
+                let hit = crate::scene::pick(&seen_from, &mesh, 1.0, POINT_NDC).ok_or("no surface at the point")?;
                 let terms = crate::scene::terms_at(&self.scene, &hit);
                 let sum = |f: &dyn Fn(&crate::scene::LightTerm) -> [f32; 3]| {
-                    terms
-                        .lights
-                        .iter()
-                        .map(|l| channel_mean(f(l).map(f64::from)))
-                        .sum::<f64>()
+                    terms.lights.iter().map(|l| channel_mean(f(l).map(f64::from))).sum::<f64>()
                 };
-                Number(if measurement == M::DiffuseAtPoint {
-                    sum(&|l| l.diffuse)
-                } else {
-                    sum(&|l| l.specular)
-                })
+                Number(if measurement == M::DiffuseAtPoint { sum(&|l| l.diffuse) } else { sum(&|l| l.specular) })
             }
             M::BrightestYaw => {
                 let d = brightest(&radiance).1;
@@ -895,26 +696,13 @@ impl Model {
             M::SelfReflection => Number(self_reflection(&self.scene)),
             M::DeltaMin | M::DeltaMinAngle => {
                 let (e, angle) = delta_minimum(order, &window);
-                Number(if measurement == M::DeltaMin {
-                    e
-                } else {
-                    angle.to_degrees()
-                })
+                Number(if measurement == M::DeltaMin { e } else { angle.to_degrees() })
             }
             M::MaxErrorOfTotal => {
                 self.settle_exact()?;
-                let map = self
-                    .state
-                    .exact
-                    .as_ref()
-                    .ok_or("no exact irradiance for this probe")?;
+                let map = self.state.exact.as_ref().ok_or("no exact irradiance for this probe")?;
                 // The probe's own frame (unturned): the exact map is.
-                Number(max_error_of_total(
-                    &self.state.radiance,
-                    map,
-                    order,
-                    &window,
-                ))
+                Number(max_error_of_total(&self.state.radiance, map, order, &window))
             }
         })
     }
@@ -934,9 +722,7 @@ impl Model {
                 return None;
             }
         }
-        Some(self.measure(measurement, &mut |_, _, _, _| {
-            Err("the panel renders no pixels".to_string())
-        }))
+        Some(self.measure(measurement, &mut |_, _, _, _| Err("the panel renders no pixels".to_string())))
     }
 
     /// ∫ L̄(ω)² dω of the lighting's channel mean: over the probe's texels
@@ -946,11 +732,7 @@ impl Model {
     /// so the blended coefficients at order 16 stand for the function.
     fn radiance_energy(&self) -> f64 {
         if self.state.coefficients_only || self.blend_probe().is_some() {
-            return self
-                .blended_radiance()
-                .iter()
-                .map(|c| channel_mean(*c).powi(2))
-                .sum();
+            return self.blended_radiance().iter().map(|c| channel_mean(*c).powi(2)).sum();
         }
         let probe = &self.state.probe;
         let g = probe.geometry;
@@ -971,10 +753,7 @@ impl Model {
     /// against the truth the viewport shows.
     fn settle_exact(&mut self) -> Result<(), String> {
         if self.state.coefficients_only {
-            return Err(format!(
-                "{} is a coefficient table: it has no exact irradiance",
-                self.state.probe.name
-            ));
+            return Err(format!("{} is a coefficient table: it has no exact irradiance", self.state.probe.name));
         }
         self.settle(Needs { exact: true }, super::MEASURE_LIMIT_SECONDS)
     }

@@ -60,8 +60,7 @@ impl Sample for f32 {
     #[inline(always)]
     fn dot6<S: pulp::Simd>(simd: S, cos: &[f32], sin: &[f32], a: [&[f32]; 3], b: [&[f32]; 3]) -> [f64; 6] {
         dot6_with(
-            cos,
-            sin,
+            [cos, sin],
             a,
             b,
             S::as_simd_f32s,
@@ -88,8 +87,7 @@ impl Sample for f64 {
     #[inline(always)]
     fn dot6<S: pulp::Simd>(simd: S, cos: &[f64], sin: &[f64], a: [&[f64]; 3], b: [&[f64]; 3]) -> [f64; 6] {
         dot6_with(
-            cos,
-            sin,
+            [cos, sin],
             a,
             b,
             S::as_simd_f64s,
@@ -422,8 +420,7 @@ const BLOCK_CHUNKS: usize = 64;
 #[inline(always)]
 #[allow(clippy::type_complexity)]
 fn dot6_with<'a, T: Sample, V: Copy + 'a>(
-    cos: &'a [T],
-    sin: &'a [T],
+    [cos, sin]: [&'a [T]; 2],
     a: [&'a [T]; 3],
     b: [&'a [T]; 3],
     split: impl Fn(&'a [T]) -> (&'a [V], &'a [T]),

@@ -153,10 +153,10 @@ impl Work {
             k => return Err(format!("no work of kind {k}")),
         };
         r.end("the work")?;
-        if let Work::MinIrradiance { radiance, order, .. } | Work::Error { radiance, order, .. } = &work {
-            if radiance.len() < crate::sh::coefficient_count(*order) {
-                return Err(format!("{} radiance coefficients for order {order}", radiance.len()));
-            }
+        if let Work::MinIrradiance { radiance, order, .. } | Work::Error { radiance, order, .. } = &work
+            && radiance.len() < crate::sh::coefficient_count(*order)
+        {
+            return Err(format!("{} radiance coefficients for order {order}", radiance.len()));
         }
         Ok(work)
     }
