@@ -517,7 +517,7 @@ function smallProbePng() {
 /// The radiance, split and kernel views, each opened by a deep link and
 /// checked on its picture; the coefficient sliders and a question driven
 /// with the real mouse and keyboard at the places the app says it drew
-/// them (shlab.widget_rect; src/app/ui/panels/marks.rs). Each check fails if
+/// them (shlab.widget_rect; src/app/ui/marks.rs). Each check fails if
 /// its view does not work. Screenshots: NAME-view-*.png.
 async function views(page, name, query, errors) {
   const fail = (what) => errors.push(`views: ${what}`);

@@ -14,6 +14,7 @@ pub mod figures;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod headless;
 pub mod lecture;
+pub mod marks;
 pub mod panels;
 pub mod recovery;
 pub mod slides;

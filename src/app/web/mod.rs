@@ -365,7 +365,7 @@ pub fn bench_answer(bytes: Vec<u8>) -> Result<String, String> {
 
 /// Test hooks for the browser test (web/test/browser-test.mjs): egui draws
 /// into one canvas, so the test asks where a named widget was drawn in the
-/// last frame (see [`crate::ui::panels::marks`]) and drives it with the real
+/// last frame (see [`crate::ui::marks`]) and drives it with the real
 /// mouse and keyboard, then reads what the app said.
 #[wasm_bindgen]
 impl WebHandle {
@@ -375,19 +375,19 @@ impl WebHandle {
     pub fn widget_rect(&self, name: String) -> String {
         let json =
             |r: eframe::egui::Rect| serde_json::json!({ "x": r.min.x, "y": r.min.y, "w": r.width(), "h": r.height() });
-        crate::ui::panels::marks::place_of(&name)
+        crate::ui::marks::place_of(&name)
             .map(|p| serde_json::json!({ "rect": json(p.rect), "visible": p.visible.map(json) }).to_string())
             .unwrap_or_default()
     }
 
     /// The names marked in the last frame, one a line (for a test's message).
     pub fn widget_names(&self) -> String {
-        crate::ui::panels::marks::names().join("\n")
+        crate::ui::marks::names().join("\n")
     }
 
     /// The verdict shown under question `number` (from 1) of the lesson, or "".
     pub fn question_verdict(&self, number: usize) -> String {
-        crate::ui::panels::marks::text_of(&format!("question {number} verdict")).unwrap_or_default()
+        crate::ui::marks::text_of(&format!("question {number} verdict")).unwrap_or_default()
     }
 }
 

@@ -78,7 +78,7 @@ impl Figure for BumpProfile {
                 p.line(Line::new("E(n') / E(flat n), order-2 SH of the probe", bumped_e).color(ORANGE));
                 p.line(Line::new("flat", PlotPoints::from(vec![[0.0, 1.0], [span, 1.0]])).color(egui::Color32::GRAY));
             });
-        crate::ui::panels::marks::place(ui, "bump-profile", plot.response.rect);
+        crate::ui::marks::place(ui, "bump-profile", plot.response.rect);
         None
     }
 }

@@ -4,7 +4,7 @@
 
 use super::plot::{error_cells, table};
 use super::{Action, Figure};
-use crate::ui::panels::MAGENTA;
+use crate::ui::style::MAGENTA;
 use eframe::egui;
 use egui_plot::{Bar, BarChart, Line, Plot, PlotPoints};
 use shlab_core::lesson::FigureId;

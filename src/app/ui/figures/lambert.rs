@@ -50,7 +50,7 @@ impl Figure for Lambert {
                 p.line(Line::new("max(0, cos θ)", exact).color(BLUE));
                 p.line(Line::new(format!("order {order}, window {}", window.name()), rebuilt).color(ORANGE));
             });
-        crate::ui::panels::marks::place(ui, "kernel plot", kernel.response.rect);
+        crate::ui::marks::place(ui, "kernel plot", kernel.response.rect);
         Plot::new("lambert")
             .height(height)
             .legend(super::plot::legend())

@@ -75,7 +75,7 @@ impl Figure for LectureMap {
                 painter.galley(at, label, visuals.weak_text_color());
             }
         }
-        crate::ui::panels::marks::place(ui, "lecture-map", response.rect);
+        crate::ui::marks::place(ui, "lecture-map", response.rect);
         None
     }
 }

@@ -121,7 +121,7 @@ impl Figure for LightingLine {
                     p.line(Line::new("sum I", curve(&|t| mean(t.total()))).color(egui::Color32::GRAY));
                 }
             });
-        crate::ui::panels::marks::place(ui, self.id().as_str(), plot.response.rect);
+        crate::ui::marks::place(ui, self.id().as_str(), plot.response.rect);
         None
     }
 }

@@ -64,7 +64,7 @@ impl Figure for LobeBands {
                         .style(egui_plot::LineStyle::dashed_loose()),
                 );
             });
-        crate::ui::panels::marks::place(ui, "phong-lobe", plot.response.rect);
+        crate::ui::marks::place(ui, "phong-lobe", plot.response.rect);
         None
     }
 }

@@ -61,7 +61,7 @@ impl Figure for ProbeBlend {
                     );
                 }
             });
-        crate::ui::panels::marks::place(ui, "probe-blend", plot.response.rect);
+        crate::ui::marks::place(ui, "probe-blend", plot.response.rect);
         None
     }
 }

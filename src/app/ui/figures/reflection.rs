@@ -64,7 +64,7 @@ impl Figure for Reflection {
                 p.arrows(Arrows::new("R = 2(N·V)N − V: where the map is read", at, r_tips).color(ORANGE));
             },
         );
-        crate::ui::panels::marks::place(ui, "reflection-vector", plot.response.rect);
+        crate::ui::marks::place(ui, "reflection-vector", plot.response.rect);
         None
     }
 }

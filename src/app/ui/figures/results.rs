@@ -4,7 +4,7 @@
 
 use super::plot::{irradiance_texture, ms, table};
 use super::{Action, Figure};
-use crate::ui::panels::WARNING;
+use crate::ui::style::WARNING;
 use eframe::egui;
 use shlab_core::lesson::FigureId;
 use shlab_core::model::jobs::Stepped;

@@ -6,9 +6,9 @@
 //! [`Setting`]: the path a lesson's `[[step]]` takes too, so a checked
 //! step does exactly what the student's click does.
 
-use super::marks;
 use crate::ui::Prefs;
 use crate::ui::lecture::Lecture;
+use crate::ui::marks;
 use eframe::egui;
 use shlab_core::lesson::Control;
 use shlab_core::model::edit::Channel;

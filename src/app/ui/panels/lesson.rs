@@ -130,7 +130,7 @@ fn step_ui(
                 LiveCheck::Measured(r) => (format!("○ {}", r.shown), ui.visuals().text_color()),
             };
             ui.label(egui::RichText::new(&text).small().color(color));
-            super::marks::text(ui, &format!("step {} check {}", i + 1, k + 1), &text);
+            crate::ui::marks::text(ui, &format!("step {} check {}", i + 1, k + 1), &text);
         }
         if let Some(Some(note)) = notes.get(i) {
             ui.label(egui::RichText::new(note).small().italics());
@@ -150,7 +150,7 @@ fn question_ui(
     let answer = lecture.answer_mut(i);
     ui.horizontal(|ui| {
         let field = ui.add(egui::TextEdit::singleline(&mut answer.typed).desired_width(80.0).hint_text("your answer"));
-        super::marks::place(ui, &format!("question {}", i + 1), field.rect);
+        crate::ui::marks::place(ui, &format!("question {}", i + 1), field.rect);
         let entered = field.lost_focus() && ui.input(|input| input.key_pressed(egui::Key::Enter));
         if ui.button("check").clicked() || entered {
             answer.verdict = Some(verdict(&answer.typed, q, model));
@@ -158,7 +158,7 @@ fn question_ui(
     });
     if let Some(v) = &answer.verdict {
         ui.label(v);
-        super::marks::text(ui, &format!("question {} verdict", i + 1), v);
+        crate::ui::marks::text(ui, &format!("question {} verdict", i + 1), v);
     }
 }
 

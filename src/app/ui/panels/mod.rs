@@ -3,20 +3,10 @@
 
 pub mod controls;
 pub mod lesson;
-pub mod marks;
 pub mod status;
 pub mod viewport;
 
-use eframe::egui::Color32;
-
-/// Negative irradiance (ringing), as the error view draws it.
-pub const MAGENTA: Color32 = Color32::from_rgb(230, 60, 230);
-/// Negative irradiance as the shader paints it in the error view (1, 0, 1).
-pub const MAGENTA_SHADER: Color32 = Color32::from_rgb(255, 0, 255);
-/// Warnings (bad pixels replaced, values ignored).
-pub const WARNING: Color32 = Color32::from_rgb(255, 170, 60);
-/// Errors (a file that could not be read): red, unlike any warning.
-pub const ERROR: Color32 = Color32::from_rgb(255, 80, 80);
+pub use crate::ui::style::{ERROR, MAGENTA, MAGENTA_SHADER, WARNING};
 
 /// The errors, red and wrapped to the panel's width, newest first, with
 /// a button that dismisses them.

@@ -96,34 +96,3 @@ fn equation_ui(ui: &mut egui::Ui, model: &Model) {
     };
     ui.add(egui::Label::new(egui::RichText::new(text).monospace()).wrap());
 }
-
-/// The value of every term at the surface point under the cursor, one
-/// line each (drawn over the viewport's corner).
-pub fn cursor_lines(model: &Model, hit: &shlab_core::scene::Hit) -> Vec<String> {
-    let scene = model.scene();
-    let e = scene.effects;
-    if e.contains(Effects::ERROR_VIEW) {
-        return Vec::new();
-    }
-    let spec = if e.contains(Effects::BLINN) { "(N·H)" } else { "(R·V)" };
-    let terms = shlab_core::scene::terms_at(scene, hit);
-    let rgb = |c: [f32; 3]| format!("({:.3}, {:.3}, {:.3})", c[0], c[1], c[2]);
-    let mut parts =
-        vec![format!("at the cursor: N = ({:.2}, {:.2}, {:.2})", hit.normal[0], hit.normal[1], hit.normal[2])];
-    if e.contains(Effects::AMBIENT) {
-        parts.push(format!("I_a k_a = {}", rgb(terms.ambient)));
-    }
-    for (i, l) in terms.lights.iter().enumerate() {
-        parts.push(format!(
-            "light {}: f_att {:.3}, N·L {:.3}, {spec} {:.3} → diffuse {}, specular {}",
-            i + 1,
-            l.f_att,
-            l.n_dot_l,
-            l.cosine,
-            rgb(l.diffuse),
-            rgb(l.specular)
-        ));
-    }
-    parts.push(format!("sum of these terms = {}", rgb(terms.total())));
-    parts
-}

@@ -113,7 +113,7 @@ impl Viewport {
         let size = ui.available_size();
         let (rect, response) = ui.allocate_exact_size(size, egui::Sense::click_and_drag());
         self.rect = Some(rect);
-        super::marks::place(ui, "viewport", rect);
+        crate::ui::marks::place(ui, "viewport", rect);
         let split = model.scene().effects.contains(Effects::SPLIT);
         if response.drag_started() {
             let near = |p: egui::Pos2| (p.x - divider_x(rect, model.scene().split)).abs() <= DIVIDER_GRAB;
@@ -245,7 +245,7 @@ impl Viewport {
             boxed_text(ui, at, egui::Align2::CENTER_BOTTOM, &progress.join("\n"));
         }
         if let Some(hit) = &self.hover {
-            let lines = super::status::cursor_lines(model, hit);
+            let lines = cursor_lines(model, hit);
             boxed_text(ui, rect.left_top() + egui::vec2(8.0, 8.0), egui::Align2::LEFT_TOP, &lines.join("\n"));
         }
     }
@@ -266,7 +266,7 @@ fn split_divider(ui: &egui::Ui, rect: egui::Rect, model: &Model) {
     painter.vline(x, rect.y_range(), egui::Stroke::new(2.0, egui::Color32::WHITE));
     let grip = egui::Rect::from_center_size(egui::pos2(x, rect.center().y), egui::vec2(10.0, 36.0));
     painter.rect_filled(grip, 3.0, egui::Color32::WHITE);
-    super::marks::place(ui, "split divider", grip);
+    crate::ui::marks::place(ui, "split divider", grip);
     let effects = model.scene().effects;
     let right = if effects.contains(Effects::ERROR_VIEW) {
         format!("SH order {}: error |E_L − E|/E", model.scene().order)
@@ -393,4 +393,35 @@ fn error_legend(ui: &egui::Ui, rect: egui::Rect, range: f32) {
     painter.rect_filled(swatch, 0.0, super::MAGENTA_SHADER);
     let note = "E_L < 0: negative irradiance (ringing)";
     painter.text(swatch.right_center() + egui::vec2(6.0, 0.0), egui::Align2::LEFT_CENTER, note, font, white);
+}
+
+/// The value of every term at the surface point under the cursor, one
+/// line each (drawn over the viewport's corner).
+pub fn cursor_lines(model: &Model, hit: &shlab_core::scene::Hit) -> Vec<String> {
+    let scene = model.scene();
+    let e = scene.effects;
+    if e.contains(Effects::ERROR_VIEW) {
+        return Vec::new();
+    }
+    let spec = if e.contains(Effects::BLINN) { "(N·H)" } else { "(R·V)" };
+    let terms = shlab_core::scene::terms_at(scene, hit);
+    let rgb = |c: [f32; 3]| format!("({:.3}, {:.3}, {:.3})", c[0], c[1], c[2]);
+    let mut parts =
+        vec![format!("at the cursor: N = ({:.2}, {:.2}, {:.2})", hit.normal[0], hit.normal[1], hit.normal[2])];
+    if e.contains(Effects::AMBIENT) {
+        parts.push(format!("I_a k_a = {}", rgb(terms.ambient)));
+    }
+    for (i, l) in terms.lights.iter().enumerate() {
+        parts.push(format!(
+            "light {}: f_att {:.3}, N·L {:.3}, {spec} {:.3} → diffuse {}, specular {}",
+            i + 1,
+            l.f_att,
+            l.n_dot_l,
+            l.cosine,
+            rgb(l.diffuse),
+            rgb(l.specular)
+        ));
+    }
+    parts.push(format!("sum of these terms = {}", rgb(terms.total())));
+    parts
 }

@@ -87,7 +87,7 @@ fn drag(ctx: &egui::Context, app: &mut ShLabApp, from: egui::Pos2, to: egui::Pos
 /// The centre of what `name` shows in the last frame (it must show).
 fn shown_centre(name: &str) -> egui::Pos2 {
     let place =
-        panels::marks::place_of(name).unwrap_or_else(|| panic!("{name} not drawn: {:?}", panels::marks::names()));
+        crate::ui::marks::place_of(name).unwrap_or_else(|| panic!("{name} not drawn: {:?}", crate::ui::marks::names()));
     place.visible.unwrap_or_else(|| panic!("{name} is scrolled out of sight: {place:?}")).center()
 }
 
@@ -145,7 +145,7 @@ fn a_question_answered_with_enter_shows_the_verdict() {
         frame_of(&ctx, app, vec![select_all, egui::Event::Text(typed.to_string())], TALL);
         frame_of(&ctx, app, key(egui::Key::Enter), TALL);
         frame_of(&ctx, app, Vec::new(), TALL);
-        panels::marks::text_of("question 1 verdict").unwrap_or_default()
+        crate::ui::marks::text_of("question 1 verdict").unwrap_or_default()
     };
     let right = answer(&mut app, "-0.13");
     assert!(right.starts_with("right: a_hat_4 is -0.1309"), "{right}");
