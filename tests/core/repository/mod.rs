@@ -1,4 +1,5 @@
 //! What the repository itself promises: documents whose links resolve, a web page with no list of probes.
 
 mod docs;
+mod imports;
 mod web_page;
