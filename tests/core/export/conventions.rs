@@ -152,7 +152,8 @@ fn the_frame_maps_are_the_documented_ones() {
         assert_eq!(rotation::apply(&e.probe_to_frame(), centre), c, "{e:?}: the panorama's centre");
         assert_eq!(rotation::apply(&e.probe_to_frame(), three_quarter), q, "{e:?}: its ¾ column");
     }
-    let frames: [(Engine, fn([f64; 3]) -> [f64; 3]); 4] = [
+    type ToFrame = fn([f64; 3]) -> [f64; 3];
+    let frames: [(Engine, ToFrame); 4] = [
         (Engine::Three, three_frame),
         (Engine::Filament, filament_frame),
         (Engine::Babylon, left_handed),

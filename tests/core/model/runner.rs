@@ -299,7 +299,7 @@ fn every_window_crosses_to_the_worker_unchanged() {
         Window::Gauss(4.0),
         Window::Tabulated(table),
     ] {
-        let work = Work::MinIrradiance { radiance: radiance.clone(), order: 8, window: window.clone() };
+        let work = Work::MinIrradiance { radiance: radiance.clone(), order: 8, window };
         let crossed = Work::decode(&work.encode().expect("crosses")).expect("reads back");
         let Work::MinIrradiance { window: back, .. } = crossed else { panic!("not a minimum") };
         assert_eq!(back, window);

@@ -35,7 +35,7 @@ impl Case {
 
 fn constant_probe() -> Probe {
     let (w, h) = (PROBE_WIDTH, PROBE_WIDTH / 2);
-    Probe::from_pixels("white", Layout::Equirect, w, h, vec![[1.0; 3]; w * h]).unwrap()
+    Probe::from_pixels("white", Layout::Equirect, w, h, vec![[1.0; 3]; w * h]).expect("the test's own fixture")
 }
 
 /// The largest |E(n) − π| / π over the grid.
@@ -90,7 +90,7 @@ fn light() -> Light {
             let l = probe.texel(row, col)[0] as f64;
             if l > 0.0 {
                 let w = l * g.texel_solid_angle(row, col);
-                let dir = g.texel_direction(row, col).unwrap();
+                let dir = g.texel_direction(row, col).expect("the test's own fixture");
                 power += w;
                 for i in 0..3 {
                     moment[i] += w * dir[i];
@@ -98,7 +98,7 @@ fn light() -> Light {
             }
         }
     }
-    let direction = represent::normalized(moment).unwrap();
+    let direction = represent::normalized(moment).expect("the test's own fixture");
     Light { case: Case::new(probe), power, direction }
 }
 
@@ -116,7 +116,7 @@ fn against(light: &Light, fit: &dyn represent::Fit, closed: impl Fn([f64; 3]) ->
 }
 
 fn fit_named(light: &Light, name: &str) -> Box<dyn represent::Fit> {
-    represent::by_name(name).unwrap().fit(&light.case.input())
+    represent::by_name(name).expect("the test's own fixture").fit(&light.case.input())
 }
 
 /// Σ_{l ≤ L} Â_l (2l+1)/(4π) P_l(t): SH irradiance of a unit delta light.
@@ -270,12 +270,12 @@ fn the_rows_are_the_issues_table() {
     let k: Vec<usize> = represent::registry().iter().map(|r| r.coefficients_per_channel()).collect();
     assert_eq!(k, [4, 4, 4, 5, 6, 6, 9, 9, 12, 12, 12, 25]);
     for name in names {
-        assert_eq!(represent::by_name(&name).unwrap().name(), name);
+        assert_eq!(represent::by_name(&name).expect("the test's own fixture").name(), name);
     }
-    assert_eq!(represent::by_name("sh6-optimal").unwrap().coefficients_per_channel(), 49);
+    assert_eq!(represent::by_name("sh6-optimal").expect("the test's own fixture").coefficients_per_channel(), 49);
     assert!(represent::by_name("sh17").is_none() && represent::by_name("sh").is_none());
     // Unity APV's packing of L1 and L2; Source's six RGBE colours.
-    let packed = |n: &str| represent::by_name(n).unwrap().bytes().packed.map(|p| p.0);
+    let packed = |n: &str| represent::by_name(n).expect("the test's own fixture").bytes().packed.map(|p| p.0);
     assert_eq!((packed("sh1"), packed("sh2"), packed("ambient-cube")), (Some(16), Some(32), Some(24)));
 }
 
@@ -286,7 +286,7 @@ fn measured_rows_rank_as_the_orders_do_and_sh2_is_its_own_unit() {
     let light = light();
     let reps = represent::registry();
     let rows = represent::measure_all(&reps, &light.case.input(), &mut |_, _, _| {});
-    let get = |n: &str| rows.iter().find(|r| r.representation == n).unwrap();
+    let get = |n: &str| rows.iter().find(|r| r.representation == n).expect("the test's own fixture");
     assert!((get("sh2").mse_ratio_to_sh2 - 1.0).abs() <= ROUND_OFF);
     assert!(get("sh4").nrms < get("sh2").nrms && get("sh2").nrms < get("sh1").nrms);
     // Linear L1 goes negative opposite a single light; non-linear L1 never does.
@@ -294,7 +294,7 @@ fn measured_rows_rank_as_the_orders_do_and_sh2_is_its_own_unit() {
     // Certified minimum for the polynomial rows only.
     assert!(get("sh2").certified_min.is_some() && get("zh3").certified_min.is_some());
     assert!(get("sg12-ls").certified_min.is_none());
-    assert!(get("sh1").certified_min.unwrap() < 0.0);
+    assert!(get("sh1").certified_min.expect("the test's own fixture") < 0.0);
 }
 
 #[test]
@@ -332,13 +332,13 @@ fn fitting_every_row_costs_less_than_one_exact_map() {
         shlab_core::bench::on_threads(Some(1), || {
             shlab_core::bench::representations(&shlab_core::bench::Plan::new(false), &mut md, &mut json)
         })
-        .unwrap()
-        .unwrap();
+        .expect("the test's own fixture")
+        .expect("the test's own fixture");
         let row = &json["representations"];
         assert_eq!(row["probe"], serde_json::json!([1024, 512]));
-        assert_eq!(row["rows"].as_array().unwrap().len(), represent::registry().len());
-        exact = exact.min(row["exact_seconds"].as_f64().unwrap());
-        fits = fits.min(row["fits_seconds"].as_f64().unwrap());
+        assert_eq!(row["rows"].as_array().expect("the test's own fixture").len(), represent::registry().len());
+        exact = exact.min(row["exact_seconds"].as_f64().expect("the test's own fixture"));
+        fits = fits.min(row["fits_seconds"].as_f64().expect("the test's own fixture"));
     }
     let ratio = fits / exact;
     assert!(ratio < FITS_OVER_EXACT, "every fit took {ratio:.2}× the exact map (best of {RUNS}):\n{md}");

@@ -15,11 +15,14 @@ use shlab_core::sh;
 /// correct image; the slide states no more of its definition.
 const PAPER: [(usize, &str); 3] = [(0, "25%"), (1, "8%"), (2, "1%")];
 
+/// The SH error at orders 0, 1, 2, each with its largest error over the
+/// total light (the paper's 9% bound's measure).
+type OrderErrors = Vec<(Option<ErrorMetrics>, f64)>;
+
 #[derive(Default)]
 pub struct NineTerms {
-    /// (probe, exact known) → errors at orders 0, 1, 2, with the largest
-    /// error over the total light (the paper's 9% bound's measure).
-    errors: Memo<(ProbeId, bool), Vec<(Option<ErrorMetrics>, f64)>>,
+    /// (probe, exact known) → the errors at orders 0, 1, 2.
+    errors: Memo<(ProbeId, bool), OrderErrors>,
 }
 
 impl Figure for NineTerms {
