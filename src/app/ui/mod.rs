@@ -80,7 +80,7 @@ fn lesson_share(figure: bool, presenter: bool) -> f32 {
         (false, false) => 0.26,
         (true, false) => 0.38,
         (false, true) => 0.34,
-        (true, true) => 0.42,
+        (true, true) => 0.45,
     }
 }
 
@@ -433,7 +433,10 @@ impl eframe::App for ShLabApp {
                 }
                 let text_height = ui.available_height() * LESSON_TEXT_SHARE;
                 ui.allocate_ui(egui::vec2(ui.available_width(), text_height), |ui| {
+                    // Exactly its share: the text scrolls inside it, so the
+                    // step box above the text never pushes the figure down.
                     ui.set_min_height(text_height);
+                    ui.set_max_height(text_height);
                     panels::lesson::panel_ui(ui, lecture, model, presenter);
                 });
                 ui.separator();

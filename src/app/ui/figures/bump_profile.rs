@@ -66,7 +66,10 @@ impl Figure for BumpProfile {
         let bumped_e: PlotPoints =
             (0..SAMPLES).map(|i| [u(i, SAMPLES), irradiance(bumped(u(i, SAMPLES), s)) / flat.max(1e-12)]).collect();
         let half = (ui.available_height() / 2.0).max(super::MIN_PLOT / 2.0);
-        Plot::new("bump height").height(half).legend(super::plot::legend()).data_aspect(1.0).show(ui, |p| {
+        // The normals' tips in the bounds too (they stick out above the bumps).
+        let (low, high) = tips.iter().fold((0.0f64, 0.0f64), |(l, h), t| (l.min(t[1]), h.max(t[1])));
+        let plot = Plot::new("bump height").height(half).legend(super::plot::legend()).data_aspect(1.0);
+        plot.include_y(low - 0.02).include_y(high + 0.02).show(ui, |p| {
             p.line(Line::new(format!("height h(u), drawn ×{scale:.1}"), height).color(GREEN));
             p.arrows(Arrows::new(format!("perturbed normal, strength {s:.2}"), at, tips).color(BLUE));
         });

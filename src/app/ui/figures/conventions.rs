@@ -118,39 +118,50 @@ impl Figure for Conventions {
 }
 
 /// Both rows of spheres, as big as the panel allows (two rows of spheres,
-/// each with a heading and up to three lines of labels under it).
+/// each with a heading, and up to five lines of labels under the second:
+/// a misreading's name and its symptom, wrapped in a narrow cell).
 fn spheres_ui(ui: &mut egui::Ui, spheres: &Spheres) {
     let spacing = ui.spacing().item_spacing;
     let line = ui.text_style_height(&egui::TextStyle::Small);
-    let labels = 6.0 * line + 6.0 * spacing.y;
-    let side = ((ui.available_width() - (ROW - 1.0) * spacing.x) / ROW)
-        .min((ui.available_height() - labels) / 2.0)
-        .clamp(1.0, SPHERE_MAX);
+    let labels = 8.0 * line + 8.0 * spacing.y;
+    // Each cell is a fifth of the width whatever the sphere's size, so its
+    // labels wrap the same way when the spheres shrink to fit the height.
+    let column = ((ui.available_width() - (ROW - 1.0) * spacing.x) / ROW).max(1.0);
+    let side = column.min((ui.available_height() - labels) / 2.0).clamp(1.0, SPHERE_MAX);
     let size = egui::vec2(side, side);
     let cell = |ui: &mut egui::Ui, texture: &egui::TextureHandle, lines: &[(&str, bool)]| {
-        // Exactly `side` wide: a long name wraps (within words if it must).
-        ui.allocate_ui_with_layout(egui::vec2(side, 0.0), egui::Layout::top_down(egui::Align::Min), |ui| {
-            ui.set_width(side);
+        // Exactly a column wide: a long name wraps (within words if it must).
+        ui.allocate_ui_with_layout(egui::vec2(column, 0.0), egui::Layout::top_down(egui::Align::Min), |ui| {
+            ui.set_width(column);
             ui.image((texture.id(), size));
             for (text, weak) in lines {
                 let text = egui::RichText::new(*text).small();
                 ui.add(egui::Label::new(if *weak { text.weak() } else { text }).wrap_mode(egui::TextWrapMode::Wrap));
             }
-        });
+        })
+        .response
     };
     ui.label(egui::RichText::new("the same light in each engine (its text, read back)").small().strong());
     ui.horizontal_top(|ui| {
         for (name, texture) in &spheres.engines {
-            cell(ui, texture, &[(name, false)]);
+            let _ = cell(ui, texture, &[(name, false)]);
         }
     });
     ui.label(egui::RichText::new("one convention read as another").small().strong());
     ui.horizontal_top(|ui| {
         if let Some((_, correct)) = spheres.engines.first() {
-            cell(ui, correct, &[("correct", false)]);
+            let _ = cell(ui, correct, &[("correct", false)]);
         }
+        // The symptom under the name where the panel is tall enough for
+        // both (presenter mode's larger type leaves room for the name only;
+        // the symptom is then its hover text).
+        let room = ui.available_height() >= side + 7.0 * line + 4.0 * spacing.y;
         for (mistake, texture) in &spheres.mistakes {
-            cell(ui, texture, &[(mistake.name(), false), (mistake.symptom(), true)]);
+            if room {
+                let _ = cell(ui, texture, &[(mistake.name(), false), (mistake.symptom(), true)]);
+            } else {
+                let _ = cell(ui, texture, &[(mistake.name(), false)]).on_hover_text(mistake.symptom());
+            }
         }
     });
 }

@@ -59,22 +59,45 @@ impl Figure for LectureMap {
             let column =
                 egui::Rect::from_min_size(egui::pos2(x, rect.top() + 4.0), egui::vec2(width, rect.height() - 8.0));
             painter.rect_stroke(column, 4.0, egui::Stroke::new(1.5, colours[k]), egui::StrokeKind::Inside);
-            let mut text = format!("{}. {stage}\n", k + 1);
-            for p in panels.iter() {
-                text.push_str(&format!("\n• {p}"));
+            // One bullet a line where the column has the height for it;
+            // else the panels run on, separated by " · " (presenter mode).
+            let bullets = |sep: &str| {
+                let mut text = format!("{}. {stage}\n", k + 1);
+                for (i, p) in panels.iter().enumerate() {
+                    text.push_str(&if sep == "\n" {
+                        format!("\n• {p}")
+                    } else if i == 0 {
+                        format!("\n{p}")
+                    } else {
+                        format!("{sep}{p}")
+                    });
+                }
+                text
+            };
+            let wrap = (width - 10.0).max(1.0);
+            let mut galley = painter.layout(bullets("\n"), font.clone(), visuals.text_color(), wrap);
+            if galley.size().y > column.height() - 10.0 - font.size * 2.5 {
+                galley = painter.layout(bullets(" · "), font.clone(), visuals.text_color(), wrap);
             }
-            let galley = painter.layout(text, font.clone(), visuals.text_color(), (width - 10.0).max(1.0));
             painter.galley(column.min + egui::vec2(5.0, 5.0), galley, visuals.text_color());
             if let Some(link) = LINKS.get(k) {
                 let y = column.center().y;
                 let (from, to) = (egui::pos2(column.right() + 2.0, y), egui::pos2(column.right() + gap - 2.0, y));
                 painter.arrow(from, to - from, egui::Stroke::new(2.0, visuals.text_color()));
                 // What leads on, at the foot of the stage it leaves.
-                let label = painter.layout(format!("→ {link}"), font.clone(), visuals.weak_text_color(), width - 10.0);
+                let label =
+                    painter.layout(format!("then: {link}"), font.clone(), visuals.weak_text_color(), width - 10.0);
                 let at = egui::pos2(column.left() + 5.0, column.bottom() - 5.0 - label.size().y);
                 painter.galley(at, label, visuals.weak_text_color());
             }
         }
+        // Painted text is invisible to AccessKit: the map says itself.
+        let said: Vec<String> = STAGES
+            .iter()
+            .enumerate()
+            .map(|(k, (stage, panels))| format!("{}. {stage}: {}", k + 1, panels.join(", ")))
+            .collect();
+        response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, said.join("; ")));
         crate::ui::marks::place(ui, "lecture-map", response.rect);
         None
     }

@@ -95,7 +95,7 @@ impl Figure for LightingLine {
         let plot = Plot::new(self.id().as_str())
             .height(height)
             .legend(super::plot::legend())
-            .x_axis_label("across the sphere through the highlight, limb (−1) to limb (+1), as seen now")
+            .x_axis_label("across the sphere, limb to limb (−1 … +1)")
             .show(ui, |p| match self.0 {
                 Split::Terms => {
                     p.line(Line::new("ambient I_a k_a", curve(&|t| mean(t.ambient))).color(colours[3]));

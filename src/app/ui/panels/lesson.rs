@@ -7,6 +7,12 @@ use shlab_core::model::Model;
 
 /// The lesson column; in presenter mode (no controls panel) it also shows
 /// the errors that would sit beside the probe controls.
+/// Share of the column below the lesson's title that the current step's
+/// box may take before it scrolls.
+const NOW_SHARE: f32 = 0.6;
+/// The least height of that box, in points (a step and two checks).
+const MIN_NOW_HEIGHT: f32 = 96.0;
+
 pub fn panel_ui(ui: &mut egui::Ui, lecture: &mut Lecture, model: &mut Model, presenter: bool) {
     let n = lecture.lessons().len();
     let at = lecture.index();
@@ -61,9 +67,14 @@ pub fn panel_ui(ui: &mut egui::Ui, lecture: &mut Lecture, model: &mut Model, pre
     // where the text alone fills the column).
     if let Some(step) = steps.get(current) {
         ui.add_space(4.0);
-        egui::Frame::group(ui.style()).show(ui, |ui| {
-            ui.strong(format!("Now: step {} of {}", current + 1, steps.len()));
-            step_ui(ui, current, step, &checks, &done, &notes, &mut pressed);
+        // At most 60% of what is left, scrolling within it, so the text
+        // below keeps room and the figure under the column its height.
+        let most = (ui.available_height() * NOW_SHARE).max(MIN_NOW_HEIGHT);
+        egui::ScrollArea::vertical().id_salt("now").max_height(most).auto_shrink([false, true]).show(ui, |ui| {
+            egui::Frame::group(ui.style()).show(ui, |ui| {
+                ui.strong(format!("Now: step {} of {}", current + 1, steps.len()));
+                step_ui(ui, current, step, &checks, &done, &notes, &mut pressed);
+            });
         });
     }
     egui::ScrollArea::vertical().auto_shrink([false, true]).show(ui, |ui| {
@@ -129,11 +140,12 @@ fn step_ui(
                 LiveCheck::Measured(r) if r.pass => (format!("● {}", r.shown), PASS),
                 LiveCheck::Measured(r) => (format!("○ {}", r.shown), ui.visuals().text_color()),
             };
-            ui.label(egui::RichText::new(&text).small().color(color));
+            // Body size: the checks are read from the back row too.
+            ui.label(egui::RichText::new(&text).color(color));
             crate::ui::marks::text(ui, &format!("step {} check {}", i + 1, k + 1), &text);
         }
         if let Some(Some(note)) = notes.get(i) {
-            ui.label(egui::RichText::new(note).small().italics());
+            ui.label(egui::RichText::new(note).italics());
         }
     });
 }

@@ -131,6 +131,9 @@ fn the_coefficient_sliders_edit_one_channel_or_all_through_the_panel() {
 /// app's verdict, "right" for −0.13 and "not quite" for 5.
 #[test]
 fn a_question_answered_with_enter_shows_the_verdict() {
+    // Taller than TALL: the lesson's steps, their live checks and the
+    // figure come before its question in the column.
+    const TALL: egui::Vec2 = egui::vec2(1280.0, 8000.0);
     let (ctx, mut app) = settled("lambertian-low-pass", false, TALL);
     let answer = |app: &mut ShLabApp, typed: &str| {
         let at = shown_centre("question 1");
