@@ -9,9 +9,9 @@ use shlab_core::model::Model;
 /// the errors that would sit beside the probe controls.
 /// Share of the column below the lesson's title that the current step's
 /// box may take before it scrolls.
-const NOW_SHARE: f32 = 0.6;
-/// The least height of that box, in points (a step and two checks).
-const MIN_NOW_HEIGHT: f32 = 96.0;
+const NOW_SHARE: f32 = 0.35;
+/// The least height of that box, in points (its heading and a line).
+const MIN_NOW_HEIGHT: f32 = 64.0;
 
 pub fn panel_ui(ui: &mut egui::Ui, lecture: &mut Lecture, model: &mut Model, presenter: bool) {
     let n = lecture.lessons().len();
@@ -67,7 +67,7 @@ pub fn panel_ui(ui: &mut egui::Ui, lecture: &mut Lecture, model: &mut Model, pre
     // where the text alone fills the column).
     if let Some(step) = steps.get(current) {
         ui.add_space(4.0);
-        // At most 60% of what is left, scrolling within it, so the text
+        // At most 35% of what is left, scrolling within it, so the text
         // below keeps room and the figure under the column its height.
         let most = (ui.available_height() * NOW_SHARE).max(MIN_NOW_HEIGHT);
         egui::ScrollArea::vertical().id_salt("now").max_height(most).auto_shrink([false, true]).show(ui, |ui| {
