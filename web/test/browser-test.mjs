@@ -628,7 +628,9 @@ async function views(page, name, query, errors) {
     if (blue < KERNEL_PIXELS || orange < KERNEL_PIXELS) fail(`kernel plot: max(0, cos θ) ${blue} px, rebuilt ${orange} px (each needs ${KERNEL_PIXELS})`);
     // Â_4 = −π/24 ≈ −0.1309 (docs/errata.md item 1): typed with Enter, the app checks it.
     const lesson = await place("question 1");
-    const over = { x: lesson.rect.x + lesson.rect.w / 2, y: 120 };
+    // The wheel over the lesson's text, just above the figure (the current
+    // step's box above the text scrolls on its own).
+    const over = { x: lesson.rect.x + lesson.rect.w / 2, y: Math.max(kernel.y - 90, 120) };
     const answer = async (typed) => {
       const field = await inView("question 1", over);
       if (!field) return "";
